@@ -1,0 +1,2 @@
+//! Criterion benches of the engine (filled in next).
+fn main() {}

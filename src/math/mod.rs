@@ -1,0 +1,9 @@
+//! Index-space and world-space math: coordinates, boxes, transforms.
+
+mod bbox;
+pub(crate) mod coord;
+mod transform;
+
+pub use bbox::CoordBBox;
+pub use coord::Coord;
+pub use transform::{Transform, TransformError};

@@ -1,0 +1,424 @@
+//! Internal nodes: `(1 << LOG2)^3` slots, each a child node or a tile, with a
+//! `child_mask` (slot holds a child) and a `value_mask` (slot holds an active tile).
+
+use crate::math::{Coord, CoordBBox};
+
+use super::accessor::Level;
+use super::iter::{Either, NodeInfo, ValueFilter, ValueItem};
+use super::mask::{BitIter, Mask};
+use super::node::Node;
+use super::value::Value;
+
+/// An internal node over children `C`, `LOG2` slots per axis (`WORDS = 8^LOG2 / 64`).
+/// Slots are x-major: `offset = (ix << 2*LOG2) | (iy << LOG2) | iz`, as in OpenVDB.
+/// A slot's tile value is meaningful only while the slot holds no child; `value_mask` is
+/// kept off for child slots.
+#[derive(Clone)]
+pub struct InternalNode<C: Node, const LOG2: u32, const WORDS: usize> {
+    origin: Coord,
+    child_mask: Mask<WORDS>,
+    value_mask: Mask<WORDS>,
+    children: Box<[Option<Box<C>>]>,
+    tiles: Box<[C::Value]>,
+}
+
+impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> {
+    /// Number of slots.
+    pub const SIZE: usize = WORDS * 64;
+    const SIZES_AGREE: () = assert!(
+        LOG2 >= 2 && WORDS * 64 == 1 << (3 * LOG2) && LOG2 + C::TOTAL_LOG2 <= 30,
+        "InternalNode: WORDS must be 8^LOG2 / 64 and the node must span at most 2^30"
+    );
+
+    /// The slot that contains `xyz` (which must lie inside the node).
+    #[inline(always)]
+    pub fn coord_to_offset(xyz: Coord) -> usize {
+        let m = (1i32 << Self::TOTAL_LOG2) - 1;
+        let c = C::TOTAL_LOG2;
+        let ix = ((xyz.x & m) >> c) as usize;
+        let iy = ((xyz.y & m) >> c) as usize;
+        let iz = ((xyz.z & m) >> c) as usize;
+        ((ix << (2 * LOG2)) | (iy << LOG2) | iz) & (Self::SIZE - 1)
+    }
+
+    /// Origin of the child region at slot `i`.
+    #[inline]
+    pub fn offset_to_origin(&self, i: usize) -> Coord {
+        let m = (1usize << LOG2) - 1;
+        let c = C::TOTAL_LOG2;
+        let ix = ((i >> (2 * LOG2)) << c) as i32;
+        let iy = (((i >> LOG2) & m) << c) as i32;
+        let iz = ((i & m) << c) as i32;
+        self.origin.offset(ix, iy, iz)
+    }
+
+    /// Which slots hold a child.
+    pub fn child_mask(&self) -> &Mask<WORDS> {
+        &self.child_mask
+    }
+
+    /// Which tile slots are active.
+    pub fn value_mask(&self) -> &Mask<WORDS> {
+        &self.value_mask
+    }
+
+    /// The child at slot `i`, if any.
+    pub fn child(&self, i: usize) -> Option<&C> {
+        self.children[i].as_deref()
+    }
+
+    /// The tile value and state at slot `i` (meaningless while the slot holds a child).
+    pub fn tile(&self, i: usize) -> (C::Value, bool) {
+        (self.tiles[i], self.value_mask.is_on(i))
+    }
+
+    /// The child at slot `i`, created from the tile there if the slot holds none.
+    fn child_or_split(&mut self, i: usize) -> &mut C {
+        if self.children[i].is_none() {
+            let child = C::new_filled(
+                self.offset_to_origin(i),
+                self.tiles[i],
+                self.value_mask.is_on(i),
+            );
+            self.children[i] = Some(Box::new(child));
+            self.child_mask.set_on(i);
+            self.value_mask.set_off(i);
+        }
+        match &mut self.children[i] {
+            Some(c) => c,
+            None => unreachable!("slot {i} was just given a child"),
+        }
+    }
+
+    /// Makes slot `i` a tile, dropping any child there.
+    fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
+        self.children[i] = None;
+        self.child_mask.set_off(i);
+        self.tiles[i] = value;
+        self.value_mask.set(i, active);
+    }
+
+    /// The region of slot `i`.
+    fn slot_bbox(&self, i: usize) -> CoordBBox {
+        CoordBBox::from_origin_dim(self.offset_to_origin(i), C::DIM)
+    }
+}
+
+impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2, WORDS> {
+    type Value = C::Value;
+    type Leaf = C::Leaf;
+    type Below = Level<C, C::Below>;
+
+    const LOG2: u32 = LOG2;
+    const TOTAL_LOG2: u32 = LOG2 + C::TOTAL_LOG2;
+    const LEVEL: u32 = C::LEVEL + 1;
+
+    fn new_filled(xyz: Coord, value: C::Value, active: bool) -> Self {
+        let () = Self::SIZES_AGREE;
+        InternalNode {
+            origin: xyz.aligned(Self::TOTAL_LOG2),
+            child_mask: Mask::OFF,
+            value_mask: Mask::filled(active),
+            children: (0..Self::SIZE).map(|_| None).collect(),
+            tiles: vec![value; Self::SIZE].into_boxed_slice(),
+        }
+    }
+
+    #[inline(always)]
+    fn origin(&self) -> Coord {
+        self.origin
+    }
+
+    #[inline(always)]
+    fn probe_cached(&self, xyz: Coord, below: &mut Self::Below) -> (C::Value, bool) {
+        let i = Self::coord_to_offset(xyz);
+        match &self.children[i] {
+            Some(child) => {
+                below.record(child);
+                child.probe_cached(xyz, below.below_mut())
+            }
+            None => (self.tiles[i], self.value_mask.is_on(i)),
+        }
+    }
+
+    #[inline(always)]
+    fn modify_cached<F: FnOnce(&mut C::Value, &mut bool)>(
+        &mut self,
+        xyz: Coord,
+        f: F,
+        below: &mut Self::Below,
+    ) {
+        let i = Self::coord_to_offset(xyz);
+        if let Some(child) = &mut self.children[i] {
+            child.modify_cached(xyz, f, below.below_mut());
+            below.record_mut(child);
+            return;
+        }
+        let (old, was_on) = (self.tiles[i], self.value_mask.is_on(i));
+        let (mut value, mut on) = (old, was_on);
+        f(&mut value, &mut on);
+        if value == old && on == was_on {
+            return;
+        }
+        let child = self.child_or_split(i);
+        child.modify_cached(xyz, |v, s| (*v, *s) = (value, on), below.below_mut());
+        below.record_mut(child);
+    }
+
+    fn touch_leaf_cached(&mut self, xyz: Coord, below: &mut Self::Below) {
+        let child = self.child_or_split(Self::coord_to_offset(xyz));
+        child.touch_leaf_cached(xyz, below.below_mut());
+        below.record_mut(child);
+    }
+
+    fn touch_leaf(&mut self, xyz: Coord) -> &mut C::Leaf {
+        self.child_or_split(Self::coord_to_offset(xyz))
+            .touch_leaf(xyz)
+    }
+
+    #[inline]
+    fn probe_leaf_cached(&self, xyz: Coord, below: &mut Self::Below) -> Option<&C::Leaf> {
+        let child = self.children[Self::coord_to_offset(xyz)].as_deref()?;
+        below.record(child);
+        child.probe_leaf_cached(xyz, below.below_mut())
+    }
+
+    fn add_tile(&mut self, level: u32, xyz: Coord, value: C::Value, active: bool) {
+        let i = Self::coord_to_offset(xyz);
+        if level >= Self::LEVEL {
+            self.set_tile(i, value, active);
+        } else {
+            self.child_or_split(i).add_tile(level, xyz, value, active);
+        }
+    }
+
+    fn fill(&mut self, bbox: &CoordBBox, value: C::Value, active: bool) {
+        let c = C::TOTAL_LOG2;
+        let lo = bbox.min - self.origin;
+        let hi = bbox.max - self.origin;
+        for ix in (lo.x >> c)..=(hi.x >> c) {
+            for iy in (lo.y >> c)..=(hi.y >> c) {
+                for iz in (lo.z >> c)..=(hi.z >> c) {
+                    let i = ((ix as usize) << (2 * LOG2)) | ((iy as usize) << LOG2) | iz as usize;
+                    let region = self.slot_bbox(i);
+                    let part = region.intersection(bbox);
+                    if part == region {
+                        self.set_tile(i, value, active);
+                    } else {
+                        self.child_or_split(i).fill(&part, value, active);
+                    }
+                }
+            }
+        }
+    }
+
+    fn prune(&mut self, tolerance: C::Value) {
+        for (i, slot) in self.children.iter_mut().enumerate() {
+            let Some(child) = slot else { continue };
+            child.prune(tolerance);
+            if let Some((value, active)) = child.constant(tolerance) {
+                *slot = None;
+                self.child_mask.set_off(i);
+                self.tiles[i] = value;
+                self.value_mask.set(i, active);
+            }
+        }
+    }
+
+    fn constant(&self, tolerance: C::Value) -> Option<(C::Value, bool)> {
+        if !self.child_mask.is_all_off() {
+            return None;
+        }
+        let active = if self.value_mask.is_all_on() {
+            true
+        } else if self.value_mask.is_all_off() {
+            false
+        } else {
+            return None;
+        };
+        let mut scratch = self.tiles.to_vec();
+        C::Value::constant_value(&mut scratch, tolerance).map(|v| (v, active))
+    }
+
+    fn voxelize_active_tiles(&mut self) {
+        for i in 0..Self::SIZE {
+            if self.value_mask.is_on(i) || self.child_mask.is_on(i) {
+                self.child_or_split(i).voxelize_active_tiles();
+            }
+        }
+    }
+
+    fn reset_background(&mut self, old: C::Value, new: C::Value) {
+        for i in 0..Self::SIZE {
+            match &mut self.children[i] {
+                Some(child) => child.reset_background(old, new),
+                None if !self.value_mask.is_on(i) => {
+                    let v = self.tiles[i];
+                    if v.is_approx_equal(old) {
+                        self.tiles[i] = new;
+                    } else if v.is_approx_equal(old.negative()) {
+                        self.tiles[i] = new.negative();
+                    }
+                }
+                None => {}
+            }
+        }
+    }
+
+    fn active_voxel_count(&self) -> u64 {
+        let tiles = self.value_mask.count_on() as u64 * (C::DIM as u64).pow(3);
+        tiles
+            + self
+                .children
+                .iter()
+                .flatten()
+                .map(|c| c.active_voxel_count())
+                .sum::<u64>()
+    }
+
+    fn node_counts(&self, counts: &mut [u64]) {
+        counts[Self::LEVEL as usize] += 1;
+        for child in self.children.iter().flatten() {
+            child.node_counts(counts);
+        }
+    }
+
+    fn expand_active_bbox(&self, bbox: &mut CoordBBox) {
+        for i in self.value_mask.iter_on() {
+            bbox.expand_box(&self.slot_bbox(i));
+        }
+        for child in self.children.iter().flatten() {
+            child.expand_active_bbox(bbox);
+        }
+    }
+
+    fn mem_usage(&self) -> usize {
+        std::mem::size_of::<Self>()
+            + std::mem::size_of_val(&*self.children)
+            + std::mem::size_of_val(&*self.tiles)
+            + self
+                .children
+                .iter()
+                .flatten()
+                .map(|c| c.mem_usage())
+                .sum::<usize>()
+    }
+
+    fn is_inactive(&self) -> bool {
+        self.value_mask.is_all_off() && self.children.iter().flatten().all(|c| c.is_inactive())
+    }
+
+    fn same_as(&self, other: &Self) -> bool {
+        self.origin == other.origin
+            && self.child_mask == other.child_mask
+            && self.value_mask == other.value_mask
+            && (0..Self::SIZE).all(|i| match (&self.children[i], &other.children[i]) {
+                (Some(a), Some(b)) => a.same_as(b),
+                _ => self.tiles[i] == other.tiles[i],
+            })
+    }
+
+    fn leaves(&self) -> impl Iterator<Item = &C::Leaf> {
+        self.children.iter().flatten().flat_map(|c| c.leaves())
+    }
+
+    fn leaves_mut(&mut self) -> impl Iterator<Item = &mut C::Leaf> {
+        self.children
+            .iter_mut()
+            .flatten()
+            .flat_map(|c| c.leaves_mut())
+    }
+
+    fn values(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<C::Value>> {
+        let (cm, vm) = (self.child_mask.words(), self.value_mask.words());
+        BitIter::new(WORDS, move |w| cm[w] | (filter.select(vm[w]) & !cm[w])).flat_map(move |i| {
+            match &self.children[i] {
+                Some(child) => Either::Left(child.values(filter)),
+                None => Either::Right(std::iter::once(ValueItem {
+                    coord: self.offset_to_origin(i),
+                    value: self.tiles[i],
+                    active: self.value_mask.is_on(i),
+                    level: Self::LEVEL,
+                    dim: C::DIM,
+                })),
+            }
+        })
+    }
+
+    fn nodes(&self) -> impl Iterator<Item = NodeInfo> {
+        let me = NodeInfo {
+            level: Self::LEVEL,
+            origin: self.origin,
+            dim: Self::DIM,
+        };
+        std::iter::once(me).chain(self.children.iter().flatten().flat_map(|c| c.nodes()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tree::leaf::Leaf3;
+
+    type Lower = InternalNode<Leaf3<f32>, 4, 64>;
+
+    #[test]
+    fn offsets_and_origins() {
+        let n = Lower::new_filled(Coord::new(-1, 0, 130), 0.0, false);
+        assert_eq!(n.origin(), Coord::new(-128, 0, 128));
+        assert_eq!(Lower::coord_to_offset(Coord::new(0, 0, 8)), 1);
+        assert_eq!(Lower::coord_to_offset(Coord::new(0, 8, 0)), 16);
+        assert_eq!(Lower::coord_to_offset(Coord::new(8, 0, 0)), 256);
+        for i in [0, 1, 17, 300, 4095] {
+            assert_eq!(Lower::coord_to_offset(n.offset_to_origin(i)), i);
+        }
+    }
+
+    #[test]
+    fn split_only_on_change_then_prune() {
+        let mut n = Lower::new_filled(Coord::ZERO, 1.0, false);
+        let mut cache = Default::default();
+        n.modify_cached(Coord::new(3, 3, 3), |v, _| *v = 1.0, &mut cache);
+        assert!(n.child_mask().is_all_off());
+        n.modify_cached(
+            Coord::new(3, 3, 3),
+            |v, on| (*v, *on) = (2.0, true),
+            &mut cache,
+        );
+        assert!(n.child_mask().is_on(0) && !n.value_mask().is_on(0));
+        assert_eq!(n.probe_cached(Coord::new(3, 3, 3), &mut cache), (2.0, true));
+        assert_eq!(
+            n.probe_cached(Coord::new(3, 3, 4), &mut cache),
+            (1.0, false)
+        );
+        assert_eq!(n.active_voxel_count(), 1);
+        n.modify_cached(
+            Coord::new(3, 3, 3),
+            |v, on| (*v, *on) = (1.0, false),
+            &mut cache,
+        );
+        n.prune(0.0);
+        assert!(n.child_mask().is_all_off());
+        assert_eq!(n.constant(0.0), Some((1.0, false)));
+    }
+
+    #[test]
+    fn fill_writes_tiles_for_whole_slots() {
+        let mut n = Lower::new_filled(Coord::ZERO, 0.0, false);
+        n.fill(
+            &CoordBBox::new(Coord::new(0, 0, 0), Coord::new(15, 7, 8)),
+            3.0,
+            true,
+        );
+        assert_eq!(n.active_voxel_count(), 16 * 8 * 9);
+        let mut counts = [0u64; 2];
+        n.node_counts(&mut counts);
+        assert_eq!(counts, [2, 1]);
+        assert!(n.value_mask().is_on(0) && n.value_mask().is_on(256));
+        let tiles = n.values(ValueFilter::On).filter(|v| v.level == 1).count();
+        assert_eq!(tiles, 2);
+        let mut bb = CoordBBox::EMPTY;
+        n.expand_active_bbox(&mut bb);
+        assert_eq!(bb, CoordBBox::new(Coord::ZERO, Coord::new(15, 7, 8)));
+    }
+}

@@ -1,0 +1,24 @@
+//! The VDB tree: masks, leaves, internal nodes, root, accessors and iterators.
+
+mod accessor;
+mod internal;
+mod iter;
+mod leaf;
+mod mask;
+mod node;
+mod root;
+#[allow(clippy::module_inception)]
+mod tree;
+mod value;
+mod write;
+
+pub use accessor::{CacheChain, CacheEnd, Level, ReadAccessor, TreeCache, WriteAccessor};
+pub use internal::InternalNode;
+pub use iter::{NodeInfo, ValueFilter, ValueItem};
+pub use leaf::{Leaf3, LeafNode};
+pub use mask::{BitIter, Mask};
+pub use node::{Leaf, Node};
+pub use root::{MAX_FILL_REGIONS, RootNode, RootSlot, TreeError};
+pub use tree::{Grid, Lower, Tree, Tree543, Tree6543, Upper};
+pub use value::{LeafBuffer, Value, ValueMask};
+pub use write::ValueWrite;
