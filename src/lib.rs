@@ -19,6 +19,7 @@
 //! ```
 
 pub mod math;
+pub mod tools;
 pub mod tree;
 
 /// The types most programs need.

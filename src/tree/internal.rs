@@ -4,7 +4,7 @@
 use crate::math::{Coord, CoordBBox};
 
 use super::accessor::Level;
-use super::iter::{Either, NodeInfo, ValueFilter, ValueItem};
+use super::iter::{Block, Either, NodeInfo, ValueFilter, ValueItem};
 use super::mask::{BitIter, Mask};
 use super::node::Node;
 use super::value::Value;
@@ -318,10 +318,6 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             })
     }
 
-    fn leaves(&self) -> impl Iterator<Item = &C::Leaf> {
-        self.children.iter().flatten().flat_map(|c| c.leaves())
-    }
-
     fn leaves_mut(&mut self) -> impl Iterator<Item = &mut C::Leaf> {
         self.children
             .iter_mut()
@@ -329,19 +325,18 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             .flat_map(|c| c.leaves_mut())
     }
 
-    fn values(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<C::Value>> {
+    fn blocks(&self, tiles: Option<ValueFilter>) -> impl Iterator<Item = Block<'_, C::Leaf>> {
         let (cm, vm) = (self.child_mask.words(), self.value_mask.words());
-        BitIter::new(WORDS, move |w| cm[w] | (filter.select(vm[w]) & !cm[w])).flat_map(move |i| {
-            match &self.children[i] {
-                Some(child) => Either::Left(child.values(filter)),
-                None => Either::Right(std::iter::once(ValueItem {
-                    coord: self.offset_to_origin(i),
-                    value: self.tiles[i],
-                    active: self.value_mask.is_on(i),
-                    level: Self::LEVEL,
-                    dim: C::DIM,
-                })),
-            }
+        let select = move |w: usize| cm[w] | tiles.map_or(0, |f| f.select(vm[w]) & !cm[w]);
+        BitIter::new(WORDS, select).flat_map(move |i| match &self.children[i] {
+            Some(child) => Either::Left(child.blocks(tiles)),
+            None => Either::Right(std::iter::once(Block::Tile(ValueItem {
+                coord: self.offset_to_origin(i),
+                value: self.tiles[i],
+                active: self.value_mask.is_on(i),
+                level: Self::LEVEL,
+                dim: C::DIM,
+            }))),
         })
     }
 
@@ -415,7 +410,10 @@ mod tests {
         n.node_counts(&mut counts);
         assert_eq!(counts, [2, 1]);
         assert!(n.value_mask().is_on(0) && n.value_mask().is_on(256));
-        let tiles = n.values(ValueFilter::On).filter(|v| v.level == 1).count();
+        let tiles = n
+            .blocks(Some(ValueFilter::On))
+            .filter(|b| matches!(b, Block::Tile(t) if t.level == 1))
+            .count();
         assert_eq!(tiles, 2);
         let mut bb = CoordBBox::EMPTY;
         n.expand_active_bbox(&mut bb);

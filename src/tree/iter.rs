@@ -65,6 +65,15 @@ pub struct NodeInfo {
     pub dim: u32,
 }
 
+/// What node iteration yields at leaf granularity: a leaf, or a tile.
+#[derive(Clone, Copy, Debug)]
+pub enum Block<'a, L: crate::tree::Leaf> {
+    /// A leaf node.
+    Leaf(&'a L),
+    /// A tile of an internal or root node.
+    Tile(ValueItem<L::Value>),
+}
+
 /// One of two iterator types, itself an iterator (lets a slot yield a tile or a subtree).
 pub(crate) enum Either<A, B> {
     /// The first kind.
@@ -80,6 +89,14 @@ impl<T, A: Iterator<Item = T>, B: Iterator<Item = T>> Iterator for Either<A, B> 
         match self {
             Either::Left(a) => a.next(),
             Either::Right(b) => b.next(),
+        }
+    }
+
+    #[inline]
+    fn fold<Acc, G: FnMut(Acc, T) -> Acc>(self, init: Acc, g: G) -> Acc {
+        match self {
+            Either::Left(a) => a.fold(init, g),
+            Either::Right(b) => b.fold(init, g),
         }
     }
 }

@@ -3,7 +3,7 @@
 use crate::math::{Coord, CoordBBox};
 
 use super::accessor::CacheEnd;
-use super::iter::{NodeInfo, ValueFilter, ValueItem};
+use super::iter::{Block, NodeInfo, ValueFilter, ValueItem};
 use super::mask::{BitIter, Mask};
 use super::node::{Leaf, Node};
 use super::value::{LeafBuffer, Value};
@@ -206,23 +206,12 @@ impl<T: Value, const LOG2: u32, const SIZE: usize, const WORDS: usize> Node
         self == other
     }
 
-    fn leaves(&self) -> impl Iterator<Item = &Self> {
-        std::iter::once(self)
+    fn blocks(&self, _tiles: Option<ValueFilter>) -> impl Iterator<Item = Block<'_, Self>> {
+        std::iter::once(Block::Leaf(self))
     }
 
     fn leaves_mut(&mut self) -> impl Iterator<Item = &mut Self> {
         std::iter::once(self)
-    }
-
-    fn values(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<T>> {
-        let words = self.value_mask.words();
-        BitIter::new(WORDS, move |w| filter.select(words[w])).map(move |i| ValueItem {
-            coord: self.offset_to_coord(i),
-            value: self.buffer.get(i),
-            active: self.value_mask.is_on(i),
-            level: 0,
-            dim: 1,
-        })
     }
 
     fn nodes(&self) -> impl Iterator<Item = NodeInfo> {
@@ -297,6 +286,18 @@ impl<T: Value, const LOG2: u32, const SIZE: usize, const WORDS: usize> Leaf
     fn values_slice_mut(&mut self) -> Option<&mut [T]> {
         self.buffer.as_mut_slice()
     }
+
+    #[inline]
+    fn voxels(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<T>> {
+        let words = self.value_mask.words();
+        BitIter::new(WORDS, move |w| filter.select(words[w])).map(move |i| ValueItem {
+            coord: self.offset_to_coord(i),
+            value: self.buffer.get(i),
+            active: self.value_mask.is_on(i),
+            level: 0,
+            dim: 1,
+        })
+    }
 }
 
 #[cfg(test)]
@@ -333,8 +334,8 @@ mod tests {
         assert_eq!(bb, CoordBBox::new(Coord::new(1, 2, 3), Coord::new(1, 2, 3)));
         leaf.fill(&CoordBBox::new(Coord::ZERO, Coord::splat(7)), 9, true);
         assert_eq!(leaf.constant(0), Some((9, true)));
-        assert_eq!(leaf.values(ValueFilter::On).count(), 512);
-        assert_eq!(leaf.values(ValueFilter::Off).count(), 0);
+        assert_eq!(leaf.voxels(ValueFilter::On).count(), 512);
+        assert_eq!(leaf.voxels(ValueFilter::Off).count(), 0);
     }
 
     #[test]

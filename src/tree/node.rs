@@ -4,7 +4,7 @@
 use crate::math::{Coord, CoordBBox};
 
 use super::accessor::{CacheChain, CacheEnd};
-use super::iter::{NodeInfo, ValueFilter, ValueItem};
+use super::iter::{Block, NodeInfo, ValueFilter, ValueItem};
 use super::value::Value;
 
 /// A node of a VDB tree: a cube of `1 << TOTAL_LOG2` voxels per side at a fixed level.
@@ -96,14 +96,12 @@ pub trait Node: Sized + Clone + Send + Sync {
     /// Structural equality: same children, tiles, values and states.
     fn same_as(&self, other: &Self) -> bool;
 
-    /// The leaves under this node in storage order.
-    fn leaves(&self) -> impl Iterator<Item = &Self::Leaf>;
+    /// The leaves under this node and, if `tiles` is given, the tiles it selects, in
+    /// storage order: the per-leaf granularity that value iteration flattens once.
+    fn blocks(&self, tiles: Option<ValueFilter>) -> impl Iterator<Item = Block<'_, Self::Leaf>>;
 
     /// The leaves under this node in storage order, mutable.
     fn leaves_mut(&mut self) -> impl Iterator<Item = &mut Self::Leaf>;
-
-    /// Voxels and tiles selected by `filter`, in storage order, depth first.
-    fn values(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<Self::Value>>;
 
     /// This node and every node below it, parents before children.
     fn nodes(&self) -> impl Iterator<Item = NodeInfo>;
@@ -143,4 +141,7 @@ pub trait Leaf: Node<Leaf = Self, Below = CacheEnd<Self>> {
 
     /// The values as one mutable slice, where stored one per element.
     fn values_slice_mut(&mut self) -> Option<&mut [Self::Value]>;
+
+    /// The leaf's voxels selected by `filter`, in offset order.
+    fn voxels(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<Self::Value>>;
 }

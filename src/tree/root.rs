@@ -8,7 +8,7 @@ use crate::math::coord::CoordHasher;
 use crate::math::{Coord, CoordBBox};
 
 use super::accessor::TreeCache;
-use super::iter::{Either, NodeInfo, ValueFilter, ValueItem};
+use super::iter::{Block, Either, NodeInfo, ValueFilter, ValueItem};
 use super::node::Node;
 use super::value::Value;
 
@@ -370,13 +370,16 @@ impl<C: Node> RootNode<C> {
                 })
     }
 
-    pub(crate) fn values(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<C::Value>> {
+    pub(crate) fn blocks(
+        &self,
+        tiles: Option<ValueFilter>,
+    ) -> impl Iterator<Item = Block<'_, C::Leaf>> {
         self.entries()
             .into_iter()
             .flat_map(move |(key, slot)| match slot {
-                RootSlot::Child(child) => Either::Left(child.values(filter)),
+                RootSlot::Child(child) => Either::Left(child.blocks(tiles)),
                 RootSlot::Tile { value, active } => {
-                    let wanted = filter.select(*active as u64) & 1 != 0;
+                    let wanted = tiles.is_some_and(|f| f.select(*active as u64) & 1 != 0);
                     let item = ValueItem {
                         coord: key,
                         value: *value,
@@ -384,20 +387,9 @@ impl<C: Node> RootNode<C> {
                         level: Self::LEVEL,
                         dim: C::DIM,
                     };
-                    Either::Right(wanted.then_some(item).into_iter())
+                    Either::Right(wanted.then_some(Block::Tile(item)).into_iter())
                 }
             })
-    }
-
-    pub(crate) fn leaves(&self) -> impl Iterator<Item = &C::Leaf> {
-        self.entries().into_iter().flat_map(|(_, slot)| {
-            match slot {
-                RootSlot::Child(child) => Some(child.leaves()),
-                RootSlot::Tile { .. } => None,
-            }
-            .into_iter()
-            .flatten()
-        })
     }
 
     pub(crate) fn leaves_mut(&mut self) -> impl Iterator<Item = &mut C::Leaf> {

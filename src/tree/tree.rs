@@ -6,9 +6,9 @@ use crate::math::{Coord, CoordBBox, Transform};
 
 use super::accessor::{ReadAccessor, TreeCache, WriteAccessor};
 use super::internal::InternalNode;
-use super::iter::{NodeInfo, ValueFilter, ValueItem};
+use super::iter::{Block, Either, NodeInfo, ValueFilter, ValueItem};
 use super::leaf::Leaf3;
-use super::node::Node;
+use super::node::{Leaf, Node};
 use super::root::{RootNode, TreeError};
 use super::write::ValueWrite;
 
@@ -181,7 +181,12 @@ impl<C: Node> Tree<C> {
     /// Voxels and tiles selected by `filter`, root entries in key order, each subtree in
     /// storage order.
     pub fn iter_values(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<C::Value>> {
-        self.root.values(filter)
+        self.root
+            .blocks(Some(filter))
+            .flat_map(move |block| match block {
+                Block::Leaf(leaf) => Either::Left(leaf.voxels(filter)),
+                Block::Tile(tile) => Either::Right(std::iter::once(tile)),
+            })
     }
 
     /// Active voxels and active tiles.
@@ -201,7 +206,10 @@ impl<C: Node> Tree<C> {
 
     /// Leaves in order.
     pub fn leaves(&self) -> impl Iterator<Item = &C::Leaf> {
-        self.root.leaves()
+        self.root.blocks(None).filter_map(|block| match block {
+            Block::Leaf(leaf) => Some(leaf),
+            Block::Tile(_) => None,
+        })
     }
 
     /// Leaves in order, mutable.

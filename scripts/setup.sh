@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Installs what building and testing oxvdb needs on a fresh Debian 12 machine (as root).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+pkgs="build-essential pkg-config valgrind"
+missing=""
+for p in $pkgs; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
+if [ -n "$missing" ]; then
+  apt-get update -qq
+  apt-get install -y -qq $missing
+fi
+rustup component add rustfmt clippy >/dev/null 2>&1 || true

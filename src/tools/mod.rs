@@ -1,0 +1,5 @@
+//! Algorithms built on the tree, one file per family.
+
+mod sphere;
+
+pub use sphere::narrow_band_sphere;
