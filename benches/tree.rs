@@ -18,7 +18,7 @@ impl Rng {
         self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
     }
     fn below(&mut self, n: u32) -> i32 {
-        ((self.next() >> 32) * n as u64 >> 32) as i32
+        (((self.next() >> 32) * n as u64) >> 32) as i32
     }
     fn coord_in(&mut self, b: &CoordBBox) -> Coord {
         let [dx, dy, dz] = b.dim();
@@ -131,11 +131,12 @@ fn insert(c: &mut Criterion) {
             b.iter_batched(
                 || Tree543::<f32>::new(0.0),
                 |mut tree| {
-                    let mut acc = tree.write_accessor();
-                    for (i, &c) in coords.iter().enumerate() {
-                        acc.set_value(c, i as f32);
+                    {
+                        let mut acc = tree.write_accessor();
+                        for (i, &c) in coords.iter().enumerate() {
+                            acc.set_value(c, i as f32);
+                        }
                     }
-                    drop(acc);
                     tree
                 },
                 BatchSize::PerIteration,

@@ -27,3 +27,8 @@ pub mod prelude {
     pub use crate::math::{Coord, CoordBBox, Transform};
     pub use crate::tree::{Grid, Leaf, Node, Tree, Tree543, ValueFilter, ValueMask, ValueWrite};
 }
+
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
