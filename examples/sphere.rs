@@ -4,7 +4,6 @@
 
 use std::time::Instant;
 
-use oxvdb::prelude::*;
 use oxvdb::tools::narrow_band_sphere;
 
 fn main() {
