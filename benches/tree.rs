@@ -39,6 +39,9 @@ fn access(c: &mut Criterion) {
         let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
         let uniform: Vec<Coord> = (0..LOOKUPS).map(|_| rng.coord_in(&bbox)).collect();
         let on: Vec<Coord> = tree.iter_value_on().map(|v| v.coord).collect();
+        let random_on: Vec<Coord> = (0..LOOKUPS)
+            .map(|_| on[rng.below(on.len() as u32) as usize])
+            .collect();
         let mut walk = Vec::with_capacity(LOOKUPS);
         let mut p = on[0];
         for _ in 0..LOOKUPS {
@@ -63,6 +66,9 @@ fn access(c: &mut Criterion) {
         });
         g.bench_function("uniform/tree", |b| {
             b.iter(|| black_box(uniform.iter().map(|&c| tree.get_value(c)).sum::<f32>()))
+        });
+        g.bench_function("random_active/accessor", |b| {
+            b.iter(|| black_box(lookup_sum(&random_on)))
         });
         g.bench_function("random_walk/accessor", |b| {
             b.iter(|| black_box(lookup_sum(&walk)))
@@ -121,7 +127,7 @@ fn access(c: &mut Criterion) {
 fn insert(c: &mut Criterion) {
     let mut g = c.benchmark_group("insert");
     g.sample_size(10);
-    for (n, side) in [(1usize << 20, 256u32), (1 << 20, 1024)] {
+    for (n, side) in [(10_000_000usize, 256u32), (1_000_000, 1024)] {
         let mut rng = Rng(42);
         let coords: Vec<Coord> = (0..n)
             .map(|_| Coord::new(rng.below(side), rng.below(side), rng.below(side)))

@@ -11,14 +11,19 @@ use super::value::Value;
 
 /// An internal node over children `C`, `LOG2` slots per axis (`WORDS = 8^LOG2 / 64`).
 /// Slots are x-major: `offset = (ix << 2*LOG2) | (iy << LOG2) | iz`, as in OpenVDB.
-/// A slot's tile value is meaningful only while the slot holds no child; `value_mask` is
-/// kept off for child slots.
+///
+/// Children are stored densely in slot order; a child's index is its rank in
+/// `child_mask` (`child_rank[word]` children before the word, plus a popcount inside it).
+/// Every slot has a tile value, meaningful only while the slot holds no child, so a node
+/// costs `size_of::<T>()` per slot plus 8 bytes per actual child; `value_mask` is kept
+/// off for child slots.
 #[derive(Clone)]
 pub struct InternalNode<C: Node, const LOG2: u32, const WORDS: usize> {
     origin: Coord,
     child_mask: Mask<WORDS>,
     value_mask: Mask<WORDS>,
-    children: Box<[Option<Box<C>>]>,
+    child_rank: [u32; WORDS],
+    children: Vec<Box<C>>,
     tiles: Box<[C::Value]>,
 }
 
@@ -62,9 +67,24 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         &self.value_mask
     }
 
+    /// The index in `children` of slot `i`'s child, if the slot holds one.
+    #[inline(always)]
+    fn child_index(&self, i: usize) -> Option<usize> {
+        let (w, b) = (i >> 6, i & 63);
+        let word = self.child_mask.words()[w];
+        (word >> b & 1 != 0)
+            .then(|| self.child_rank[w] as usize + (word & ((1u64 << b) - 1)).count_ones() as usize)
+    }
+
     /// The child at slot `i`, if any.
+    #[inline(always)]
     pub fn child(&self, i: usize) -> Option<&C> {
-        self.children[i].as_deref()
+        self.child_index(i).map(|k| &*self.children[k])
+    }
+
+    #[inline(always)]
+    fn child_mut(&mut self, i: usize) -> Option<&mut C> {
+        self.child_index(i).map(|k| &mut *self.children[k])
     }
 
     /// The tile value and state at slot `i` (meaningless while the slot holds a child).
@@ -72,30 +92,56 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         (self.tiles[i], self.value_mask.is_on(i))
     }
 
+    /// The children in slot order.
+    pub fn children(&self) -> impl Iterator<Item = &C> {
+        self.children.iter().map(|c| &**c)
+    }
+
     /// The child at slot `i`, created from the tile there if the slot holds none.
     fn child_or_split(&mut self, i: usize) -> &mut C {
-        if self.children[i].is_none() {
-            let child = C::new_filled(
-                self.offset_to_origin(i),
-                self.tiles[i],
-                self.value_mask.is_on(i),
-            );
-            self.children[i] = Some(Box::new(child));
-            self.child_mask.set_on(i);
-            self.value_mask.set_off(i);
-        }
-        match &mut self.children[i] {
-            Some(c) => c,
-            None => unreachable!("slot {i} was just given a child"),
-        }
+        let k = match self.child_index(i) {
+            Some(k) => k,
+            None => {
+                let child = C::new_filled(
+                    self.offset_to_origin(i),
+                    self.tiles[i],
+                    self.value_mask.is_on(i),
+                );
+                let (w, b) = (i >> 6, i & 63);
+                let k = self.child_rank[w] as usize
+                    + (self.child_mask.words()[w] & ((1u64 << b) - 1)).count_ones() as usize;
+                self.children.insert(k, Box::new(child));
+                self.child_mask.set_on(i);
+                self.value_mask.set_off(i);
+                for r in &mut self.child_rank[w + 1..] {
+                    *r += 1;
+                }
+                k
+            }
+        };
+        &mut self.children[k]
     }
 
     /// Makes slot `i` a tile, dropping any child there.
     fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
-        self.children[i] = None;
-        self.child_mask.set_off(i);
+        if let Some(k) = self.child_index(i) {
+            self.children.remove(k);
+            self.child_mask.set_off(i);
+            for r in &mut self.child_rank[(i >> 6) + 1..] {
+                *r -= 1;
+            }
+        }
         self.tiles[i] = value;
         self.value_mask.set(i, active);
+    }
+
+    /// Recomputes `child_rank` from `child_mask`.
+    fn rerank(&mut self) {
+        let mut before = 0;
+        for (rank, word) in self.child_rank.iter_mut().zip(self.child_mask.words()) {
+            *rank = before;
+            before += word.count_ones();
+        }
     }
 
     /// The region of slot `i`.
@@ -119,7 +165,8 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             origin: xyz.aligned(Self::TOTAL_LOG2),
             child_mask: Mask::OFF,
             value_mask: Mask::filled(active),
-            children: (0..Self::SIZE).map(|_| None).collect(),
+            child_rank: [0; WORDS],
+            children: Vec::new(),
             tiles: vec![value; Self::SIZE].into_boxed_slice(),
         }
     }
@@ -132,7 +179,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
     #[inline(always)]
     fn probe_cached(&self, xyz: Coord, below: &mut Self::Below) -> (C::Value, bool) {
         let i = Self::coord_to_offset(xyz);
-        match &self.children[i] {
+        match self.child(i) {
             Some(child) => {
                 below.record(child);
                 child.probe_cached(xyz, below.below_mut())
@@ -149,7 +196,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
         below: &mut Self::Below,
     ) {
         let i = Self::coord_to_offset(xyz);
-        if let Some(child) = &mut self.children[i] {
+        if let Some(child) = self.child_mut(i) {
             child.modify_cached(xyz, f, below.below_mut());
             below.record_mut(child);
             return;
@@ -178,7 +225,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
 
     #[inline]
     fn probe_leaf_cached(&self, xyz: Coord, below: &mut Self::Below) -> Option<&C::Leaf> {
-        let child = self.children[Self::coord_to_offset(xyz)].as_deref()?;
+        let child = self.child(Self::coord_to_offset(xyz))?;
         below.record(child);
         child.probe_leaf_cached(xyz, below.below_mut())
     }
@@ -213,20 +260,24 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
     }
 
     fn prune(&mut self, tolerance: C::Value) {
-        for (i, slot) in self.children.iter_mut().enumerate() {
-            let Some(child) = slot else { continue };
+        let slots: Vec<usize> = self.child_mask.iter_on().collect();
+        let children = std::mem::take(&mut self.children);
+        for (i, mut child) in slots.into_iter().zip(children) {
             child.prune(tolerance);
-            if let Some((value, active)) = child.constant(tolerance) {
-                *slot = None;
-                self.child_mask.set_off(i);
-                self.tiles[i] = value;
-                self.value_mask.set(i, active);
+            match child.constant(tolerance) {
+                Some((value, active)) => {
+                    self.child_mask.set_off(i);
+                    self.tiles[i] = value;
+                    self.value_mask.set(i, active);
+                }
+                None => self.children.push(child),
             }
         }
+        self.rerank();
     }
 
     fn constant(&self, tolerance: C::Value) -> Option<(C::Value, bool)> {
-        if !self.child_mask.is_all_off() {
+        if !self.children.is_empty() {
             return None;
         }
         let active = if self.value_mask.is_all_on() {
@@ -241,26 +292,26 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
     }
 
     fn voxelize_active_tiles(&mut self) {
-        for i in 0..Self::SIZE {
-            if self.value_mask.is_on(i) || self.child_mask.is_on(i) {
-                self.child_or_split(i).voxelize_active_tiles();
-            }
+        let active: Vec<usize> = self.value_mask.iter_on().collect();
+        for i in active {
+            self.child_or_split(i);
+        }
+        for child in &mut self.children {
+            child.voxelize_active_tiles();
         }
     }
 
     fn reset_background(&mut self, old: C::Value, new: C::Value) {
-        for i in 0..Self::SIZE {
-            match &mut self.children[i] {
-                Some(child) => child.reset_background(old, new),
-                None if !self.value_mask.is_on(i) => {
-                    let v = self.tiles[i];
-                    if v.is_approx_equal(old) {
-                        self.tiles[i] = new;
-                    } else if v.is_approx_equal(old.negative()) {
-                        self.tiles[i] = new.negative();
-                    }
-                }
-                None => {}
+        for child in &mut self.children {
+            child.reset_background(old, new);
+        }
+        let (cm, vm) = (self.child_mask.words(), self.value_mask.words());
+        for i in BitIter::new(WORDS, |w| !(cm[w] | vm[w])) {
+            let v = self.tiles[i];
+            if v.is_approx_equal(old) {
+                self.tiles[i] = new;
+            } else if v.is_approx_equal(old.negative()) {
+                self.tiles[i] = new.negative();
             }
         }
     }
@@ -271,14 +322,13 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             + self
                 .children
                 .iter()
-                .flatten()
                 .map(|c| c.active_voxel_count())
                 .sum::<u64>()
     }
 
     fn node_counts(&self, counts: &mut [u64]) {
         counts[Self::LEVEL as usize] += 1;
-        for child in self.children.iter().flatten() {
+        for child in &self.children {
             child.node_counts(counts);
         }
     }
@@ -287,48 +337,43 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
         for i in self.value_mask.iter_on() {
             bbox.expand_box(&self.slot_bbox(i));
         }
-        for child in self.children.iter().flatten() {
+        for child in &self.children {
             child.expand_active_bbox(bbox);
         }
     }
 
     fn mem_usage(&self) -> usize {
         std::mem::size_of::<Self>()
-            + std::mem::size_of_val(&*self.children)
+            + self.children.capacity() * std::mem::size_of::<Box<C>>()
             + std::mem::size_of_val(&*self.tiles)
-            + self
-                .children
-                .iter()
-                .flatten()
-                .map(|c| c.mem_usage())
-                .sum::<usize>()
+            + self.children.iter().map(|c| c.mem_usage()).sum::<usize>()
     }
 
     fn is_inactive(&self) -> bool {
-        self.value_mask.is_all_off() && self.children.iter().flatten().all(|c| c.is_inactive())
+        self.value_mask.is_all_off() && self.children.iter().all(|c| c.is_inactive())
     }
 
     fn same_as(&self, other: &Self) -> bool {
+        let (cm, ocm) = (self.child_mask.words(), other.child_mask.words());
         self.origin == other.origin
             && self.child_mask == other.child_mask
             && self.value_mask == other.value_mask
-            && (0..Self::SIZE).all(|i| match (&self.children[i], &other.children[i]) {
-                (Some(a), Some(b)) => a.same_as(b),
-                _ => self.tiles[i] == other.tiles[i],
-            })
+            && self
+                .children
+                .iter()
+                .zip(&other.children)
+                .all(|(a, b)| a.same_as(b))
+            && BitIter::new(WORDS, |w| !(cm[w] | ocm[w])).all(|i| self.tiles[i] == other.tiles[i])
     }
 
     fn leaves_mut(&mut self) -> impl Iterator<Item = &mut C::Leaf> {
-        self.children
-            .iter_mut()
-            .flatten()
-            .flat_map(|c| c.leaves_mut())
+        self.children.iter_mut().flat_map(|c| c.leaves_mut())
     }
 
     fn blocks(&self, tiles: Option<ValueFilter>) -> impl Iterator<Item = Block<'_, C::Leaf>> {
         let (cm, vm) = (self.child_mask.words(), self.value_mask.words());
         let select = move |w: usize| cm[w] | tiles.map_or(0, |f| f.select(vm[w]) & !cm[w]);
-        BitIter::new(WORDS, select).flat_map(move |i| match &self.children[i] {
+        BitIter::new(WORDS, select).flat_map(move |i| match self.child(i) {
             Some(child) => Either::Left(child.blocks(tiles)),
             None => Either::Right(std::iter::once(Block::Tile(ValueItem {
                 coord: self.offset_to_origin(i),
@@ -346,7 +391,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             origin: self.origin,
             dim: Self::DIM,
         };
-        std::iter::once(me).chain(self.children.iter().flatten().flat_map(|c| c.nodes()))
+        std::iter::once(me).chain(self.children.iter().flat_map(|c| c.nodes()))
     }
 }
 
