@@ -3,6 +3,7 @@
 //! Every group reports throughput in elements, so ns per operation = 1e3 / (Melem/s).
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use oxvdb::math::stencil::{SevenPoint, Stencil, Weno19};
 use oxvdb::prelude::*;
 use oxvdb::tools::narrow_band_sphere;
 use std::hint::black_box;
@@ -96,19 +97,24 @@ fn access(c: &mut Criterion) {
                 black_box(sum)
             })
         });
-        g.bench_function("laplacian7/accessor", |b| {
+        g.bench_function("laplacian7/stencil", |b| {
             b.iter(|| {
-                let mut acc = tree.read_accessor();
+                let mut st = Stencil::<_, SevenPoint>::new(&tree, 1.0);
                 let mut sum = 0.0f32;
                 for v in tree.iter_value_on() {
-                    let p = v.coord;
-                    let n = acc.get_value(p.offset(1, 0, 0))
-                        + acc.get_value(p.offset(-1, 0, 0))
-                        + acc.get_value(p.offset(0, 1, 0))
-                        + acc.get_value(p.offset(0, -1, 0))
-                        + acc.get_value(p.offset(0, 0, 1))
-                        + acc.get_value(p.offset(0, 0, -1));
-                    sum += n - 6.0 * v.value;
+                    st.move_to(v.coord);
+                    sum += st.laplacian();
+                }
+                black_box(sum)
+            })
+        });
+        g.bench_function("weno5_norm_sq_grad/stencil", |b| {
+            b.iter(|| {
+                let mut st = Stencil::<_, Weno19>::new(&tree, 1.0);
+                let mut sum = 0.0f32;
+                for v in tree.iter_value_on() {
+                    st.move_to(v.coord);
+                    sum += st.norm_sq_grad(0.0);
                 }
                 black_box(sum)
             })

@@ -2,7 +2,9 @@
 # Installs what building and testing oxvdb needs on a fresh Debian 12 machine (as root).
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
-pkgs="build-essential pkg-config valgrind"
+# OpenVDB 10.0.1 is the oracle and the rival: its headers include Boost, which the
+# package does not pull in; libopenvdb-tools brings vdb_print.
+pkgs="build-essential pkg-config valgrind cmake libopenvdb-dev libboost-dev libopenvdb-tools"
 missing=""
 for p in $pkgs; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
 if [ -n "$missing" ]; then

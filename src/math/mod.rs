@@ -2,6 +2,7 @@
 
 mod bbox;
 pub(crate) mod coord;
+pub mod stencil;
 mod transform;
 
 pub use bbox::CoordBBox;
