@@ -2,13 +2,62 @@
 PREFIX ?= /usr/local
 CARGO ?= cargo
 
-.PHONY: all test rust-test lint
+.PHONY: all test rust-test lint release install header header-check capi-test
+
+VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
+MAJOR := $(firstword $(subst ., ,$(VERSION)))
+LIBDIR = $(DESTDIR)$(PREFIX)/lib
+# What liboxvdb.a needs besides itself (`rustc --print native-static-libs`).
+STATIC_LIBS := -lgcc_s -lutil -lrt -lpthread -lm -ldl -lc
+CBINDGEN ?= $(shell command -v cbindgen 2>/dev/null || echo $(HOME)/.cargo/bin/cbindgen)
+# cbindgen reads the macro-expanded crate (`rustc -Zunpretty=expanded`, allowed on
+# stable by RUSTC_BOOTSTRAP) in its own target directory; `--cfg cbindgen` hides every
+# module but src/capi from it (see src/lib.rs).
+CBINDGEN_RUN = RUSTC_BOOTSTRAP=1 RUSTFLAGS="--cfg cbindgen" \
+	CARGO_EXPAND_TARGET_DIR=$(CURDIR)/target/cbindgen \
+	$(CBINDGEN) --config cbindgen.toml --crate oxvdb --quiet
 
 all:
 	$(CARGO) build --release
 
-# Every test: lint, Rust unit/property tests, then the C API tests (added by capi work).
-test: lint rust-test
+release:
+	$(CARGO) build --release --lib
+
+# Every test: lint, Rust unit/property tests, the header check, then the C API tests.
+test: lint rust-test header-check capi-test
+
+# Regenerates include/oxvdb.h from src/capi.
+header:
+	$(CBINDGEN_RUN) --output include/oxvdb.h
+
+# Fails if the committed include/oxvdb.h differs from a fresh one.
+header-check:
+	@mkdir -p build
+	$(CBINDGEN_RUN) --output build/oxvdb.h.fresh
+	@diff -u include/oxvdb.h build/oxvdb.h.fresh || \
+		{ echo "include/oxvdb.h is stale: run 'make header' and commit it"; exit 1; }
+
+# Installs the header, liboxvdb.so(.MAJOR), liboxvdb.a, oxvdb.pc and the CMake package
+# config under PREFIX (default /usr/local): `make install PREFIX=/opt/oxvdb`.
+install: release
+	install -d $(DESTDIR)$(PREFIX)/include $(LIBDIR)/pkgconfig $(LIBDIR)/cmake/oxvdb
+	install -m 644 include/oxvdb.h $(DESTDIR)$(PREFIX)/include/oxvdb.h
+	install -m 755 target/release/liboxvdb.so $(LIBDIR)/liboxvdb.so.$(MAJOR)
+	ln -sf liboxvdb.so.$(MAJOR) $(LIBDIR)/liboxvdb.so
+	install -m 644 target/release/liboxvdb.a $(LIBDIR)/liboxvdb.a
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' \
+		-e 's|@STATIC_LIBS@|$(STATIC_LIBS)|' packaging/oxvdb.pc.in > $(LIBDIR)/pkgconfig/oxvdb.pc
+	sed -e 's|@VERSION@|$(VERSION)|' -e 's|@MAJOR@|$(MAJOR)|' \
+		-e 's|@STATIC_LIBS_CMAKE@|$(subst $() ,;,$(STATIC_LIBS))|' \
+		packaging/oxvdbConfig.cmake.in > $(LIBDIR)/cmake/oxvdb/oxvdbConfig.cmake
+	sed -e 's|@VERSION@|$(VERSION)|' -e 's|@MAJOR@|$(MAJOR)|' \
+		packaging/oxvdbConfigVersion.cmake.in > $(LIBDIR)/cmake/oxvdb/oxvdbConfigVersion.cmake
+
+# Installs into build/prefix, then builds the C and C++ tests against that install
+# (pkg-config and CMake, never target/) and runs them under ASan+UBSan and valgrind.
+capi-test:
+	$(MAKE) install PREFIX=$(CURDIR)/build/prefix
+	$(MAKE) -C capi-tests PREFIX=$(CURDIR)/build/prefix
 
 lint:
 	$(CARGO) fmt --check

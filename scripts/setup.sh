@@ -12,3 +12,9 @@ if [ -n "$missing" ]; then
   apt-get install -y -qq $missing
 fi
 rustup component add rustfmt clippy >/dev/null 2>&1 || true
+# cbindgen generates include/oxvdb.h; `make header-check` regenerates it with this version.
+CBINDGEN_VERSION=0.29.4
+export PATH="$HOME/.cargo/bin:$PATH"
+if [ "$(cbindgen --version 2>/dev/null)" != "cbindgen $CBINDGEN_VERSION" ]; then
+  cargo install cbindgen --locked --version "$CBINDGEN_VERSION"
+fi

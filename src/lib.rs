@@ -18,8 +18,14 @@
 //! assert_eq!(sum, 1.5);
 //! ```
 
+pub mod capi;
+// cbindgen reads the C API only: `make header` expands the crate with `--cfg cbindgen`,
+// which marks every other module `cbindgen:ignore` (invisible to rustdoc and builds).
+#[cfg_attr(cbindgen, doc = "cbindgen:ignore")]
 pub mod math;
+#[cfg_attr(cbindgen, doc = "cbindgen:ignore")]
 pub mod tools;
+#[cfg_attr(cbindgen, doc = "cbindgen:ignore")]
 pub mod tree;
 
 /// The types most programs need.

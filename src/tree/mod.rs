@@ -5,6 +5,7 @@ mod internal;
 mod iter;
 mod leaf;
 mod mask;
+mod metadata;
 mod node;
 mod root;
 #[allow(clippy::module_inception)]
@@ -17,6 +18,7 @@ pub use internal::InternalNode;
 pub use iter::{Block, NodeInfo, ValueFilter, ValueItem};
 pub use leaf::{Leaf3, LeafNode};
 pub use mask::{BitIter, Mask};
+pub use metadata::{MetaMap, MetaValue};
 pub use node::{Leaf, Node};
 pub use root::{MAX_FILL_REGIONS, RootNode, RootSlot, TreeError};
 pub use tree::{Grid, Lower, Tree, Tree543, Tree6543, Upper};

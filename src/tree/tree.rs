@@ -8,6 +8,7 @@ use super::accessor::{ReadAccessor, TreeCache, WriteAccessor};
 use super::internal::InternalNode;
 use super::iter::{Block, Either, NodeInfo, ValueFilter, ValueItem};
 use super::leaf::Leaf3;
+use super::metadata::MetaMap;
 use super::node::{Leaf, Node};
 use super::root::{RootNode, TreeError};
 use super::write::ValueWrite;
@@ -58,6 +59,13 @@ impl<C: Node> Tree<C> {
     /// The root node.
     pub fn root(&self) -> &RootNode<C> {
         &self.root
+    }
+
+    /// The root node, mutable. Crate-internal: the C API's accessors keep their own
+    /// [`TreeCache`] across calls and walk the root with it (`modify_cached`,
+    /// `touch_leaf_cached`); everything else changes the tree through its methods.
+    pub(crate) fn root_mut(&mut self) -> &mut RootNode<C> {
+        &mut self.root
     }
 
     /// The value of every coordinate not covered by a node or tile.
@@ -247,6 +255,8 @@ pub struct Grid<T: super::value::Value, C: Node<Value = T> = Upper<T>> {
     pub transform: Transform,
     /// The grid's name.
     pub name: String,
+    /// The grid's metadata (OpenVDB's `MetaMap` of a grid: `class`, `creator`, ...).
+    pub metadata: MetaMap,
 }
 
 impl<T: super::value::Value, C: Node<Value = T>> Grid<T, C> {
@@ -256,6 +266,7 @@ impl<T: super::value::Value, C: Node<Value = T>> Grid<T, C> {
             tree: Tree::new(background),
             transform: Transform::IDENTITY,
             name: String::new(),
+            metadata: MetaMap::new(),
         }
     }
 }

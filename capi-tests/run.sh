@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Runs the C API tests built by the Makefile and prints "capi-tests: N passed, M failed".
+set -uo pipefail
+cd "$(dirname "$0")"
+: "${PREFIX:?}" "${B:=build}" "${CC:=cc}" "${CXX:=c++}"
+LIB="$PREFIX/lib"
+HEADER="$PREFIX/include/oxvdb.h"
+passed=0
+failed=0
+
+step() { # step NAME COMMAND...: runs one test, output in $B/NAME.log
+  local name=$1; shift
+  if "$@" > "$B/$name.log" 2>&1; then
+    passed=$((passed + 1)); echo "ok   $name"
+  else
+    failed=$((failed + 1)); echo "FAIL $name (log: capi-tests/$B/$name.log)"; tail -n 30 "$B/$name.log"
+  fi
+}
+
+symbols() {
+  local exported header used missing
+  exported=$(nm -D --defined-only "$LIB/liboxvdb.so" | awk 'NF == 3 {print $3}' | sort -u)
+  echo "$exported" | grep -v '^oxvdb_' && { echo "^ exported without the oxvdb_ prefix"; return 1; }
+  readelf -d "$LIB/liboxvdb.so" | grep -q 'SONAME.*\[liboxvdb\.so\.0\]' || { echo "no soname liboxvdb.so.0"; return 1; }
+  [ -L "$LIB/liboxvdb.so" ] && [ -f "$LIB/liboxvdb.so.0" ] && [ -f "$LIB/liboxvdb.a" ] || { echo "libraries missing"; return 1; }
+  # Every function the header declares is exported, and nothing else is.
+  header=$(grep -oE '\boxvdb_[a-z0-9_]+\(' "$HEADER" | tr -d '(' | sort -u)
+  diff <(echo "$header") <(echo "$exported") || { echo "header (<) and exports (>) differ"; return 1; }
+  # Everything the header defines carries the prefix.
+  grep -E '^(#define|typedef|\}|enum) ' "$HEADER" | grep -vE '^(#define|typedef [a-z0-9_ ]+|typedef struct [a-z0-9_]+|\}|enum) (oxvdb_|OXVDB_)|^typedef struct \{$|^\}  //' \
+    && { echo "^ header names without the prefix"; return 1; }
+  # The tests call every export (preprocessed with the header hidden by its guard).
+  used=$({ $CC -E -DOXVDB_H $OXVDB_CFLAGS test_api.c test_threads.c smoke.c; $CXX -E -DOXVDB_H $OXVDB_CFLAGS test_cpp.cpp; } \
+    | grep -oE '\boxvdb_[a-z0-9_]+' | sort -u)
+  missing=$(comm -23 <(echo "$exported") <(echo "$used"))
+  [ -z "$missing" ] || { echo "exports no test calls:"; echo "$missing"; return 1; }
+  echo "$(echo "$exported" | wc -l) exports, all prefixed, all declared, all called by the tests"
+}
+
+asan() { ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 "$@"; }
+memcheck() {
+  valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect,possible \
+    --errors-for-leak-kinds=definite,indirect,possible "$@"
+}
+
+step symbols symbols
+step header_c99_cpp17 test -f "$B/header_c99.o" -a -f "$B/header_cpp17.o"
+step test_api_asan asan "$B/test_api_asan"
+step test_threads_asan asan "$B/test_threads_asan"
+step test_cpp_asan asan "$B/test_cpp_asan"
+step test_api_valgrind memcheck "$B/test_api"
+step test_threads_valgrind memcheck "$B/test_threads"
+step test_cpp_valgrind memcheck "$B/test_cpp"
+step smoke_static "$B/smoke_static"
+step smoke_cmake_shared "$B/cmake/smoke_cmake_shared"
+step smoke_cmake_static "$B/cmake/smoke_cmake_static"
+echo "capi-tests: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,437 @@
+//! Accessor handles (`oxvdb_accessor_f32` ...): a node cache kept across calls.
+//!
+//! The engine's accessors borrow their tree; a C accessor cannot, so it holds the engine's
+//! cache ([`TreeCache`]) plus a link to its grid handle, and proves per call what the
+//! borrow proves in Rust:
+//!
+//! - The grid is alive: the link's header is never freed and its tag is checked before
+//!   the grid body (whose address the link keeps) is touched.
+//! - No cached node was freed: every operation that may free nodes bumps the grid's
+//!   generation; the accessor remembers the generation its cache was filled under and
+//!   empties the cache ([`CacheChain::clear`]) when it moved on.
+//! - Nodes are not moved by other changes: children are boxed, so adding nodes or
+//!   rehashing the root table leaves cached nodes where they are.
+//! - A write goes only through nodes recorded for writing: the cache remembers whether
+//!   a root walk for reading filled it, and a write after such a walk empties it first.
+//! - Exclusivity: reads only read (many threads, one accessor each); writes need that
+//!   nothing else uses the grid meanwhile (the header's thread rules).
+
+use std::mem::MaybeUninit;
+
+use crate::tree::{CacheChain, Leaf3, RootNode, TreeCache, Upper};
+
+use super::boundary::{Out, boundary, slice, slice_out};
+use super::error::{Error, oxvdb_status};
+use super::grid::GridBody;
+use super::handle::{Link, MutGuard, body_mut, free, new_handle};
+use super::types::{CValue, for_each_value_type, oxvdb_coord, oxvdb_vec3f};
+
+/// The engine's accessor cache for a standard tree, and whether it may serve writes.
+pub(crate) struct Cached<T: CValue> {
+    cache: TreeCache<Upper<T>>,
+    /// True while every recorded node was recorded for writing.
+    writable: bool,
+    /// The grid generation the cache was filled under.
+    generation: u64,
+}
+
+impl<T: CValue> Default for Cached<T> {
+    fn default() -> Self {
+        Cached {
+            cache: TreeCache::<Upper<T>>::default(),
+            writable: true,
+            generation: 0,
+        }
+    }
+}
+
+impl<T: CValue> Cached<T> {
+    /// Empties the cache if the grid's nodes may have been freed since it was filled.
+    #[inline(always)]
+    pub(crate) fn sync(&mut self, generation: u64) {
+        if self.generation != generation {
+            self.forget();
+            self.generation = generation;
+        }
+    }
+
+    /// Forgets every cached node.
+    fn forget(&mut self) {
+        self.cache.clear();
+        self.writable = true;
+    }
+
+    /// Value and state at `xyz`.
+    #[inline(always)]
+    pub(crate) fn probe(
+        &mut self,
+        root: &RootNode<Upper<T>>,
+        xyz: crate::math::Coord,
+    ) -> (T, bool) {
+        // SAFETY: every cached node belongs to `root`'s tree (one accessor, one grid) and
+        // is alive: `sync` emptied the cache after any operation that frees nodes, and
+        // other changes do not move boxed nodes. `root` is borrowed shared, so nothing
+        // mutates the tree meanwhile.
+        match unsafe { self.cache.probe(xyz) } {
+            Some(hit) => hit,
+            None => {
+                self.writable = false;
+                root.probe_cached(xyz, &mut self.cache)
+            }
+        }
+    }
+
+    /// Applies `f` to the value and state at `xyz`.
+    #[inline(always)]
+    pub(crate) fn modify(
+        &mut self,
+        root: &mut RootNode<Upper<T>>,
+        xyz: crate::math::Coord,
+        f: impl FnOnce(&mut T, &mut bool),
+    ) {
+        if !self.writable {
+            self.forget();
+        }
+        // SAFETY: as in `probe`, and every cached node was recorded for writing
+        // (`writable`); `root` is borrowed exclusively, so nothing else uses the tree.
+        if let Err(f) = unsafe { self.cache.modify(xyz, f) } {
+            root.modify_cached(xyz, f, &mut self.cache);
+        }
+    }
+
+    /// The leaf containing `xyz`, if there is one.
+    pub(crate) fn probe_leaf<'a>(
+        &mut self,
+        root: &'a RootNode<Upper<T>>,
+        xyz: crate::math::Coord,
+    ) -> Option<&'a Leaf3<T>> {
+        // SAFETY: as in `probe`.
+        match unsafe { self.cache.probe_leaf(xyz) } {
+            // SAFETY: the leaf is alive (as above) and belongs to the tree `root` borrows
+            // shared for 'a.
+            Some(found) => found.map(|p| unsafe { p.as_ref() }),
+            None => {
+                self.writable = false;
+                root.probe_leaf_cached(xyz, &mut self.cache)
+            }
+        }
+    }
+
+    /// `out[i]` = the C value at `coords[i]`.
+    pub(crate) fn get_batch(
+        &mut self,
+        root: &RootNode<Upper<T>>,
+        coords: &[oxvdb_coord],
+        out: &mut [MaybeUninit<T::C>],
+    ) {
+        for (c, o) in coords.iter().zip(out) {
+            let (v, on) = self.probe(root, (*c).into());
+            o.write(v.to_c(on));
+        }
+    }
+
+    /// Sets `values[i]` at `coords[i]`, active, in order.
+    pub(crate) fn set_batch(
+        &mut self,
+        root: &mut RootNode<Upper<T>>,
+        coords: &[oxvdb_coord],
+        values: &[T::C],
+    ) {
+        for (c, v) in coords.iter().zip(values) {
+            let value = T::from_c(*v);
+            self.modify(root, (*c).into(), |x, on| (*x, *on) = (value, true));
+        }
+    }
+}
+
+/// What an accessor handle owns: its cache and the link to its grid.
+pub(crate) struct AccessorBody<T: CValue> {
+    grid: Link<GridBody<T>>,
+    cached: Cached<T>,
+}
+
+impl<T: CValue> AccessorBody<T> {
+    /// The grid, shared, with the cache synchronised to it.
+    ///
+    /// # Safety
+    /// The header's rules: the grid is not freed or written concurrently.
+    #[inline(always)]
+    unsafe fn read(&mut self) -> Result<(&GridBody<T>, &mut Cached<T>), Error> {
+        // SAFETY: forwarded from the caller.
+        let g = unsafe { self.grid.body()? };
+        self.cached.sync(g.generation);
+        Ok((g, &mut self.cached))
+    }
+
+    /// The grid, exclusive, with the cache synchronised to it.
+    ///
+    /// # Safety
+    /// The header's rules: nothing else uses the grid during the call.
+    #[inline(always)]
+    unsafe fn write(&mut self) -> Result<(MutGuard<'_, GridBody<T>>, &mut Cached<T>), Error> {
+        // SAFETY: forwarded from the caller.
+        let g = unsafe { self.grid.body_mut()? };
+        self.cached.sync(g.generation);
+        Ok((g, &mut self.cached))
+    }
+}
+
+macro_rules! accessor_api {
+    ($s:ident, $t:ty, $v:ty, $e:ty, $what:literal) => { paste::paste! {
+        #[doc = concat!(" A cached accessor of an `oxvdb_grid_", stringify!($s), "`: remembers the nodes")]
+        /// of its last lookup so that nearby lookups skip the root (OpenVDB's
+        /// ValueAccessor).
+        ///
+        /// Opaque: made by `_new`, freed by `_free`. An accessor belongs to one thread at a
+        /// time; many accessors may read one grid from many threads at once.
+        pub struct [<oxvdb_accessor_ $s>] {
+            _opaque: [u8; 0],
+        }
+
+        impl super::handle::Kind for [<oxvdb_accessor_ $s>] {
+            type Body = AccessorBody<$t>;
+            const TAG: u32 = super::handle::tag(super::handle::ACCESSOR, <$t as CValue>::INDEX);
+        }
+
+        /// Makes an accessor of `grid`. It reads and writes `grid` until freed; if the grid
+        /// is freed first, calls on the accessor fail with OXVDB_STATUS_FREED_HANDLE.
+        /// Operations that free nodes (clear, prune, fill, add_tile) are detected, and the
+        /// accessor then forgets its cache before the next lookup.
+        ///
+        /// Ownership: `*accessor_out` is a new handle owned by the caller; free it with
+        /// `oxvdb_accessor_*_free` (before or after the grid). Threads: reads `grid` (the
+        /// grid pointer is non-const because the accessor may later write through it).
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _new>](
+            grid: *mut super::grid::[<oxvdb_grid_ $s>],
+            accessor_out: *mut *mut [<oxvdb_accessor_ $s>],
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (g, out) = unsafe {
+                    (super::handle::body_ref(grid.cast_const(), "grid")?, Out::new(accessor_out, "accessor_out")?)
+                };
+                let mut cached = Cached::<$t>::default();
+                cached.sync(g.generation);
+                out.write(new_handle(AccessorBody { grid: Link::new(grid.cast_const()), cached }));
+                Ok(())
+            })
+        }
+
+        /// Frees the accessor (not its grid). NULL is a no-op.
+        ///
+        /// Ownership: takes `accessor`; the pointer is dead afterwards. Threads: the
+        /// accessor's thread.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _free>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2; nothing else uses the accessor.
+                unsafe { free(accessor, "accessor") }
+            })
+        }
+
+        /// The value at `xyz` (mask grids: the active state).
+        ///
+        /// Ownership: borrows both for the call. Threads: reads the grid; the
+        /// accessor's thread only.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _get>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            xyz: oxvdb_coord,
+            value_out: *mut $v,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut a, out) = unsafe { (body_mut(accessor, "accessor")?, Out::new(value_out, "value_out")?) };
+                // SAFETY: header rule 2: the grid is only read meanwhile.
+                let (g, c) = unsafe { a.read()? };
+                let (v, on) = c.probe(g.grid.tree.root(), xyz.into());
+                out.write(v.to_c(on));
+                Ok(())
+            })
+        }
+
+        /// Value and active state at `xyz`.
+        ///
+        /// Ownership: borrows both for the call. Threads: reads the grid; the
+        /// accessor's thread only.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _probe>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            xyz: oxvdb_coord,
+            value_out: *mut $v,
+            active_out: *mut bool,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut a, out, active) = unsafe {
+                    (body_mut(accessor, "accessor")?, Out::new(value_out, "value_out")?, Out::new(active_out, "active_out")?)
+                };
+                // SAFETY: header rule 2: the grid is only read meanwhile.
+                let (g, c) = unsafe { a.read()? };
+                let (v, on) = c.probe(g.grid.tree.root(), xyz.into());
+                out.write(v.to_c(on));
+                active.write(on);
+                Ok(())
+            })
+        }
+
+        /// Whether the voxel at `xyz` is active.
+        ///
+        /// Ownership: borrows both for the call. Threads: reads the grid; the
+        /// accessor's thread only.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _is_on>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            xyz: oxvdb_coord,
+            active_out: *mut bool,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut a, out) = unsafe { (body_mut(accessor, "accessor")?, Out::new(active_out, "active_out")?) };
+                // SAFETY: header rule 2: the grid is only read meanwhile.
+                let (g, c) = unsafe { a.read()? };
+                out.write(c.probe(g.grid.tree.root(), xyz.into()).1);
+                Ok(())
+            })
+        }
+
+        /// Sets the value at `xyz` and marks it active (mask grids: only activates).
+        ///
+        /// Ownership: borrows both for the call. Threads: writes the grid: nothing else
+        /// may use it meanwhile.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _set>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            xyz: oxvdb_coord,
+            value: $v,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let mut a = unsafe { body_mut(accessor, "accessor")? };
+                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
+                let (mut g, c) = unsafe { a.write()? };
+                let value = <$t>::from_c(value);
+                c.modify(g.root_mut(), xyz.into(), |v, on| (*v, *on) = (value, true));
+                Ok(())
+            })
+        }
+
+        /// Marks the voxel at `xyz` inactive, keeping its value.
+        ///
+        /// Ownership: borrows both for the call. Threads: writes the grid: nothing else
+        /// may use it meanwhile.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _set_off>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            xyz: oxvdb_coord,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let mut a = unsafe { body_mut(accessor, "accessor")? };
+                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
+                let (mut g, c) = unsafe { a.write()? };
+                c.modify(g.root_mut(), xyz.into(), |_, on| *on = false);
+                Ok(())
+            })
+        }
+
+        /// The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
+        /// tells whether there is one (a tile or the background covers `xyz`
+        /// otherwise); `*leaf_out` is written only then.
+        ///
+        /// Ownership: the view's pointers point into the grid; do not free them. Valid:
+        /// until the grid is next changed or freed. Threads: reads the grid; the
+        /// accessor's thread only.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _probe_leaf>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            xyz: oxvdb_coord,
+            leaf_out: *mut super::leaf_cursor::[<oxvdb_leaf_ $s>],
+            found_out: *mut bool,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut a, out, found) = unsafe {
+                    (body_mut(accessor, "accessor")?, Out::new(leaf_out, "leaf_out")?, Out::new(found_out, "found_out")?)
+                };
+                // SAFETY: header rule 2: the grid is only read meanwhile.
+                let (g, c) = unsafe { a.read()? };
+                let leaf = c.probe_leaf(g.grid.tree.root(), xyz.into());
+                found.write(leaf.is_some());
+                if let Some(leaf) = leaf {
+                    out.write(leaf.into());
+                }
+                Ok(())
+            })
+        }
+
+        /// Reads the values at `n` coordinates into `values_out[0..n]` through the
+        /// accessor's cache. `n == 0` allows NULL arrays; the arrays must not overlap.
+        ///
+        /// Ownership: borrows the arrays for the call. Threads: reads the grid; the
+        /// accessor's thread only.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _get_batch>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            coords: *const oxvdb_coord,
+            n: usize,
+            values_out: *mut $v,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut a, coords, out) = unsafe {
+                    (body_mut(accessor, "accessor")?, slice(coords, n, "coords")?, slice_out(values_out, n, "values_out")?)
+                };
+                // SAFETY: header rule 2: the grid is only read meanwhile.
+                let (g, c) = unsafe { a.read()? };
+                c.get_batch(g.grid.tree.root(), coords, out);
+                Ok(())
+            })
+        }
+
+        /// Sets `values[i]` at `coords[i]` (active), in order, through the accessor's
+        /// cache. `n == 0` allows NULL arrays.
+        ///
+        /// Ownership: borrows the arrays for the call. Threads: writes the grid: nothing
+        /// else may use it meanwhile.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _set_batch>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            coords: *const oxvdb_coord,
+            values: *const $v,
+            n: usize,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut a, coords, values) = unsafe {
+                    (body_mut(accessor, "accessor")?, slice(coords, n, "coords")?, slice(values, n, "values")?)
+                };
+                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
+                let (mut g, c) = unsafe { a.write()? };
+                c.set_batch(g.root_mut(), coords, values);
+                Ok(())
+            })
+        }
+
+        /// Forgets the cached nodes (never needed for correctness: node-freeing
+        /// operations are detected).
+        ///
+        /// Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _clear>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let mut a = unsafe { body_mut(accessor, "accessor")? };
+                a.cached.forget();
+                Ok(())
+            })
+        }
+    }};
+}
+
+for_each_value_type!(accessor_api);

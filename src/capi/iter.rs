@@ -1,0 +1,273 @@
+//! Value iterators (`oxvdb_value_iter_f32` ...): voxels and tiles selected by state, one
+//! at a time or in chunks into caller arrays (the export of active voxels).
+
+use std::mem::MaybeUninit;
+
+use crate::tree::{ValueFilter, ValueItem};
+
+use super::boundary::{Out, boundary, slice_out};
+use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, OXVDB_STATUS_STALE, oxvdb_status};
+use super::grid::GridBody;
+use super::handle::{Link, body_mut, body_ref, free, new_handle};
+use super::types::{CValue, for_each_value_type, oxvdb_coord, oxvdb_vec3f};
+
+/// Which values an iterator visits. Passed as `uint32_t`; other values fail with
+/// OXVDB_STATUS_INVALID_ENUM.
+#[repr(u32)]
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum oxvdb_value_filter {
+    /// Active voxels and active tiles.
+    OXVDB_VALUE_FILTER_ON = 0,
+    /// Inactive voxels and inactive tiles (not the background around them).
+    OXVDB_VALUE_FILTER_OFF = 1,
+    /// Every voxel and tile.
+    OXVDB_VALUE_FILTER_ALL = 2,
+}
+
+fn value_filter(raw: u32) -> Result<ValueFilter, Error> {
+    use oxvdb_value_filter::*;
+    [
+        (OXVDB_VALUE_FILTER_ON, ValueFilter::On),
+        (OXVDB_VALUE_FILTER_OFF, ValueFilter::Off),
+        (OXVDB_VALUE_FILTER_ALL, ValueFilter::All),
+    ]
+    .into_iter()
+    .find(|(c, _)| *c as u32 == raw)
+    .map(|(_, f)| f)
+    .ok_or_else(|| {
+        Error::new(
+            OXVDB_STATUS_INVALID_ENUM,
+            format!("filter {raw} is not an oxvdb_value_filter (0, 1 or 2)"),
+        )
+    })
+}
+
+/// What a value iterator owns: the engine iterator over its grid's tree.
+pub(crate) struct ValueIterBody<T: CValue> {
+    grid: Link<GridBody<T>>,
+    epoch: u64,
+    /// Borrows the grid's tree: advanced only after checking that the grid is alive and
+    /// unchanged since (same epoch), dropped without being advanced otherwise.
+    iter: Box<dyn Items<T>>,
+}
+
+/// An engine value iterator behind one virtual call per chunk: `fill` runs the loop
+/// inside the monomorphized iterator, so a chunk costs what the Rust iteration costs.
+trait Items<T: CValue> {
+    /// The next item.
+    fn next_item(&mut self) -> Option<ValueItem<T>>;
+    /// Writes the next items into the arrays (all of one length) until they are full or
+    /// the iteration ends; returns how many were written.
+    fn fill(
+        &mut self,
+        coords: &mut [MaybeUninit<oxvdb_coord>],
+        values: &mut [MaybeUninit<T::C>],
+        dims: Option<&mut [MaybeUninit<u32>]>,
+    ) -> usize;
+}
+
+impl<T: CValue, I: Iterator<Item = ValueItem<T>>> Items<T> for I {
+    fn next_item(&mut self) -> Option<ValueItem<T>> {
+        self.next()
+    }
+
+    fn fill(
+        &mut self,
+        coords: &mut [MaybeUninit<oxvdb_coord>],
+        values: &mut [MaybeUninit<T::C>],
+        mut dims: Option<&mut [MaybeUninit<u32>]>,
+    ) -> usize {
+        // Internal iteration (`for_each` folds through the nested flat maps), several
+        // times faster than `next` per item.
+        let mut n = 0;
+        self.by_ref().take(coords.len()).for_each(|i| {
+            coords[n].write(i.coord.into());
+            values[n].write(i.value.to_c(i.active));
+            if let Some(d) = dims.as_deref_mut() {
+                d[n].write(i.dim);
+            }
+            n += 1;
+        });
+        n
+    }
+}
+
+impl<T: CValue> ValueIterBody<T> {
+    /// An iterator over `g`, the body of the grid `grid` links to.
+    ///
+    /// # Safety
+    /// `g` is the body of the handle `grid` points to.
+    unsafe fn new(grid: Link<GridBody<T>>, g: &GridBody<T>, filter: ValueFilter) -> Self {
+        // SAFETY: the tree lives in the grid's boxed body until the grid is freed, and
+        // `next` advances the iterator only while the grid is alive and unchanged (the
+        // link's tag and the epoch are checked first), so the borrow never dangles when
+        // used. Dropping the iterator reads nothing through it.
+        let tree = unsafe { &*std::ptr::from_ref(&g.grid.tree) };
+        ValueIterBody {
+            grid,
+            epoch: g.epoch,
+            iter: Box::new(tree.iter_values(filter)),
+        }
+    }
+
+    /// The engine iterator, once the grid is known alive and unchanged.
+    ///
+    /// # Safety
+    /// The header's rules: the grid is not freed or written while the result is used.
+    unsafe fn live(&mut self) -> Result<&mut dyn Items<T>, Error> {
+        // SAFETY: forwarded from the caller.
+        let g = unsafe { self.grid.body()? };
+        if g.epoch != self.epoch {
+            return Err(Error::new(
+                OXVDB_STATUS_STALE,
+                "the grid changed after this iterator was made",
+            ));
+        }
+        Ok(&mut *self.iter)
+    }
+}
+
+macro_rules! value_iter_api {
+    ($s:ident, $t:ty, $v:ty, $e:ty, $what:literal) => { paste::paste! {
+        /// One value met by an iterator: a voxel (`dim` 1, `level` 0) or a tile covering
+        /// the `dim`^3 voxels from `coord` (`level` 1, 2 or 3 for a root tile).
+        #[repr(C)]
+        #[derive(Clone, Copy)]
+        pub struct [<oxvdb_value_item_ $s>] {
+            /// The voxel, or the tile's smallest voxel.
+            pub coord: oxvdb_coord,
+            /// The value (mask grids: the active state).
+            pub value: $v,
+            /// Side length of the cube the value covers (1 for a voxel).
+            pub dim: u32,
+            /// 0 for a voxel, else the level of the node holding the tile.
+            pub level: u32,
+            /// The active state.
+            pub active: bool,
+        }
+
+        #[doc = concat!(" An iterator over the values of an `oxvdb_grid_", stringify!($s), "` (voxels and tiles),")]
+        /// in the tree's order: root entries by coordinate, each subtree in storage order.
+        ///
+        /// Opaque: made by `_new`, freed by `_free`. Once the grid is changed or freed,
+        /// its calls fail with OXVDB_STATUS_STALE or OXVDB_STATUS_FREED_HANDLE.
+        pub struct [<oxvdb_value_iter_ $s>] {
+            _opaque: [u8; 0],
+        }
+
+        impl super::handle::Kind for [<oxvdb_value_iter_ $s>] {
+            type Body = ValueIterBody<$t>;
+            const TAG: u32 = super::handle::tag(super::handle::VALUE_ITER, <$t as CValue>::INDEX);
+        }
+
+        /// Makes an iterator over the values of `grid` that `filter` (an
+        /// `oxvdb_value_filter`) selects; OXVDB_VALUE_FILTER_ON gives the active voxels
+        /// and tiles.
+        ///
+        /// Ownership: `*iter_out` is a new handle owned by the caller; free it with
+        /// `oxvdb_value_iter_*_free`. Threads: reads `grid`.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_value_iter_ $s _new>](
+            grid: *const super::grid::[<oxvdb_grid_ $s>],
+            filter: u32,
+            iter_out: *mut *mut [<oxvdb_value_iter_ $s>],
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (g, out) = unsafe { (body_ref(grid, "grid")?, Out::new(iter_out, "iter_out")?) };
+                let filter = value_filter(filter)?;
+                // SAFETY: `g` is the body of `grid`.
+                out.write(new_handle(unsafe { ValueIterBody::new(Link::new(grid), g, filter) }));
+                Ok(())
+            })
+        }
+
+        /// Frees the iterator (not its grid). NULL is a no-op.
+        ///
+        /// Ownership: takes `iter`; the pointer is dead afterwards. Threads: the
+        /// iterator's thread.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_value_iter_ $s _free>](
+            iter: *mut [<oxvdb_value_iter_ $s>],
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2; nothing else uses the iterator.
+                unsafe { free(iter, "iter") }
+            })
+        }
+
+        /// The next value: `*found_out` is false at the end (then `*item_out` is left as
+        /// it is).
+        ///
+        /// Ownership: borrows `iter` for the call. Threads: the iterator's thread; reads
+        /// the grid.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_value_iter_ $s _next>](
+            iter: *mut [<oxvdb_value_iter_ $s>],
+            item_out: *mut [<oxvdb_value_item_ $s>],
+            found_out: *mut bool,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut it, out, found) = unsafe {
+                    (body_mut(iter, "iter")?, Out::new(item_out, "item_out")?, Out::new(found_out, "found_out")?)
+                };
+                // SAFETY: header rule 2: the grid is only read meanwhile.
+                let item = unsafe { it.live()? }.next_item();
+                found.write(item.is_some());
+                if let Some(i) = item {
+                    out.write([<oxvdb_value_item_ $s>] {
+                        coord: i.coord.into(),
+                        value: i.value.to_c(i.active),
+                        dim: i.dim,
+                        level: i.level,
+                        active: i.active,
+                    });
+                }
+                Ok(())
+            })
+        }
+
+        /// Exports up to `capacity` next values into caller arrays: coordinates into
+        /// `coords_out`, values into `values_out` and, unless `dims_out` is NULL, extents
+        /// into `dims_out` (1 for voxels; tiles have larger ones: call
+        /// `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
+        /// were written; fewer than `capacity` means the end was reached.
+        ///
+        /// Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+        /// reads the grid.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_value_iter_ $s _next_chunk>](
+            iter: *mut [<oxvdb_value_iter_ $s>],
+            capacity: usize,
+            coords_out: *mut oxvdb_coord,
+            values_out: *mut $v,
+            dims_out: *mut u32,
+            count_out: *mut usize,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut it, coords, values, count) = unsafe {
+                    (
+                        body_mut(iter, "iter")?,
+                        slice_out(coords_out, capacity, "coords_out")?,
+                        slice_out(values_out, capacity, "values_out")?,
+                        Out::new(count_out, "count_out")?,
+                    )
+                };
+                let dims = if dims_out.is_null() {
+                    None
+                } else {
+                    // SAFETY: header rule 1: a non-NULL `dims_out` is valid.
+                    Some(unsafe { slice_out(dims_out, capacity, "dims_out")? })
+                };
+                // SAFETY: header rule 2: the grid is only read meanwhile.
+                let n = unsafe { it.live()? }.fill(coords, values, dims);
+                count.write(n);
+                Ok(())
+            })
+        }
+    }};
+}
+
+for_each_value_type!(value_iter_api);

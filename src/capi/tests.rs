@@ -1,0 +1,339 @@
+//! Tests of the C layer from Rust: the boundary rule, handle checks, poisoning and the
+//! accessor generation counter. The C and C++ programs in capi-tests/ test the installed
+//! library end to end.
+
+use std::ffi::CStr;
+use std::ptr;
+
+use super::accessor::*;
+use super::boundary::boundary;
+use super::error::*;
+use super::grid::*;
+use super::handle::body_mut;
+use super::iter::*;
+use super::leaf_cursor::*;
+use super::types::*;
+
+fn c(x: i32, y: i32, z: i32) -> oxvdb_coord {
+    oxvdb_coord { x, y, z }
+}
+
+fn last_error() -> String {
+    // SAFETY: the library returns a NUL-terminated string valid until the next failure.
+    unsafe { CStr::from_ptr(oxvdb_last_error_message()) }
+        .to_string_lossy()
+        .into_owned()
+}
+
+fn new_grid(background: f32) -> *mut oxvdb_grid_f32 {
+    let mut g = ptr::null_mut();
+    // SAFETY: valid output pointer.
+    let status = unsafe { oxvdb_grid_f32_new(background, &mut g) };
+    assert_eq!(status, OXVDB_STATUS_OK);
+    g
+}
+
+fn get(acc: *mut oxvdb_accessor_f32, xyz: oxvdb_coord) -> f32 {
+    let mut v = f32::NAN;
+    // SAFETY: live accessor, valid output pointer.
+    let status = unsafe { oxvdb_accessor_f32_get(acc, xyz, &mut v) };
+    assert_eq!(status, OXVDB_STATUS_OK);
+    v
+}
+
+/// The body of every `extern "C" fn` in src/capi starts with the boundary call, and
+/// every one of them is exported under the `oxvdb_` prefix.
+#[test]
+fn every_export_runs_inside_the_boundary() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src/capi");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "rs") || path.ends_with("tests.rs") {
+            continue;
+        }
+        let src = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            !src.contains("#[no_mangle]"),
+            "{path:?}: use #[unsafe(no_mangle)]"
+        );
+        let exports = src.matches("#[unsafe(no_mangle)]").count();
+        let mut found = 0;
+        for (at, _) in src.match_indices("extern \"C\" fn ") {
+            let before = &src[..at];
+            let attr = before.rfind("#[unsafe(no_mangle)]").expect("exported");
+            assert!(
+                !before[attr..].contains('}'),
+                "{path:?}: extern fn at byte {at} without #[unsafe(no_mangle)] right above"
+            );
+            let name = src[at + 14..].split('(').next().unwrap().trim();
+            assert!(
+                name.starts_with("oxvdb_") || name.starts_with("[<oxvdb_"),
+                "{path:?}: export {name} lacks the oxvdb_ prefix"
+            );
+            let open = at + src[at..].find('{').unwrap();
+            let body = src[open + 1..].trim_start();
+            assert!(
+                body.starts_with("boundary(||"),
+                "{path:?}: {name} does not start with the boundary call"
+            );
+            found += 1;
+        }
+        assert_eq!(
+            found, exports,
+            "{path:?}: #[unsafe(no_mangle)] on a non-function"
+        );
+        checked += found;
+    }
+    assert!(checked >= 50, "only {checked} exports found");
+}
+
+#[test]
+fn status_values_are_fixed() {
+    for (i, s) in oxvdb_status::ALL.iter().enumerate() {
+        assert_eq!(*s as u32, i as u32);
+        // SAFETY: returns a static NUL-terminated string.
+        let name = unsafe { CStr::from_ptr(oxvdb_status_name(i as u32)) };
+        assert!(name.to_str().unwrap().starts_with("OXVDB_STATUS_"));
+    }
+    assert_eq!(OXVDB_STATUS_STALE as u32, 15);
+    // SAFETY: as above.
+    let unknown = unsafe { CStr::from_ptr(oxvdb_status_name(9999)) };
+    assert_eq!(unknown.to_str().unwrap(), "OXVDB_STATUS_UNKNOWN");
+}
+
+#[test]
+fn header_version_matches_the_crate() {
+    let header = include_str!("../../include/oxvdb.h");
+    for (part, value) in [
+        ("MAJOR", env!("CARGO_PKG_VERSION_MAJOR")),
+        ("MINOR", env!("CARGO_PKG_VERSION_MINOR")),
+        ("PATCH", env!("CARGO_PKG_VERSION_PATCH")),
+    ] {
+        let line = format!("#define OXVDB_VERSION_{part} {value}\n");
+        assert!(
+            header.contains(&line),
+            "header lacks {line:?}: update cbindgen.toml"
+        );
+    }
+    // SAFETY: returns a static NUL-terminated string.
+    let v = unsafe { CStr::from_ptr(super::oxvdb_version()) };
+    assert_eq!(v.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
+}
+
+#[test]
+fn handle_checks() {
+    let g = new_grid(0.0);
+    let mut d = ptr::null_mut();
+    // SAFETY: valid output pointer.
+    assert_eq!(unsafe { oxvdb_grid_f64_new(0.0, &mut d) }, OXVDB_STATUS_OK);
+    let mut n = 0u64;
+    // SAFETY: the pointers are handles of this library or NULL, as the tests require.
+    unsafe {
+        assert_eq!(
+            oxvdb_grid_f32_leaf_count(d.cast(), &mut n),
+            OXVDB_STATUS_WRONG_HANDLE_TYPE
+        );
+        assert!(last_error().contains("expected a oxvdb_grid_f32, got a oxvdb_grid_f64"));
+        assert_eq!(
+            oxvdb_grid_f32_leaf_count(ptr::null(), &mut n),
+            OXVDB_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            oxvdb_grid_f32_leaf_count(g, ptr::null_mut()),
+            OXVDB_STATUS_NULL_POINTER
+        );
+        assert!(last_error().contains("count_out"));
+        let junk = [0u64; 4];
+        assert_eq!(
+            oxvdb_grid_f32_leaf_count(junk.as_ptr().cast(), &mut n),
+            OXVDB_STATUS_INVALID_HANDLE
+        );
+        assert_eq!(oxvdb_grid_f64_free(d), OXVDB_STATUS_OK);
+        assert_eq!(oxvdb_grid_f64_free(d), OXVDB_STATUS_FREED_HANDLE);
+        assert_eq!(
+            oxvdb_grid_f32_leaf_count(d.cast(), &mut n),
+            OXVDB_STATUS_WRONG_HANDLE_TYPE
+        );
+        assert!(last_error().contains("got a freed oxvdb_grid_f64"));
+        assert_eq!(oxvdb_grid_f32_free(ptr::null_mut()), OXVDB_STATUS_OK);
+        assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+        assert_eq!(
+            oxvdb_grid_f32_leaf_count(g, &mut n),
+            OXVDB_STATUS_FREED_HANDLE
+        );
+    }
+}
+
+/// A panic while a grid is borrowed for writing poisons it; a panic in a read does not.
+#[test]
+fn panicking_mutation_poisons_the_handle() {
+    let g = new_grid(1.0);
+    let status: oxvdb_status = boundary(|| {
+        // SAFETY: `g` is a live grid used by this thread only.
+        let mut body = unsafe { body_mut(g, "grid")? };
+        body.tree_mut().clear();
+        panic!("injected failure");
+    });
+    assert_eq!(status, OXVDB_STATUS_PANIC);
+    assert!(last_error().contains("injected failure"));
+    let mut v = 0.0;
+    // SAFETY: `g` is a (poisoned) grid handle; valid output pointers.
+    unsafe {
+        assert_eq!(
+            oxvdb_grid_f32_get(g, c(0, 0, 0), &mut v),
+            OXVDB_STATUS_POISONED
+        );
+        assert!(last_error().contains("panicked"));
+        assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+    }
+}
+
+/// The generation counter: an accessor that cached a leaf never reads it after clear,
+/// prune, fill or add_tile freed it.
+#[test]
+fn accessor_forgets_freed_nodes() {
+    let g = new_grid(-1.0);
+    let mut acc = ptr::null_mut();
+    // SAFETY: live grid, valid pointers; one thread.
+    unsafe {
+        assert_eq!(oxvdb_accessor_f32_new(g, &mut acc), OXVDB_STATUS_OK);
+        for i in 0..8 {
+            assert_eq!(
+                oxvdb_accessor_f32_set(acc, c(i, 1, 2), i as f32),
+                OXVDB_STATUS_OK
+            );
+        }
+        assert_eq!(get(acc, c(3, 1, 2)), 3.0);
+        assert_eq!(oxvdb_grid_f32_clear(g), OXVDB_STATUS_OK);
+        assert_eq!(get(acc, c(3, 1, 2)), -1.0);
+
+        let bbox = oxvdb_bbox {
+            min: c(0, 0, 0),
+            max: c(7, 7, 7),
+        };
+        assert_eq!(
+            oxvdb_accessor_f32_set(acc, c(1, 1, 1), 5.0),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(get(acc, c(1, 1, 1)), 5.0);
+        assert_eq!(oxvdb_grid_f32_fill(g, bbox, 2.0, true), OXVDB_STATUS_OK);
+        assert_eq!(get(acc, c(1, 1, 1)), 2.0);
+        assert_eq!(oxvdb_grid_f32_set(g, c(1, 1, 1), 2.5), OXVDB_STATUS_OK);
+        assert_eq!(get(acc, c(1, 1, 1)), 2.5);
+        assert_eq!(oxvdb_grid_f32_set(g, c(1, 1, 1), 2.0), OXVDB_STATUS_OK);
+        assert_eq!(oxvdb_grid_f32_prune(g, 0.0), OXVDB_STATUS_OK);
+        let mut leaves = 9;
+        assert_eq!(oxvdb_grid_f32_leaf_count(g, &mut leaves), OXVDB_STATUS_OK);
+        assert_eq!(leaves, 0);
+        assert_eq!(get(acc, c(1, 1, 1)), 2.0);
+        assert_eq!(
+            oxvdb_accessor_f32_set(acc, c(1, 1, 1), 7.0),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(
+            oxvdb_grid_f32_add_tile(g, 2, c(0, 0, 0), 4.0, false),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(get(acc, c(1, 1, 1)), 4.0);
+        assert_eq!(
+            oxvdb_accessor_f32_set(acc, c(1, 1, 1), 8.0),
+            OXVDB_STATUS_OK
+        );
+        let mut v = 0.0;
+        assert_eq!(oxvdb_grid_f32_get(g, c(1, 1, 1), &mut v), OXVDB_STATUS_OK);
+        assert_eq!(v, 8.0);
+
+        assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+        assert_eq!(
+            oxvdb_accessor_f32_get(acc, c(1, 1, 1), &mut v),
+            OXVDB_STATUS_FREED_HANDLE
+        );
+        assert_eq!(oxvdb_accessor_f32_free(acc), OXVDB_STATUS_OK);
+    }
+}
+
+#[test]
+fn iterators_and_cursors_go_stale() {
+    let g = new_grid(0.0);
+    // SAFETY: live handles, valid pointers; one thread.
+    unsafe {
+        for i in 0..20 {
+            assert_eq!(
+                oxvdb_grid_f32_set(g, c(i * 5, 0, 0), i as f32),
+                OXVDB_STATUS_OK
+            );
+        }
+        let (mut it, mut cur) = (ptr::null_mut(), ptr::null_mut());
+        assert_eq!(
+            oxvdb_value_iter_f32_new(g, 7, &mut it),
+            OXVDB_STATUS_INVALID_ENUM
+        );
+        assert!(it.is_null());
+        assert_eq!(oxvdb_value_iter_f32_new(g, 0, &mut it), OXVDB_STATUS_OK);
+        assert_eq!(oxvdb_leaf_cursor_f32_new(g, &mut cur), OXVDB_STATUS_OK);
+        let mut coords = [oxvdb_coord::default(); 8];
+        let mut values = [0f32; 8];
+        let mut n = 0;
+        assert_eq!(
+            oxvdb_value_iter_f32_next_chunk(
+                it,
+                8,
+                coords.as_mut_ptr(),
+                values.as_mut_ptr(),
+                ptr::null_mut(),
+                &mut n
+            ),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(n, 8);
+        assert_eq!(coords[3], c(15, 0, 0));
+        assert_eq!(values[3], 3.0);
+        let mut count = 0;
+        assert_eq!(
+            oxvdb_leaf_cursor_f32_count(cur, &mut count),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(count, 12);
+        let mut leaf = std::mem::MaybeUninit::<oxvdb_leaf_f32>::uninit();
+        assert_eq!(
+            oxvdb_leaf_cursor_f32_at(cur, 1, leaf.as_mut_ptr()),
+            OXVDB_STATUS_OK
+        );
+        let leaf = leaf.assume_init();
+        assert_eq!(leaf.origin, c(8, 0, 0));
+        assert_eq!(*leaf.values.add(64 * 2), 2.0);
+        assert_eq!(*leaf.value_mask, 0);
+        assert_eq!(*leaf.value_mask.add(2), 1);
+
+        assert_eq!(
+            oxvdb_grid_f32_set_name(g, c"renamed".as_ptr()),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(
+            oxvdb_value_iter_f32_next_chunk(
+                it,
+                8,
+                coords.as_mut_ptr(),
+                values.as_mut_ptr(),
+                ptr::null_mut(),
+                &mut n
+            ),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(oxvdb_grid_f32_set(g, c(1, 1, 1), 1.0), OXVDB_STATUS_OK);
+        let mut found = false;
+        let mut item = std::mem::MaybeUninit::uninit();
+        assert_eq!(
+            oxvdb_value_iter_f32_next(it, item.as_mut_ptr(), &mut found),
+            OXVDB_STATUS_STALE
+        );
+        assert_eq!(
+            oxvdb_leaf_cursor_f32_count(cur, &mut count),
+            OXVDB_STATUS_STALE
+        );
+        assert_eq!(oxvdb_value_iter_f32_free(it), OXVDB_STATUS_OK);
+        assert_eq!(oxvdb_leaf_cursor_f32_free(cur), OXVDB_STATUS_OK);
+        assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+    }
+}
