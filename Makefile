@@ -1,6 +1,8 @@
 # oxvdb build, install and test entry points. `make test` is the README's test command.
 PREFIX ?= /usr/local
 CARGO ?= cargo
+# Where cargo builds (honours CARGO_TARGET_DIR, as cargo does).
+TARGET_DIR ?= $(if $(CARGO_TARGET_DIR),$(CARGO_TARGET_DIR),target)
 
 .PHONY: all test rust-test lint release install header header-check capi-test
 
@@ -23,8 +25,9 @@ all:
 release:
 	$(CARGO) build --release --lib
 
-# Every test: lint, Rust unit/property tests, the header check, then the C API tests.
-test: lint rust-test header-check capi-test
+# Every test: lint, Rust unit/property tests, the header check, the C API tests, then
+# the operation-by-operation comparison with Debian's OpenVDB and the .vdb round trips.
+test: lint rust-test header-check capi-test openvdb-test io-test
 
 # Regenerates include/oxvdb.h from src/capi.
 header:
@@ -42,9 +45,9 @@ header-check:
 install: release
 	install -d $(DESTDIR)$(PREFIX)/include $(LIBDIR)/pkgconfig $(LIBDIR)/cmake/oxvdb
 	install -m 644 include/oxvdb.h $(DESTDIR)$(PREFIX)/include/oxvdb.h
-	install -m 755 target/release/liboxvdb.so $(LIBDIR)/liboxvdb.so.$(MAJOR)
+	install -m 755 $(TARGET_DIR)/release/liboxvdb.so $(LIBDIR)/liboxvdb.so.$(MAJOR)
 	ln -sf liboxvdb.so.$(MAJOR) $(LIBDIR)/liboxvdb.so
-	install -m 644 target/release/liboxvdb.a $(LIBDIR)/liboxvdb.a
+	install -m 644 $(TARGET_DIR)/release/liboxvdb.a $(LIBDIR)/liboxvdb.a
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' \
 		-e 's|@STATIC_LIBS@|$(STATIC_LIBS)|' packaging/oxvdb.pc.in > $(LIBDIR)/pkgconfig/oxvdb.pc
 	sed -e 's|@VERSION@|$(VERSION)|' -e 's|@MAJOR@|$(MAJOR)|' \
@@ -66,3 +69,6 @@ lint:
 rust-test:
 	$(CARGO) test
 	$(CARGO) bench --no-run
+
+include mk/openvdb.mk
+include mk/io.mk

@@ -22,6 +22,8 @@ pub mod capi;
 // cbindgen reads the C API only: `make header` expands the crate with `--cfg cbindgen`,
 // which marks every other module `cbindgen:ignore` (invisible to rustdoc and builds).
 #[cfg_attr(cbindgen, doc = "cbindgen:ignore")]
+pub mod io;
+#[cfg_attr(cbindgen, doc = "cbindgen:ignore")]
 pub mod math;
 #[cfg_attr(cbindgen, doc = "cbindgen:ignore")]
 pub mod tools;

@@ -7,7 +7,9 @@
 //!
 //! Node sizes are tiny (4^3 slots per level; one light case uses the real [5,4,3] tree)
 //! so that Miri, ~1000x slower than native, finishes in a couple of minutes. The tests
-//! also run natively with everything else.
+//! also run natively with everything else. They pass under both aliasing models:
+//! `cargo +nightly miri test --test accessor_miri` (Stacked Borrows, the default) and
+//! `MIRIFLAGS=-Zmiri-tree-borrows cargo +nightly miri test --test accessor_miri`.
 
 mod common;
 
@@ -314,4 +316,35 @@ fn random_sequence_tiny() {
             check_probes::<KTiny, f32>(&h.tree, &h.model, &probes, &h.ctx);
         }
     }
+}
+
+/// `WriteAccessor::probe_leaf` walks from the root while the cache holds pointers to the
+/// nodes it passes through; writes through those cached pointers must stay valid after.
+/// Each write below hits the cache at the upper or lower level and splits a tile there.
+#[test]
+fn probe_leaf_between_cached_splits() {
+    let mut tree = Tiny::<f32>::new(0.0);
+    let mut acc = tree.write_accessor();
+    let steps = [
+        Coord::new(0, 0, 0),  // root walk: upper, lower and leaf cached
+        Coord::new(16, 0, 0), // upper hit: splits a tile of the cached upper node
+        Coord::new(32, 0, 0), // again, after probe_leaf walked through the upper node
+        Coord::new(36, 0, 0), // lower hit: splits a tile of the cached lower node
+        Coord::new(40, 0, 0),
+        Coord::new(48, 4, 0),
+    ];
+    for (i, &c) in steps.iter().enumerate() {
+        acc.set_value(c, i as f32 + 1.0);
+        assert!(acc.probe_leaf(c).is_some());
+        assert!(acc.probe_leaf(near(c, 0, 8, 0)).is_none());
+        assert!(acc.probe_leaf(steps[0]).is_some());
+        assert_eq!(acc.get_value(c), i as f32 + 1.0);
+    }
+    let leaf = acc.touch_leaf(Coord::new(60, 0, 0));
+    leaf.set_value_at(0, 9.0);
+    assert!(acc.probe_leaf(Coord::new(60, 0, 0)).is_some());
+    acc.set_value(Coord::new(60, 0, 1), 10.0);
+    assert_eq!(acc.get_value(Coord::new(60, 0, 0)), 9.0);
+    drop(acc);
+    assert_eq!(tree.active_voxel_count(), 7);
 }

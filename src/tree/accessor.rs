@@ -342,9 +342,14 @@ impl<'a, C: Node> WriteAccessor<'a, C> {
         unsafe { leaf.as_mut() }
     }
 
-    /// The leaf containing `xyz`, if there is one (the cache is used, not filled).
+    /// The leaf containing `xyz`, if there is one, found from the root; the cache is
+    /// emptied, not used. The walk reborrows the nodes on its path shared through their
+    /// parents, which under the Tree Borrows aliasing model freezes the cache's pointers to
+    /// them: a later write through one would be undefined behaviour (Miri reports it with
+    /// `-Zmiri-tree-borrows`), so the next access walks from the root again.
     #[inline]
     pub fn probe_leaf(&mut self, xyz: Coord) -> Option<&C::Leaf> {
+        self.cache.clear();
         self.root
             .probe_leaf_cached(xyz, &mut TreeCache::<C>::default())
     }

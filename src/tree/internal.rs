@@ -135,6 +135,35 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         self.value_mask.set(i, active);
     }
 
+    /// A node from its parts, as a file stores them: `tiles` holds a value for every slot
+    /// (`SIZE` of them), `children` one node per set bit of `child_mask`, in slot order,
+    /// each at its slot's origin. Value bits of child slots are cleared. Crate-internal:
+    /// the `.vdb` reader checks these conditions before calling.
+    pub(crate) fn from_parts(
+        origin: Coord,
+        child_mask: Mask<WORDS>,
+        mut value_mask: Mask<WORDS>,
+        tiles: Box<[C::Value]>,
+        children: Vec<Box<C>>,
+    ) -> Self {
+        let () = Self::SIZES_AGREE;
+        debug_assert_eq!(tiles.len(), Self::SIZE);
+        debug_assert_eq!(children.len(), child_mask.count_on() as usize);
+        for (v, c) in value_mask.words_mut().iter_mut().zip(child_mask.words()) {
+            *v &= !c;
+        }
+        let mut node = InternalNode {
+            origin: origin.aligned(Self::TOTAL_LOG2),
+            child_mask,
+            value_mask,
+            child_rank: [0; WORDS],
+            children,
+            tiles,
+        };
+        node.rerank();
+        node
+    }
+
     /// Recomputes `child_rank` from `child_mask`.
     fn rerank(&mut self) {
         let mut before = 0;

@@ -112,6 +112,14 @@ impl<C: Node> RootNode<C> {
         v
     }
 
+    /// Inserts (or replaces) the table entry at `key`, which must be a child origin
+    /// (`key == Self::key(key)`) and, for a child, that child's origin. Crate-internal:
+    /// the `.vdb` reader builds roots with it after checking both.
+    pub(crate) fn insert_slot(&mut self, key: Coord, slot: RootSlot<C>) -> Option<RootSlot<C>> {
+        debug_assert_eq!(key, Self::key(key));
+        self.table.insert(key, slot)
+    }
+
     #[inline(always)]
     pub(crate) fn probe_cached(&self, xyz: Coord, cache: &mut TreeCache<C>) -> (C::Value, bool) {
         match self.table.get(&Self::key(xyz)) {
@@ -272,6 +280,11 @@ impl<C: Node> RootNode<C> {
 
     pub(crate) fn set_background(&mut self, new: C::Value) {
         let old = self.background;
+        // As OpenVDB: setting the same background rewrites nothing, not even inactive
+        // values that are only approximately equal to it.
+        if new == old {
+            return;
+        }
         for slot in self.table.values_mut() {
             match slot {
                 RootSlot::Child(child) => child.reset_background(old, new),

@@ -1,0 +1,79 @@
+//! The `oxvdb` command-line tool (compiled into the binary only, src/bin/oxvdb.rs, so the
+//! library and the C library built from it carry no CLI code): one module per
+//! subcommand, dispatched by [`run`]. Later subcommands (level-set tools and the like)
+//! add a variant to [`Command`] and a module here.
+
+mod copy;
+mod dump;
+mod print;
+mod progress;
+
+use std::ffi::OsString;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// What a subcommand returns: an error message goes to stderr with exit code 1.
+pub type CliResult = Result<(), Box<dyn std::error::Error>>;
+
+/// The command line.
+#[derive(Parser, Debug)]
+#[command(
+    name = "oxvdb",
+    version,
+    about = "Inspect and convert OpenVDB .vdb files",
+    propagate_version = true
+)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Print each grid's name, value type, active voxel count, leaf count, active
+    /// bounding box, background, voxel size and memory (like OpenVDB's vdb_print).
+    Print(print::PrintArgs),
+    /// Copy every grid of IN to OUT: names, values, states, topology, metadata,
+    /// transforms and file metadata stay exactly as they are; only the compression
+    /// (and, with --half, the stored precision of float and vec3s grids) changes.
+    Copy(copy::CopyArgs),
+    /// Print every tile and voxel (hashed per node) in a canonical text form, for
+    /// comparing files and implementations.
+    Dump(dump::DumpArgs),
+}
+
+/// Runs the tool on `args` (the first being the program name).
+pub fn run<I, T>(args: I) -> CliResult
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version print to stdout and succeed; usage errors exit with 2.
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            std::process::exit(code);
+        }
+    };
+    match cli.command {
+        Command::Print(a) => print::run(&a),
+        Command::Copy(a) => copy::run(&a),
+        Command::Dump(a) => dump::run(&a),
+    }
+}
+
+/// The tool's `main`: runs on the process arguments, reports errors on stderr.
+pub fn main() -> ExitCode {
+    match run(std::env::args_os()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("oxvdb: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

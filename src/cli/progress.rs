@@ -1,0 +1,46 @@
+//! Progress bars for long reads and writes, shown only when stderr is a terminal.
+
+use std::io::IsTerminal;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use oxvdb::io::{Progress, ProgressFn};
+
+/// A progress bar over the leaves of the grid being read or written.
+pub(crate) struct Bar {
+    bar: Option<ProgressBar>,
+}
+
+impl Bar {
+    /// A bar labelled `verb` ("reading", "writing") that names grids by `names`; hidden
+    /// unless stderr is a terminal.
+    pub(crate) fn new(verb: &'static str, names: Vec<String>) -> (Self, Option<Box<ProgressFn>>) {
+        if !std::io::stderr().is_terminal() {
+            return (Bar { bar: None }, None);
+        }
+        let bar = ProgressBar::new(0);
+        bar.set_style(
+            ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} leaves ({eta})")
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> "),
+        );
+        let b = bar.clone();
+        let callback = move |p: &Progress| {
+            if b.length() != Some(p.leaves_total) {
+                b.set_length(p.leaves_total);
+                let name = names.get(p.grid).map_or("", String::as_str);
+                b.set_message(format!("{verb} {name:?} ({}/{})", p.grid + 1, p.grid_count));
+            }
+            b.set_position(p.leaves_done);
+        };
+        (Bar { bar: Some(bar) }, Some(Box::new(callback)))
+    }
+}
+
+impl Drop for Bar {
+    fn drop(&mut self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
