@@ -345,6 +345,5 @@ fn probe_leaf_between_cached_splits() {
     assert!(acc.probe_leaf(Coord::new(60, 0, 0)).is_some());
     acc.set_value(Coord::new(60, 0, 1), 10.0);
     assert_eq!(acc.get_value(Coord::new(60, 0, 0)), 9.0);
-    drop(acc);
     assert_eq!(tree.active_voxel_count(), 7);
 }
