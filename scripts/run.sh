@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The main job on its built-in default workload: installs what it needs, then runs it.
-# Extra arguments go to the job (for now the sphere example: [radius] [half_width]).
+# The main job on its built-in default workload: the head-to-head run of oxvdb against
+# Debian's OpenVDB (bench-compare/, radius-100 sphere; results in bench-compare/results).
+# Installs what it needs first. Extra arguments go to the harness, e.g. `--radius 300`;
+# `make -C bench-compare full` is the full-size version.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-cargo run --quiet --release --example sphere -- "$@"
+make -C bench-compare ARGS="$*"

@@ -1,0 +1,64 @@
+# bench-compare: OpenVDB vs oxvdb (C API) side-by-side benchmark.
+#   make            # install liboxvdb into PREFIX, build, run default (R=100)
+#   make full       # full-size run (R=300, larger op counts)
+#   make build      # just build the binary
+# The program compiles and links against the *installed* library via pkg-config.
+PREFIX  ?= $(abspath ../build/prefix)
+CXX     ?= g++
+CXXFLAGS ?= -std=c++17 -O3 -march=native -DNDEBUG
+PKG     = PKG_CONFIG_PATH=$(PREFIX)/lib/pkgconfig pkg-config
+OX_CFLAGS = $(shell $(PKG) --cflags oxvdb)
+OX_LIBS   = $(shell $(PKG) --libs oxvdb)
+BIN     = build/bench_compare
+ARGS    ?=
+# NATIVE=1 (default): also build bench-compare/native (Rust staticlib, the engine itself)
+# and add "native" rows. NATIVE=0 leaves them out.
+NATIVE  ?= 1
+NATIVE_LIB = native/target/release/liboxbn.a
+ifeq ($(NATIVE),1)
+NATIVE_DEFS = -DOXBN_NATIVE
+NATIVE_OBJ  = build/oxbn.o
+NATIVE_LINK = $(NATIVE_OBJ) -ldl -lm
+NATIVE_DEP  = $(NATIVE_OBJ)
+endif
+
+.PHONY: all run full build install-lib native-lib clean
+all: run
+
+install-lib:
+	$(MAKE) -C .. install PREFIX=$(PREFIX)
+
+native-lib:
+	cargo build --release --manifest-path native/Cargo.toml
+
+# The staticlib embeds the whole engine, C API included. So that every oxvdb_* call of
+# the benchmark binds to the installed liboxvdb.so, the staticlib is first partially
+# linked (only what the oxbn_* entry points need) and every symbol but oxbn_* is made
+# local; the check after linking fails the build if the executable still exports a
+# global oxvdb_* definition of its own.
+$(NATIVE_OBJ): native-lib
+	@mkdir -p build
+	ld -r $$(readelf -sW $(NATIVE_LIB) | awk '$$5=="GLOBAL" && $$7!="UND" && $$8 ~ /^oxbn_/ {print "-u " $$8}' | sort -u) \
+	  $(NATIVE_LIB) -o build/oxbn_part.o
+	objcopy -w --keep-global-symbol='oxbn_*' build/oxbn_part.o $@
+	rm -f build/oxbn_part.o
+
+$(BIN): bench_compare.cpp install-lib $(NATIVE_DEP)
+	@mkdir -p build
+	$(CXX) $(CXXFLAGS) $(NATIVE_DEFS) -DBENCH_CXXFLAGS='"$(CXX) $(CXXFLAGS)"' $(OX_CFLAGS) \
+	  bench_compare.cpp -o $@ $(OX_LIBS) -Wl,-rpath,$(PREFIX)/lib -lopenvdb -ltbb $(NATIVE_LINK) -lpthread
+	@if readelf -sW $@ | awk '$$5!="LOCAL" && $$7!="UND" && $$8 ~ /^oxvdb_/' | grep -q .; then \
+	  echo "error: $@ defines oxvdb_* itself instead of using liboxvdb.so"; exit 1; fi
+
+build: $(BIN)
+
+run: $(BIN)
+	@mkdir -p results
+	./$(BIN) --out results $(ARGS)
+
+full: $(BIN)
+	@mkdir -p results
+	./$(BIN) --full --out results $(ARGS)
+
+clean:
+	rm -rf build native/target

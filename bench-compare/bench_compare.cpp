@@ -1,0 +1,787 @@
+// bench_compare: times the same f32 workloads on OpenVDB and on oxvdb (C API) in one
+// run, alternating A B A B ..., a warm-up then N repeats; reports medians.
+//
+//   bench_compare [--radius R] [--full] [--repeats N] [--out DIR]
+//
+// Default: sphere radius 100 voxels. --full: radius 300 and larger op counts.
+#include <openvdb/openvdb.h>
+#include <openvdb/math/Stencils.h>
+
+extern "C" {
+#include <oxvdb.h>
+}
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#ifdef OXBN_NATIVE
+// bench-compare/native: the Rust engine itself (staticlib), for the "native" rows.
+extern "C" {
+struct Bn;
+Bn* oxbn_sphere_new(float radius, float half_width);
+void oxbn_free(Bn*);
+uint64_t oxbn_active_voxel_count(const Bn*);
+uint64_t oxbn_mem_usage(const Bn*);
+double oxbn_lookup_accessor(const Bn*, const oxvdb_coord*, size_t);
+double oxbn_lookup_tree(const Bn*, const oxvdb_coord*, size_t);
+double oxbn_insert(const oxvdb_coord*, const float*, size_t, Bn**);
+double oxbn_sum_value_on(const Bn*);
+double oxbn_sum_leaves(const Bn*);
+double oxbn_laplacian(const Bn*);
+}
+#define NATIVE(...) __VA_ARGS__
+#else
+#define NATIVE(...)
+#endif
+
+#ifndef BENCH_CXXFLAGS
+#define BENCH_CXXFLAGS "(unknown)"
+#endif
+
+using openvdb::FloatGrid;
+using openvdb::FloatTree;
+using openvdb::Coord;
+
+static void ck(oxvdb_status st, const char* what) {
+    if (st != OXVDB_STATUS_OK) {
+        std::fprintf(stderr, "oxvdb error %u in %s: %s\n", (unsigned)st, what,
+                     oxvdb_last_error_message());
+        std::exit(2);
+    }
+}
+#define CK(x) ck((x), #x)
+
+static volatile double g_sink = 0;
+
+// ---------------------------------------------------------------- sphere --
+// The analytic narrow-band loop of src/tools/sphere.rs, producing coordinate/value
+// arrays that both sides are built from.
+struct Band {
+    std::vector<oxvdb_coord> coords;
+    std::vector<float> values;
+};
+
+static Band sphere_band(float radius, float half_width) {
+    Band b;
+    double r = radius, w = half_width;
+    int outer = (int)std::ceil(r + w);
+    double r_in2 = std::pow(std::max(r - w, 0.0), 2), r_out2 = std::pow(r + w, 2);
+    for (int x = -outer; x <= outer; ++x)
+        for (int y = -outer; y <= outer; ++y) {
+            double xy2 = (double)x * x + (double)y * y;
+            if (xy2 >= r_out2) continue;
+            int z_out = (int)std::floor(std::sqrt(r_out2 - xy2));
+            int z_in = xy2 < r_in2 ? (int)std::ceil(std::sqrt(r_in2 - xy2)) - 1 : -1;
+            for (int z0 = z_in + 1; z0 <= z_out; ++z0) {
+                int zs[2] = {z0, -z0};
+                for (int k = 0; k < 2; ++k) {
+                    int z = zs[k];
+                    float d = (float)(std::sqrt(xy2 + (double)z * z) - r);
+                    if (std::fabs(d) < half_width) {
+                        b.coords.push_back({x, y, z});
+                        b.values.push_back(d);
+                    }
+                    if (z == 0) break;
+                }
+            }
+        }
+    return b;
+}
+
+// ---------------------------------------------------------------- timing --
+struct Stat {
+    double med, mn, mx;
+};
+static Stat stat_of(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    size_t n = v.size();
+    double med = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    return {med, v.front(), v.back()};
+}
+
+using Clock = std::chrono::steady_clock;
+
+// A side of a workload: optional untimed setup, a timed body returning a checksum,
+// optional untimed teardown.
+struct Side {
+    std::function<void()> setup;
+    std::function<double()> body;
+    std::function<void()> teardown;
+};
+
+static double run_once(Side& s, double* checksum) {
+    if (s.setup) s.setup();
+    auto t0 = Clock::now();
+    double c = s.body();
+    auto t1 = Clock::now();
+    if (s.teardown) s.teardown();
+    g_sink = g_sink + c;
+    if (checksum) *checksum = c;
+    return std::chrono::duration<double, std::nano>(t1 - t0).count();
+}
+
+struct Row {
+    std::string workload, mode;
+    double ov_ns, ox_ns;
+    Stat ov, ox;
+    double ov_bytes = -1, ox_bytes = -1;
+    std::string check;
+};
+
+static int g_repeats = 5;
+
+static Row compare(const std::string& workload, const std::string& mode, double nops, Side a,
+                   Side b) {
+    double ca = 0, cb = 0;
+    run_once(a, &ca);  // warm-up
+    run_once(b, &cb);
+    std::vector<double> ta, tb;
+    for (int i = 0; i < g_repeats; ++i) {
+        ta.push_back(run_once(a, nullptr) / nops);
+        tb.push_back(run_once(b, nullptr) / nops);
+    }
+    Row r;
+    r.workload = workload;
+    r.mode = mode;
+    r.ov = stat_of(ta);
+    r.ox = stat_of(tb);
+    r.ov_ns = r.ov.med;
+    r.ox_ns = r.ox.med;
+    double tol = 1e-4 * std::max(1.0, std::max(std::fabs(ca), std::fabs(cb)));
+    r.check = std::fabs(ca - cb) <= tol ? "ok" : "MISMATCH";
+    if (r.check != "ok")
+        std::fprintf(stderr, "warning: %s/%s checksums differ: openvdb %.6f oxvdb %.6f\n",
+                     workload.c_str(), mode.c_str(), ca, cb);
+    std::fprintf(stderr, "  %-28s %-8s openvdb %9.2f ns/op  oxvdb %9.2f ns/op  x%.2f\n",
+                 workload.c_str(), mode.c_str(), r.ov_ns, r.ox_ns, r.ox_ns / r.ov_ns);
+    return r;
+}
+
+// ---------------------------------------------------------------- helpers --
+static inline int ctz64(uint64_t w) { return __builtin_ctzll(w); }
+
+static std::string machine_desc() {
+    std::string model = "unknown cpu";
+    std::ifstream f("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(f, line))
+        if (line.rfind("model name", 0) == 0) {
+            auto p = line.find(':');
+            if (p != std::string::npos) model = line.substr(p + 2);
+            break;
+        }
+    char host[256] = {0};
+    FILE* h = popen("uname -srm 2>/dev/null", "r");
+    std::string un;
+    if (h) {
+        if (fgets(host, sizeof host, h)) un = host;
+        pclose(h);
+        while (!un.empty() && (un.back() == '\n' || un.back() == '\r')) un.pop_back();
+    }
+    std::ostringstream os;
+    os << model << ", " << std::thread::hardware_concurrency() << " hw threads, " << un;
+    return os.str();
+}
+
+static std::string json_str(const std::string& s) {
+    std::string o = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') o += '\\';
+        o += c;
+    }
+    return o + "\"";
+}
+
+int main(int argc, char** argv) {
+    int radius = 100;
+    bool full = false;
+    std::string outdir = "results";
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a == "--radius" && i + 1 < argc) radius = std::atoi(argv[++i]);
+        else if (a == "--full") full = true;
+        else if (a == "--repeats" && i + 1 < argc) g_repeats = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--out" && i + 1 < argc) outdir = argv[++i];
+        else {
+            std::fprintf(stderr, "usage: %s [--radius R] [--full] [--repeats N] [--out DIR]\n",
+                         argv[0]);
+            return 1;
+        }
+    }
+    if (full && radius == 100) radius = 300;
+    const size_t n_lookup = full ? 4000000 : 1000000;
+    const size_t n_walk = full ? 4000000 : 1000000;
+    const size_t n_scan_cap = full ? 16000000 : 4000000;
+    const size_t n_insert = 1000000;
+    const size_t n_setoff_cap = full ? 1000000 : 200000;
+    const float half_width = 3.0f;
+
+    openvdb::initialize();
+    std::mt19937_64 rng(12345);
+
+    // ------------------------------------------------------------ grids --
+    std::fprintf(stderr, "building sphere R=%d half width %.0f ...\n", radius, half_width);
+    Band band = sphere_band((float)radius, half_width);
+    const size_t n_active = band.coords.size();
+
+    FloatGrid::Ptr ovg = FloatGrid::create(half_width);
+    {
+        auto acc = ovg->getAccessor();
+        for (size_t i = 0; i < n_active; ++i) {
+            auto& c = band.coords[i];
+            acc.setValue(Coord(c.x, c.y, c.z), band.values[i]);
+        }
+    }
+    oxvdb_grid_f32* oxg = nullptr;
+    CK(oxvdb_grid_f32_new(half_width, &oxg));
+    CK(oxvdb_grid_f32_set_batch(oxg, band.coords.data(), band.values.data(), n_active));
+
+    uint64_t ox_count = 0, ox_leaves = 0, ox_mem = 0;
+    CK(oxvdb_grid_f32_active_voxel_count(oxg, &ox_count));
+    CK(oxvdb_grid_f32_leaf_count(oxg, &ox_leaves));
+    CK(oxvdb_grid_f32_mem_usage(oxg, &ox_mem));
+    const double ov_mem = (double)ovg->memUsage();
+    std::fprintf(stderr,
+                 "active voxels: openvdb %llu oxvdb %llu; leaves: openvdb %llu oxvdb %llu\n",
+                 (unsigned long long)ovg->activeVoxelCount(), (unsigned long long)ox_count,
+                 (unsigned long long)ovg->tree().leafCount(), (unsigned long long)ox_leaves);
+    if (ovg->activeVoxelCount() != ox_count) {
+        std::fprintf(stderr, "error: active voxel counts differ\n");
+        return 3;
+    }
+
+#ifdef OXBN_NATIVE
+    Bn* nb = oxbn_sphere_new((float)radius, half_width);
+    if (oxbn_active_voxel_count(nb) != ox_count) {
+        std::fprintf(stderr, "error: native active voxel count differs\n");
+        return 3;
+    }
+    const double nb_mem = (double)oxbn_mem_usage(nb);
+#endif
+    const int lo = -radius - 3, hi = radius + 3;  // bbox of the band (inclusive)
+    std::vector<Row> rows;
+    auto add = [&](Row r, bool sphere_mem) {
+        if (sphere_mem) {
+            r.ov_bytes = ov_mem;
+            r.ox_bytes = r.mode == "native" ? NATIVE(nb_mem +) 0.0 : (double)ox_mem;
+        }
+        rows.push_back(r);
+    };
+
+    std::vector<float> outbuf(std::max({n_lookup, n_walk, n_scan_cap}));
+
+    // --------------------------------------------- random lookup (uniform) --
+    std::vector<oxvdb_coord> rnd(n_lookup);
+    {
+        std::uniform_int_distribution<int> d(lo, hi);
+        for (auto& c : rnd) c = {d(rng), d(rng), d(rng)};
+    }
+    auto ov_acc_lookup = [&](const std::vector<oxvdb_coord>& cs) {
+        return [&, p = &cs]() {
+            auto acc = ovg->getConstAccessor();
+            double s = 0;
+            for (auto& c : *p) s += acc.getValue(Coord(c.x, c.y, c.z));
+            return s;
+        };
+    };
+    auto ox_acc_lookup_pc = [&](const std::vector<oxvdb_coord>& cs) {
+        return [&, p = &cs]() {
+            oxvdb_accessor_f32* acc;
+            CK(oxvdb_accessor_f32_new(oxg, &acc));
+            double s = 0;
+            for (auto& c : *p) {
+                float v;
+                if (oxvdb_accessor_f32_get(acc, c, &v)) ck(OXVDB_STATUS_PANIC, "get");
+                s += v;
+            }
+            oxvdb_accessor_f32_free(acc);
+            return s;
+        };
+    };
+    auto ox_acc_lookup_b = [&](const std::vector<oxvdb_coord>& cs) {
+        return [&, p = &cs]() {
+            oxvdb_accessor_f32* acc;
+            CK(oxvdb_accessor_f32_new(oxg, &acc));
+            CK(oxvdb_accessor_f32_get_batch(acc, p->data(), p->size(), outbuf.data()));
+            double s = 0;
+            for (size_t i = 0; i < p->size(); ++i) s += outbuf[i];
+            oxvdb_accessor_f32_free(acc);
+            return s;
+        };
+    };
+    std::fprintf(stderr, "workloads (%d repeats + warm-up each):\n", g_repeats);
+    add(compare("random_lookup_accessor", "per_call", n_lookup, {{}, ov_acc_lookup(rnd), {}},
+                {{}, ox_acc_lookup_pc(rnd), {}}),
+        true);
+    add(compare("random_lookup_accessor", "batched", n_lookup, {{}, ov_acc_lookup(rnd), {}},
+                {{}, ox_acc_lookup_b(rnd), {}}),
+        true);
+    NATIVE(add(compare("random_lookup_accessor", "native", n_lookup, {{}, ov_acc_lookup(rnd), {}},
+                       {{}, [&]() { return oxbn_lookup_accessor(nb, rnd.data(), rnd.size()); }, {}}),
+               true);)
+    {
+        Side a{{}, [&]() {
+                   const FloatTree& t = ovg->tree();
+                   double s = 0;
+                   for (auto& c : rnd) s += t.getValue(Coord(c.x, c.y, c.z));
+                   return s;
+               }, {}};
+        Side b{{}, [&]() {
+                   double s = 0;
+                   for (auto& c : rnd) {
+                       float v;
+                       if (oxvdb_grid_f32_get(oxg, c, &v)) ck(OXVDB_STATUS_PANIC, "get");
+                       s += v;
+                   }
+                   return s;
+               }, {}};
+        add(compare("random_lookup_no_accessor", "per_call", n_lookup, a, b), true);
+        Side bb{{}, [&]() {
+                    CK(oxvdb_grid_f32_get_batch(oxg, rnd.data(), rnd.size(), outbuf.data()));
+                    double s = 0;
+                    for (size_t i = 0; i < rnd.size(); ++i) s += outbuf[i];
+                    return s;
+                }, {}};
+        add(compare("random_lookup_no_accessor", "batched", n_lookup, a, bb), true);
+        NATIVE(add(compare("random_lookup_no_accessor", "native", n_lookup, a,
+                           {{}, [&]() { return oxbn_lookup_tree(nb, rnd.data(), rnd.size()); }, {}}),
+                   true);)
+    }
+
+    // ---------------------------------------------- coherent: random walk --
+    std::vector<oxvdb_coord> walk(n_walk);
+    {
+        std::uniform_int_distribution<int> axis(0, 2), sgn(0, 1);
+        int p[3] = {radius, 0, 0};
+        for (auto& c : walk) {
+            int a = axis(rng);
+            p[a] += sgn(rng) ? 1 : -1;
+            p[a] = std::min(hi, std::max(lo, p[a]));
+            c = {p[0], p[1], p[2]};
+        }
+    }
+    add(compare("coherent_walk_accessor", "per_call", n_walk, {{}, ov_acc_lookup(walk), {}},
+                {{}, ox_acc_lookup_pc(walk), {}}),
+        true);
+    add(compare("coherent_walk_accessor", "batched", n_walk, {{}, ov_acc_lookup(walk), {}},
+                {{}, ox_acc_lookup_b(walk), {}}),
+        true);
+    NATIVE(add(compare("coherent_walk_accessor", "native", n_walk, {{}, ov_acc_lookup(walk), {}},
+                       {{}, [&]() { return oxbn_lookup_accessor(nb, walk.data(), walk.size()); }, {}}),
+               true);)
+
+    // ---------------------------------------- coherent: z-fastest slab scan --
+    std::vector<oxvdb_coord> scan;
+    {
+        size_t side = (size_t)(hi - lo + 1);
+        size_t nx = std::max<size_t>(1, std::min(side, n_scan_cap / (side * side)));
+        int x0 = std::max(lo, -(int)nx / 2);
+        for (int x = x0; x < x0 + (int)nx; ++x)
+            for (int y = lo; y <= hi; ++y)
+                for (int z = lo; z <= hi; ++z) scan.push_back({x, y, z});
+        std::fprintf(stderr, "  (scan slab: x in [%d,%d], y,z in [%d,%d]: %zu voxels)\n", x0,
+                     x0 + (int)nx - 1, lo, hi, scan.size());
+    }
+    add(compare("coherent_scan_accessor", "per_call", scan.size(),
+                {{}, ov_acc_lookup(scan), {}}, {{}, ox_acc_lookup_pc(scan), {}}),
+        true);
+    add(compare("coherent_scan_accessor", "batched", scan.size(), {{}, ov_acc_lookup(scan), {}},
+                {{}, ox_acc_lookup_b(scan), {}}),
+        true);
+    NATIVE(add(compare("coherent_scan_accessor", "native", scan.size(), {{}, ov_acc_lookup(scan), {}},
+                       {{}, [&]() { return oxbn_lookup_accessor(nb, scan.data(), scan.size()); }, {}}),
+               true);)
+    scan.clear();
+    scan.shrink_to_fit();
+
+    // ------------------------------------------------------ random insert --
+    {
+        std::vector<oxvdb_coord> ins(n_insert);
+        std::vector<float> insv(n_insert);
+        std::uniform_int_distribution<int> d(0, 1023);
+        std::uniform_real_distribution<float> dv(-1.f, 1.f);
+        for (size_t i = 0; i < n_insert; ++i) {
+            ins[i] = {d(rng), d(rng), d(rng)};
+            insv[i] = dv(rng);
+        }
+        FloatGrid::Ptr g;
+        oxvdb_grid_f32* xg = nullptr;
+        double ovb = 0, oxb = 0;
+        auto mk_a = [&]() {
+            return Side{[&]() { g = FloatGrid::create(0.f); },
+                        [&]() {
+                            auto acc = g->getAccessor();
+                            for (size_t i = 0; i < n_insert; ++i)
+                                acc.setValue(Coord(ins[i].x, ins[i].y, ins[i].z), insv[i]);
+                            return (double)g->activeVoxelCount();
+                        },
+                        [&]() {
+                            ovb = (double)g->memUsage();
+                            g.reset();
+                        }};
+        };
+        auto xsetup = [&]() { CK(oxvdb_grid_f32_new(0.f, &xg)); };
+        auto xteardown = [&]() {
+            uint64_t m;
+            CK(oxvdb_grid_f32_mem_usage(xg, &m));
+            oxb = (double)m;
+            oxvdb_grid_f32_free(xg);
+            xg = nullptr;
+        };
+        auto xcount = [&]() {
+            uint64_t n;
+            CK(oxvdb_grid_f32_active_voxel_count(xg, &n));
+            return (double)n;
+        };
+        Side b{xsetup,
+               [&]() {
+                   oxvdb_accessor_f32* acc;
+                   CK(oxvdb_accessor_f32_new(xg, &acc));
+                   for (size_t i = 0; i < n_insert; ++i)
+                       if (oxvdb_accessor_f32_set(acc, ins[i], insv[i]))
+                           ck(OXVDB_STATUS_PANIC, "set");
+                   oxvdb_accessor_f32_free(acc);
+                   return xcount();
+               },
+               xteardown};
+        Row r = compare("random_insert_accessor", "per_call", n_insert, mk_a(), b);
+        r.ov_bytes = ovb;
+        r.ox_bytes = oxb;
+        rows.push_back(r);
+        Side bb{xsetup,
+                [&]() {
+                    oxvdb_accessor_f32* acc;
+                    CK(oxvdb_accessor_f32_new(xg, &acc));
+                    CK(oxvdb_accessor_f32_set_batch(acc, ins.data(), insv.data(), n_insert));
+                    oxvdb_accessor_f32_free(acc);
+                    return xcount();
+                },
+                xteardown};
+        r = compare("random_insert_accessor", "batched", n_insert, mk_a(), bb);
+        r.ov_bytes = ovb;
+        r.ox_bytes = oxb;
+        rows.push_back(r);
+#ifdef OXBN_NATIVE
+        Bn* nt = nullptr;
+        Side bn{{}, [&]() { return oxbn_insert(ins.data(), insv.data(), n_insert, &nt); },
+                [&]() {
+                    oxb = (double)oxbn_mem_usage(nt);
+                    oxbn_free(nt);
+                    nt = nullptr;
+                }};
+        r = compare("random_insert_accessor", "native", n_insert, mk_a(), bn);
+        r.ov_bytes = ovb;
+        r.ox_bytes = oxb;
+        rows.push_back(r);
+#endif
+    }
+
+    // ------------------------------------------- random set_off + prune --
+    {
+        std::vector<size_t> idx(n_active);
+        for (size_t i = 0; i < n_active; ++i) idx[i] = i;
+        std::shuffle(idx.begin(), idx.end(), rng);
+        size_t m = std::min(n_setoff_cap, n_active / 2);
+        std::vector<oxvdb_coord> off(m);
+        for (size_t i = 0; i < m; ++i) off[i] = band.coords[idx[i]];
+        FloatGrid::Ptr g;
+        oxvdb_grid_f32* xg = nullptr;
+        Side a{[&]() { g = ovg->deepCopy(); },
+               [&]() {
+                   auto acc = g->getAccessor();
+                   for (auto& c : off) acc.setValueOff(Coord(c.x, c.y, c.z));
+                   g->tree().prune();
+                   return (double)g->activeVoxelCount();
+               },
+               [&]() { g.reset(); }};
+        Side b{[&]() { CK(oxvdb_grid_f32_clone(oxg, &xg)); },
+               [&]() {
+                   oxvdb_accessor_f32* acc;
+                   CK(oxvdb_accessor_f32_new(xg, &acc));
+                   for (auto& c : off)
+                       if (oxvdb_accessor_f32_set_off(acc, c)) ck(OXVDB_STATUS_PANIC, "set_off");
+                   oxvdb_accessor_f32_free(acc);
+                   CK(oxvdb_grid_f32_prune(xg, 0.f));
+                   uint64_t n;
+                   CK(oxvdb_grid_f32_active_voxel_count(xg, &n));
+                   return (double)n;
+               },
+               [&]() {
+                   oxvdb_grid_f32_free(xg);
+                   xg = nullptr;
+               }};
+        add(compare("set_off_then_prune", "per_call", m, a, b), true);
+    }
+
+    // ------------------------------------------------- value-on iteration --
+    {
+        Side a{{}, [&]() {
+                   double s = 0;
+                   for (auto it = ovg->tree().cbeginValueOn(); it; ++it) s += *it;
+                   return s;
+               }, {}};
+        Side b{{}, [&]() {
+                   oxvdb_value_iter_f32* it;
+                   CK(oxvdb_value_iter_f32_new(oxg, OXVDB_VALUE_FILTER_ON, &it));
+                   double s = 0;
+                   oxvdb_value_item_f32 item;
+                   bool found;
+                   for (;;) {
+                       if (oxvdb_value_iter_f32_next(it, &item, &found))
+                           ck(OXVDB_STATUS_PANIC, "next");
+                       if (!found) break;
+                       s += item.value;
+                   }
+                   oxvdb_value_iter_f32_free(it);
+                   return s;
+               }, {}};
+        add(compare("sum_active_value_iter", "per_call", n_active, a, b), true);
+        const size_t cap = 4096;
+        std::vector<oxvdb_coord> cc(cap);
+        std::vector<float> vv(cap);
+        Side bb{{}, [&]() {
+                    oxvdb_value_iter_f32* it;
+                    CK(oxvdb_value_iter_f32_new(oxg, OXVDB_VALUE_FILTER_ON, &it));
+                    double s = 0;
+                    size_t got;
+                    do {
+                        CK(oxvdb_value_iter_f32_next_chunk(it, cap, cc.data(), vv.data(), nullptr,
+                                                           &got));
+                        for (size_t i = 0; i < got; ++i) s += vv[i];
+                    } while (got == cap);
+                    oxvdb_value_iter_f32_free(it);
+                    return s;
+                }, {}};
+        add(compare("sum_active_value_iter", "batched", n_active, a, bb), true);
+        NATIVE(add(compare("sum_active_value_iter", "native", n_active, a,
+                           {{}, [&]() { return oxbn_sum_value_on(nb); }, {}}),
+                   true);)
+    }
+
+    // --------------------------------------------------- leaf iteration --
+    {
+        Side a{{}, [&]() {
+                   double s = 0;
+                   for (auto it = ovg->tree().cbeginLeaf(); it; ++it) {
+                       const float* v = it->buffer().data();
+                       const auto& mask = it->getValueMask();
+                       for (int w = 0; w < 8; ++w) {
+                           uint64_t bits = mask.template getWord<uint64_t>(w);
+                           while (bits) {
+                               s += v[w * 64 + ctz64(bits)];
+                               bits &= bits - 1;
+                           }
+                       }
+                   }
+                   return s;
+               }, {}};
+        Side b{{}, [&]() {
+                   oxvdb_leaf_cursor_f32* cur;
+                   CK(oxvdb_leaf_cursor_f32_new(oxg, &cur));
+                   double s = 0;
+                   oxvdb_leaf_f32 leaf;
+                   bool found;
+                   for (;;) {
+                       CK(oxvdb_leaf_cursor_f32_next(cur, &leaf, &found));
+                       if (!found) break;
+                       for (int w = 0; w < 8; ++w) {
+                           uint64_t bits = leaf.value_mask[w];
+                           while (bits) {
+                               s += leaf.values[w * 64 + ctz64(bits)];
+                               bits &= bits - 1;
+                           }
+                       }
+                   }
+                   oxvdb_leaf_cursor_f32_free(cur);
+                   return s;
+               }, {}};
+        add(compare("sum_active_leaf_iter", "batched", n_active, a, b), true);
+        NATIVE(add(compare("sum_active_leaf_iter", "native", n_active, a,
+                           {{}, [&]() { return oxbn_sum_leaves(nb); }, {}}),
+                   true);)
+    }
+
+    // --------------------------------------------- 7-point Laplacian stencil --
+    {
+        Side a{{}, [&]() {
+                   openvdb::math::GradStencil<FloatGrid> st(*ovg);
+                   double s = 0;
+                   for (auto it = ovg->cbeginValueOn(); it; ++it) {
+                       st.moveTo(it);
+                       s += st.laplacian();
+                   }
+                   return s;
+               }, {}};
+        auto lap7 = [](oxvdb_accessor_f32* acc, oxvdb_coord c) {
+            float v[7];
+            oxvdb_coord p[7] = {c,
+                                {c.x - 1, c.y, c.z}, {c.x + 1, c.y, c.z},
+                                {c.x, c.y - 1, c.z}, {c.x, c.y + 1, c.z},
+                                {c.x, c.y, c.z - 1}, {c.x, c.y, c.z + 1}};
+            for (int k = 0; k < 7; ++k)
+                if (oxvdb_accessor_f32_get(acc, p[k], &v[k])) ck(OXVDB_STATUS_PANIC, "get");
+            return v[1] + v[2] + v[3] + v[4] + v[5] + v[6] - 6 * v[0];
+        };
+        Side b{{}, [&]() {
+                   oxvdb_leaf_cursor_f32* cur;
+                   oxvdb_accessor_f32* acc;
+                   CK(oxvdb_leaf_cursor_f32_new(oxg, &cur));
+                   CK(oxvdb_accessor_f32_new(oxg, &acc));
+                   double s = 0;
+                   oxvdb_leaf_f32 leaf;
+                   bool found;
+                   // visit active voxels in leaf order (as OpenVDB's ValueOnCIter) and
+                   // fetch all 7 points through the accessor
+                   for (;;) {
+                       CK(oxvdb_leaf_cursor_f32_next(cur, &leaf, &found));
+                       if (!found) break;
+                       for (int w = 0; w < 8; ++w) {
+                           uint64_t bits = leaf.value_mask[w];
+                           while (bits) {
+                               int i = w * 64 + ctz64(bits);
+                               bits &= bits - 1;
+                               oxvdb_coord c = {leaf.origin.x + (i >> 6),
+                                                leaf.origin.y + ((i >> 3) & 7),
+                                                leaf.origin.z + (i & 7)};
+                               s += lap7(acc, c);
+                           }
+                       }
+                   }
+                   oxvdb_accessor_f32_free(acc);
+                   oxvdb_leaf_cursor_f32_free(cur);
+                   return s;
+               }, {}};
+        add(compare("laplacian_7pt", "per_call", n_active, a, b), true);
+        Side bb{{}, [&]() {
+                    oxvdb_leaf_cursor_f32* cur;
+                    oxvdb_accessor_f32* acc;
+                    CK(oxvdb_leaf_cursor_f32_new(oxg, &cur));
+                    CK(oxvdb_accessor_f32_new(oxg, &acc));
+                    double s = 0;
+                    oxvdb_leaf_f32 leaf;
+                    bool found;
+                    for (;;) {
+                        CK(oxvdb_leaf_cursor_f32_next(cur, &leaf, &found));
+                        if (!found) break;
+                        const float* v = leaf.values;
+                        for (int w = 0; w < 8; ++w) {
+                            uint64_t bits = leaf.value_mask[w];
+                            while (bits) {
+                                int i = w * 64 + ctz64(bits);
+                                bits &= bits - 1;
+                                int lx = i >> 6, ly = (i >> 3) & 7, lz = i & 7;
+                                if (lx > 0 && lx < 7 && ly > 0 && ly < 7 && lz > 0 && lz < 7) {
+                                    s += v[i - 64] + v[i + 64] + v[i - 8] + v[i + 8] + v[i - 1] +
+                                         v[i + 1] - 6 * v[i];
+                                } else {
+                                    oxvdb_coord c = {leaf.origin.x + lx, leaf.origin.y + ly,
+                                                     leaf.origin.z + lz};
+                                    s += lap7(acc, c);
+                                }
+                            }
+                        }
+                    }
+                    oxvdb_accessor_f32_free(acc);
+                    oxvdb_leaf_cursor_f32_free(cur);
+                    return s;
+                }, {}};
+        add(compare("laplacian_7pt", "batched", n_active, a, bb), true);
+        NATIVE(add(compare("laplacian_7pt", "native", n_active, a,
+                           {{}, [&]() { return oxbn_laplacian(nb); }, {}}),
+                   true);)
+    }
+
+    // ----------------------------------------------------------- report --
+    std::string machine = machine_desc();
+    char buf[512];
+    std::ostringstream tbl, md, js;
+    std::snprintf(buf, sizeof buf, "%-26s %-8s %12s %12s %8s  %-21s %-21s\n", "workload", "mode",
+                  "OpenVDB ns", "oxvdb ns", "ox/ovdb", "OpenVDB min-max", "oxvdb min-max");
+    tbl << buf;
+    md << "| workload | mode | OpenVDB ns/op | oxvdb ns/op | ratio oxvdb/OpenVDB | OpenVDB "
+          "min-max | oxvdb min-max | check |\n|---|---|---:|---:|---:|---|---|---|\n";
+    js << "{\n  \"machine\": " << json_str(machine) << ",\n";
+    js << "  \"compiler_flags\": " << json_str(BENCH_CXXFLAGS) << ",\n";
+    js << "  \"radius\": " << radius << ", \"half_width\": 3, \"repeats\": " << g_repeats
+       << ", \"active_voxels\": " << n_active << ",\n  \"rows\": [\n";
+    for (size_t i = 0; i < rows.size(); ++i) {
+        auto& r = rows[i];
+        double ratio = r.ox_ns / r.ov_ns;
+        char sa[64], sb[64];
+        std::snprintf(sa, sizeof sa, "%.2f-%.2f", r.ov.mn, r.ov.mx);
+        std::snprintf(sb, sizeof sb, "%.2f-%.2f", r.ox.mn, r.ox.mx);
+        std::snprintf(buf, sizeof buf, "%-26s %-8s %12.2f %12.2f %8.2f  %-21s %-21s%s\n",
+                      r.workload.c_str(), r.mode.c_str(), r.ov_ns, r.ox_ns, ratio, sa, sb,
+                      r.check == "ok" ? "" : "  CHECKSUM MISMATCH");
+        tbl << buf;
+        std::snprintf(buf, sizeof buf, "| %s | %s | %.2f | %.2f | %.2f | %s | %s | %s |\n",
+                      r.workload.c_str(), r.mode.c_str(), r.ov_ns, r.ox_ns, ratio, sa, sb,
+                      r.check.c_str());
+        md << buf;
+        auto num = [](double b) {
+            if (b < 0) return std::string("null");
+            char t[64];
+            std::snprintf(t, sizeof t, "%.0f", b);
+            return std::string(t);
+        };
+        std::snprintf(buf, sizeof buf,
+                      "    {\"workload\": \"%s\", \"mode\": \"%s\", \"threads\": 1, "
+                      "\"openvdb_ns\": %.3f, \"oxvdb_ns\": %.3f, \"ratio\": %.4f, "
+                      "\"openvdb_bytes\": %s, \"oxvdb_bytes\": %s, "
+                      "\"openvdb_min_ns\": %.3f, \"openvdb_max_ns\": %.3f, "
+                      "\"oxvdb_min_ns\": %.3f, \"oxvdb_max_ns\": %.3f, \"check\": \"%s\"}%s\n",
+                      r.workload.c_str(), r.mode.c_str(), r.ov_ns, r.ox_ns, ratio,
+                      num(r.ov_bytes).c_str(), num(r.ox_bytes).c_str(), r.ov.mn, r.ov.mx,
+                      r.ox.mn, r.ox.mx, r.check.c_str(), i + 1 < rows.size() ? "," : "");
+        js << buf;
+    }
+    js << "  ]\n}\n";
+    std::snprintf(buf, sizeof buf,
+                  "memory of the sphere grid (R=%d, %zu active voxels, %llu leaves): OpenVDB "
+                  "memUsage() %.0f bytes, oxvdb_grid_f32_mem_usage %llu bytes (ratio %.3f)\n",
+                  radius, n_active, (unsigned long long)ox_leaves, ov_mem,
+                  (unsigned long long)ox_mem, (double)ox_mem / ov_mem);
+    std::string memline = buf;
+
+    std::printf("machine: %s\ncompiler flags: %s\nsphere R=%d, half width 3, voxel size 1; "
+                "threads 1; warm-up + %d repeats, medians (ns/op)\n\n",
+                machine.c_str(), BENCH_CXXFLAGS, radius, g_repeats);
+    std::printf("%s\n%s", tbl.str().c_str(), memline.c_str());
+#ifdef OXBN_NATIVE
+    std::printf("native rows: the Rust engine (bench-compare/native staticlib, same sphere built "
+                "natively; memory %.0f bytes); no native row for set_off_then_prune\n", nb_mem);
+    oxbn_free(nb);
+#else
+    std::printf("native (Rust engine) rows: not built (make NATIVE=0)\n");
+#endif
+
+    std::string mdfull = "# bench-compare results\n\nmachine: " + machine +
+                         "  \ncompiler flags: `" + BENCH_CXXFLAGS + "`  \nsphere R=" +
+                         std::to_string(radius) + ", half width 3, voxel size 1; threads 1; "
+                         "warm-up + " + std::to_string(g_repeats) +
+                         " repeats, alternating OpenVDB/oxvdb, medians\n\n" + md.str() + "\n" +
+                         memline +
+#ifdef OXBN_NATIVE
+                         "\nnative rows: the Rust engine itself (bench-compare/native staticlib), "
+                         "same sphere built natively; no native row for set_off_then_prune.\n";
+#else
+                         "\nNative (Rust engine) rows: not built (NATIVE=0).\n";
+#endif
+    std::ofstream(outdir + "/latest.json") << js.str();
+    std::ofstream(outdir + "/latest.md") << mdfull;
+    std::fprintf(stderr, "wrote %s/latest.json and %s/latest.md\n", outdir.c_str(),
+                 outdir.c_str());
+    return 0;
+}
