@@ -29,7 +29,7 @@ install-lib:
 	$(MAKE) -C .. install PREFIX=$(PREFIX)
 
 native-lib:
-	cargo build --release --manifest-path native/Cargo.toml
+	cargo build --release --manifest-path native/Cargo.toml --target-dir native/target
 
 # The staticlib embeds the whole engine, C API included. So that every oxvdb_* call of
 # the benchmark binds to the installed liboxvdb.so, the staticlib is first partially
