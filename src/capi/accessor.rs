@@ -68,16 +68,16 @@ impl<T: CValue> Cached<T> {
         root: &RootNode<Upper<T>>,
         xyz: crate::math::Coord,
     ) -> (T, bool) {
+        // A hit below the root records deeper nodes from shared borrows too, so any read
+        // leaves the cache read-only for the next write (found under Miri).
+        self.writable = false;
         // SAFETY: every cached node belongs to `root`'s tree (one accessor, one grid) and
         // is alive: `sync` emptied the cache after any operation that frees nodes, and
         // other changes do not move boxed nodes. `root` is borrowed shared, so nothing
         // mutates the tree meanwhile.
         match unsafe { self.cache.probe(xyz) } {
             Some(hit) => hit,
-            None => {
-                self.writable = false;
-                root.probe_cached(xyz, &mut self.cache)
-            }
+            None => root.probe_cached(xyz, &mut self.cache),
         }
     }
 
@@ -105,15 +105,13 @@ impl<T: CValue> Cached<T> {
         root: &'a RootNode<Upper<T>>,
         xyz: crate::math::Coord,
     ) -> Option<&'a Leaf3<T>> {
+        self.writable = false;
         // SAFETY: as in `probe`.
         match unsafe { self.cache.probe_leaf(xyz) } {
             // SAFETY: the leaf is alive (as above) and belongs to the tree `root` borrows
             // shared for 'a.
             Some(found) => found.map(|p| unsafe { p.as_ref() }),
-            None => {
-                self.writable = false;
-                root.probe_leaf_cached(xyz, &mut self.cache)
-            }
+            None => root.probe_leaf_cached(xyz, &mut self.cache),
         }
     }
 
