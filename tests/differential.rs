@@ -15,15 +15,11 @@ use common::*;
 use glam::Vec3;
 use oxvdb::tree::ValueMask;
 
-/// Batches per seed and operations per batch.
-const BATCHES: usize = 6;
-const OPS: usize = 60;
-
-fn differential<K: Kind, T: TestValue>(test: &str, seeds_n: usize) {
+fn differential<K: Kind, T: TestValue>(test: &str, seeds_n: usize, batches: usize, ops: usize) {
     for seed in seeds(test, seeds_n) {
         let _guard = SeedGuard::new(test, seed);
         let mut h = Harness::<K, T>::new(test, seed);
-        h.run(BATCHES, OPS, 3);
+        h.run(batches, ops, 3);
         assert!(
             h.via_accessor > 0,
             "{}: no write went through an accessor",
@@ -32,36 +28,39 @@ fn differential<K: Kind, T: TestValue>(test: &str, seeds_n: usize) {
     }
 }
 
+/// `name: shape, value type, seeds, batches per seed, operations per batch`. Sizes keep a
+/// debug-build run short: the tiny shape is cheap, so it runs longest; [6,5,4,3] root
+/// children have 2^18 slots, which every full check and background change visits.
 macro_rules! differential {
-    ($($name:ident: $kind:ty, $value:ty, $seeds:expr;)*) => {$(
+    ($($name:ident: $kind:ty, $value:ty, $seeds:expr, $batches:expr, $ops:expr;)*) => {$(
         #[test]
         #[cfg_attr(miri, ignore)]
         fn $name() {
-            differential::<$kind, $value>(stringify!($name), $seeds);
+            differential::<$kind, $value>(stringify!($name), $seeds, $batches, $ops);
         }
     )*};
 }
 
 differential! {
-    tree543_f32: K543, f32, 4;
-    tree543_f64: K543, f64, 2;
-    tree543_i32: K543, i32, 3;
-    tree543_i64: K543, i64, 2;
-    tree543_bool: K543, bool, 3;
-    tree543_vec3: K543, Vec3, 2;
-    tree543_mask: K543, ValueMask, 3;
-    tree6543_f32: K6543, f32, 2;
-    tree6543_f64: K6543, f64, 1;
-    tree6543_i32: K6543, i32, 2;
-    tree6543_i64: K6543, i64, 1;
-    tree6543_bool: K6543, bool, 2;
-    tree6543_vec3: K6543, Vec3, 1;
-    tree6543_mask: K6543, ValueMask, 2;
-    tree222_f32: KTiny, f32, 6;
-    tree222_f64: KTiny, f64, 3;
-    tree222_i32: KTiny, i32, 4;
-    tree222_i64: KTiny, i64, 3;
-    tree222_bool: KTiny, bool, 4;
-    tree222_vec3: KTiny, Vec3, 3;
-    tree222_mask: KTiny, ValueMask, 4;
+    tree543_f32: K543, f32, 3, 6, 60;
+    tree543_f64: K543, f64, 2, 6, 60;
+    tree543_i32: K543, i32, 2, 6, 60;
+    tree543_i64: K543, i64, 2, 6, 60;
+    tree543_bool: K543, bool, 2, 6, 60;
+    tree543_vec3: K543, Vec3, 2, 6, 60;
+    tree543_mask: K543, ValueMask, 2, 6, 60;
+    tree6543_f32: K6543, f32, 1, 5, 50;
+    tree6543_f64: K6543, f64, 1, 5, 50;
+    tree6543_i32: K6543, i32, 1, 5, 50;
+    tree6543_i64: K6543, i64, 1, 5, 50;
+    tree6543_bool: K6543, bool, 1, 5, 50;
+    tree6543_vec3: K6543, Vec3, 1, 5, 50;
+    tree6543_mask: K6543, ValueMask, 1, 5, 50;
+    tree222_f32: KTiny, f32, 12, 10, 80;
+    tree222_f64: KTiny, f64, 8, 10, 80;
+    tree222_i32: KTiny, i32, 8, 10, 80;
+    tree222_i64: KTiny, i64, 8, 10, 80;
+    tree222_bool: KTiny, bool, 8, 10, 80;
+    tree222_vec3: KTiny, Vec3, 8, 10, 80;
+    tree222_mask: KTiny, ValueMask, 8, 10, 80;
 }

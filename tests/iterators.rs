@@ -295,6 +295,75 @@ fn voxelize_prune_round_trip<K: Kind, T: TestValue>(test: &str) {
     }
 }
 
+/// voxelize_active_tiles on a lone active tile at each level small enough to iterate
+/// voxel by voxel: every voxel becomes an active leaf voxel, inactive tiles stay tiles.
+fn voxelize_each_level<K: Kind, T: TestValue>(test: &str) {
+    let l2 = K::TILE_LOG2;
+    let depth = l2.len();
+    let (bg, v) = (T::from_index(0), T::from_index(1));
+    for level in 1..depth {
+        if 3 * l2[level] > 18 {
+            continue;
+        }
+        // Big tiles (a tiny root tile is 2^18 voxels) at two spots only.
+        let at: &[Coord] = if 3 * l2[level] > 12 {
+            &[SPOTS[1], SPOTS[3]]
+        } else {
+            spots::<K>()
+        };
+        for &c in at {
+            let mut ctx = Ctx::new(test, 0);
+            ctx.at(
+                level,
+                format!("{} voxelize a level-{level} tile at {c:?}", K::NAME),
+            );
+            let tile = tile_box(l2[level], c);
+            let mut tree = TreeOf::<K, T>::new(bg);
+            tree.add_tile(level as u32, c, v, true).unwrap();
+            let other = near(tile.max, 1, 1, 1);
+            let inactive = !tile.contains(other);
+            if inactive {
+                tree.add_tile(level as u32, other, v, false).unwrap();
+            }
+            tree.voxelize_active_tiles();
+            let mut n = 0u128;
+            for it in tree.iter_value_on() {
+                assert_eq!(it.level, 0, "{ctx}: active tile {it:?} left");
+                assert!(tile.contains(it.coord) && it.value == v, "{ctx}: {it:?}");
+                n += 1;
+            }
+            assert_eq!(n, tile.volume(), "{ctx}: voxels");
+            assert_eq!(tree.active_voxel_count() as u128, tile.volume(), "{ctx}");
+            assert_eq!(
+                tree.leaf_count() as u128,
+                tile.volume() >> (3 * l2[1]),
+                "{ctx}: leaves"
+            );
+            if inactive {
+                let want = tile_box(l2[level], other);
+                let tiles: Vec<_> = tree
+                    .iter_value_off()
+                    .filter(|it| it.bbox() == want)
+                    .collect();
+                assert_eq!(tiles.len(), 1, "{ctx}: the inactive tile at {want:?}");
+                assert!(
+                    tiles[0].value == v && !tiles[0].active,
+                    "{ctx}: {:?}",
+                    tiles[0]
+                );
+            }
+            let mut model = Model::new(bg);
+            model.write_region(tile, v, true);
+            if inactive {
+                model.write_region(tile_box(l2[level], other), v, false);
+            }
+            check_tree::<K, T>(&tree, &model, &[tile.min, tile.max, other], &ctx, false);
+            tree.prune(T::default());
+            assert_eq!(tree.leaf_count(), 0, "{ctx}: prune after voxelize");
+        }
+    }
+}
+
 /// Splitting a root tile and restoring it: prune(0) collapses the nodes again; an inactive
 /// background root tile is dropped; set_background rewrites inactive tiles.
 fn split_and_collapse<K: Kind, T: TestValue>(test: &str) {
@@ -412,6 +481,8 @@ per_shape! {
     split_and_collapse_f32: split_and_collapse, f32;
     split_and_collapse_i64: split_and_collapse, i64;
     split_and_collapse_bool: split_and_collapse, bool;
+    voxelize_each_level_f32: voxelize_each_level, f32;
+    voxelize_each_level_mask: voxelize_each_level, ValueMask;
 }
 
 /// Voxelizing root tiles of the big shapes is too large; the tiny shape does it.

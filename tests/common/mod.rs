@@ -1206,7 +1206,6 @@ pub fn check_tree<K: Kind, T: TestValue>(
         return;
     }
     let mut n_off = 0u64;
-    let mut leaf_order = Vec::new();
     for it in tree.iter_value_off() {
         check_item_shape(&it, l2, ctx);
         assert!(!it.active, "{ctx}: value-off item {it:?} is active");
@@ -1217,23 +1216,6 @@ pub fn check_tree<K: Kind, T: TestValue>(
         }
         n_off += 1;
     }
-    let mut n_all = 0u64;
-    for it in tree.iter_value_all() {
-        if it.level == 0 {
-            let o = it.coord.aligned(l2[1]);
-            if leaf_order.last() != Some(&o) {
-                leaf_order.push(o);
-            }
-        }
-        n_all += 1;
-    }
-    assert_eq!(
-        n_all,
-        items.len() as u64 + n_off,
-        "{ctx}: value-all = value-on + value-off"
-    );
-    let leaf_origins: Vec<Coord> = tree.leaves().map(|l| l.origin()).collect();
-    assert_eq!(leaf_order, leaf_origins, "{ctx}: leaves in value-all order");
     let counts = tree.node_counts();
     let mut want_all = counts[0] << (3 * l2[1]);
     for level in 1..depth - 1 {
@@ -1241,7 +1223,29 @@ pub fn check_tree<K: Kind, T: TestValue>(
         want_all += counts[level] * slots - counts[level - 1];
     }
     want_all += root_tiles.len() as u64;
-    assert_eq!(n_all, want_all, "{ctx}: value-all count vs node counts");
+    assert_eq!(
+        items.len() as u64 + n_off,
+        want_all,
+        "{ctx}: value-on + value-off count vs node counts"
+    );
+    // Value-all iteration: its count, and leaves in `leaves()` order (a second pass over
+    // every slot: skipped for big nodes).
+    if !K::BIG_NODES {
+        let mut leaf_order = Vec::new();
+        let mut n_all = 0u64;
+        for it in tree.iter_value_all() {
+            if it.level == 0 {
+                let o = it.coord.aligned(l2[1]);
+                if leaf_order.last() != Some(&o) {
+                    leaf_order.push(o);
+                }
+            }
+            n_all += 1;
+        }
+        assert_eq!(n_all, want_all, "{ctx}: value-all count");
+        let leaf_origins: Vec<Coord> = tree.leaves().map(|l| l.origin()).collect();
+        assert_eq!(leaf_order, leaf_origins, "{ctx}: leaves in value-all order");
+    }
     assert!(
         tree.clone() == *tree,
         "{ctx}: a clone is structurally equal"
@@ -1794,7 +1798,9 @@ impl<K: Kind, T: TestValue> Harness<K, T> {
                     .filter(|it| it.level > 0)
                     .map(|it| it.voxel_count())
                     .sum();
-                if tiles <= 1 << 15 {
+                // Up to a root tile of the tiny shape (64^3): big enough for root tiles
+                // there, small enough to iterate voxel by voxel.
+                if tiles <= 1 << 18 {
                     let count = tree.active_voxel_count();
                     tree.voxelize_active_tiles();
                     assert!(
