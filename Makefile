@@ -27,7 +27,7 @@ release:
 
 # Every test: lint, Rust unit/property tests, the header check, the C API tests, then
 # the operation-by-operation comparison with Debian's OpenVDB and the .vdb round trips.
-test: lint rust-test header-check capi-test openvdb-test io-test
+test: lint rust-test header-check capi-test openvdb-test io-test tools-test
 
 # Regenerates include/oxvdb.h from src/capi.
 header:
@@ -72,3 +72,4 @@ rust-test:
 
 include mk/openvdb.mk
 include mk/io.mk
+include mk/tools.mk

@@ -156,6 +156,7 @@ inline bool cless(const oxvdb_coord& a, const oxvdb_coord& b)
     static constexpr auto active_bbox = &oxvdb_grid_##S##_active_bbox;                 \
     static constexpr auto background = &oxvdb_grid_##S##_background;                  \
     static constexpr auto set_background = &oxvdb_grid_##S##_set_background;          \
+    static constexpr auto set_scale_translation = &oxvdb_grid_##S##_set_scale_translation; \
     static constexpr auto get = &oxvdb_grid_##S##_get;                                 \
     static constexpr auto probe = &oxvdb_grid_##S##_probe;                             \
     static constexpr auto is_on = &oxvdb_grid_##S##_is_on;                             \
