@@ -82,8 +82,9 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         self.child_index(i).map(|k| &*self.children[k])
     }
 
+    /// The child at slot `i`, if any, mutable.
     #[inline(always)]
-    fn child_mut(&mut self, i: usize) -> Option<&mut C> {
+    pub(crate) fn child_mut(&mut self, i: usize) -> Option<&mut C> {
         self.child_index(i).map(|k| &mut *self.children[k])
     }
 
@@ -98,7 +99,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
     }
 
     /// The child at slot `i`, created from the tile there if the slot holds none.
-    fn child_or_split(&mut self, i: usize) -> &mut C {
+    pub(crate) fn child_or_split(&mut self, i: usize) -> &mut C {
         let k = match self.child_index(i) {
             Some(k) => k,
             None => {
@@ -107,23 +108,28 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
                     self.tiles[i],
                     self.value_mask.is_on(i),
                 );
-                let (w, b) = (i >> 6, i & 63);
-                let k = self.child_rank[w] as usize
-                    + (self.child_mask.words()[w] & ((1u64 << b) - 1)).count_ones() as usize;
-                self.children.insert(k, Box::new(child));
-                self.child_mask.set_on(i);
-                self.value_mask.set_off(i);
-                for r in &mut self.child_rank[w + 1..] {
-                    *r += 1;
-                }
-                k
+                self.insert_child(i, Box::new(child))
             }
         };
         &mut self.children[k]
     }
 
+    /// Puts `child` into slot `i`, which holds none; returns its index in `children`.
+    fn insert_child(&mut self, i: usize, child: Box<C>) -> usize {
+        let (w, b) = (i >> 6, i & 63);
+        let k = self.child_rank[w] as usize
+            + (self.child_mask.words()[w] & ((1u64 << b) - 1)).count_ones() as usize;
+        self.children.insert(k, child);
+        self.child_mask.set_on(i);
+        self.value_mask.set_off(i);
+        for r in &mut self.child_rank[w + 1..] {
+            *r += 1;
+        }
+        k
+    }
+
     /// Makes slot `i` a tile, dropping any child there.
-    fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
+    pub(crate) fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
         if let Some(k) = self.child_index(i) {
             self.children.remove(k);
             self.child_mask.set_off(i);
