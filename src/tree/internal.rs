@@ -12,18 +12,18 @@ use super::value::Value;
 /// An internal node over children `C`, `LOG2` slots per axis (`WORDS = 8^LOG2 / 64`).
 /// Slots are x-major: `offset = (ix << 2*LOG2) | (iy << LOG2) | iz`, as in OpenVDB.
 ///
-/// Children are stored densely in slot order; a child's index is its rank in
-/// `child_mask` (`child_rank[word]` children before the word, plus a popcount inside it).
-/// Every slot has a tile value, meaningful only while the slot holds no child, so a node
-/// costs `size_of::<T>()` per slot plus 8 bytes per actual child; `value_mask` is kept
-/// off for child slots.
+/// Children are stored densely per 64-slot word of `child_mask`, in slot order: the child
+/// of slot `i` is `children[i / 64][k]`, `k` the number of children below it in its word
+/// (one popcount). A new child moves at most 63 pointers, whatever the node holds. Every
+/// slot has a tile value, meaningful only while the slot holds no child, so a node costs
+/// `size_of::<T>()` per slot, 24 bytes per word and 8 bytes per actual child;
+/// `value_mask` is kept off for child slots.
 #[derive(Clone)]
 pub struct InternalNode<C: Node, const LOG2: u32, const WORDS: usize> {
     origin: Coord,
     child_mask: Mask<WORDS>,
     value_mask: Mask<WORDS>,
-    child_rank: [u32; WORDS],
-    children: Vec<Box<C>>,
+    children: [Vec<Box<C>>; WORDS],
     tiles: Box<[C::Value]>,
 }
 
@@ -67,25 +67,24 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         &self.value_mask
     }
 
-    /// The index in `children` of slot `i`'s child, if the slot holds one.
+    /// Where slot `i`'s child is in `children`, if the slot holds one.
     #[inline(always)]
-    fn child_index(&self, i: usize) -> Option<usize> {
+    fn child_pos(&self, i: usize) -> Option<(usize, usize)> {
         let (w, b) = (i >> 6, i & 63);
         let word = self.child_mask.words()[w];
-        (word >> b & 1 != 0)
-            .then(|| self.child_rank[w] as usize + (word & ((1u64 << b) - 1)).count_ones() as usize)
+        (word >> b & 1 != 0).then(|| (w, (word & ((1u64 << b) - 1)).count_ones() as usize))
     }
 
     /// The child at slot `i`, if any.
     #[inline(always)]
     pub fn child(&self, i: usize) -> Option<&C> {
-        self.child_index(i).map(|k| &*self.children[k])
+        self.child_pos(i).map(|(w, k)| &*self.children[w][k])
     }
 
     /// The child at slot `i`, if any, mutable.
     #[inline(always)]
     pub(crate) fn child_mut(&mut self, i: usize) -> Option<&mut C> {
-        self.child_index(i).map(|k| &mut *self.children[k])
+        self.child_pos(i).map(|(w, k)| &mut *self.children[w][k])
     }
 
     /// The tile value and state at slot `i` (meaningless while the slot holds a child).
@@ -95,13 +94,18 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
 
     /// The children in slot order.
     pub fn children(&self) -> impl Iterator<Item = &C> {
-        self.children.iter().map(|c| &**c)
+        self.children.iter().flatten().map(|c| &**c)
+    }
+
+    /// The children in slot order, mutable.
+    fn children_mut(&mut self) -> impl Iterator<Item = &mut C> {
+        self.children.iter_mut().flatten().map(|c| &mut **c)
     }
 
     /// The child at slot `i`, created from the tile there if the slot holds none.
     pub(crate) fn child_or_split(&mut self, i: usize) -> &mut C {
-        let k = match self.child_index(i) {
-            Some(k) => k,
+        let (w, k) = match self.child_pos(i) {
+            Some(pos) => pos,
             None => {
                 let child = C::new_filled(
                     self.offset_to_origin(i),
@@ -111,31 +115,24 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
                 self.insert_child(i, Box::new(child))
             }
         };
-        &mut self.children[k]
+        &mut self.children[w][k]
     }
 
-    /// Puts `child` into slot `i`, which holds none; returns its index in `children`.
-    fn insert_child(&mut self, i: usize, child: Box<C>) -> usize {
+    /// Puts `child` into slot `i`, which holds none; returns where it went in `children`.
+    fn insert_child(&mut self, i: usize, child: Box<C>) -> (usize, usize) {
         let (w, b) = (i >> 6, i & 63);
-        let k = self.child_rank[w] as usize
-            + (self.child_mask.words()[w] & ((1u64 << b) - 1)).count_ones() as usize;
-        self.children.insert(k, child);
+        let k = (self.child_mask.words()[w] & ((1u64 << b) - 1)).count_ones() as usize;
+        self.children[w].insert(k, child);
         self.child_mask.set_on(i);
         self.value_mask.set_off(i);
-        for r in &mut self.child_rank[w + 1..] {
-            *r += 1;
-        }
-        k
+        (w, k)
     }
 
     /// Makes slot `i` a tile, dropping any child there.
     pub(crate) fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
-        if let Some(k) = self.child_index(i) {
-            self.children.remove(k);
+        if let Some((w, k)) = self.child_pos(i) {
+            self.children[w].remove(k);
             self.child_mask.set_off(i);
-            for r in &mut self.child_rank[(i >> 6) + 1..] {
-                *r -= 1;
-            }
         }
         self.tiles[i] = value;
         self.value_mask.set(i, active);
@@ -158,24 +155,19 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         for (v, c) in value_mask.words_mut().iter_mut().zip(child_mask.words()) {
             *v &= !c;
         }
-        let mut node = InternalNode {
+        let mut children = children.into_iter();
+        let children = std::array::from_fn(|w| {
+            children
+                .by_ref()
+                .take(child_mask.words()[w].count_ones() as usize)
+                .collect()
+        });
+        InternalNode {
             origin: origin.aligned(Self::TOTAL_LOG2),
             child_mask,
             value_mask,
-            child_rank: [0; WORDS],
             children,
             tiles,
-        };
-        node.rerank();
-        node
-    }
-
-    /// Recomputes `child_rank` from `child_mask`.
-    fn rerank(&mut self) {
-        let mut before = 0;
-        for (rank, word) in self.child_rank.iter_mut().zip(self.child_mask.words()) {
-            *rank = before;
-            before += word.count_ones();
         }
     }
 
@@ -200,8 +192,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             origin: xyz.aligned(Self::TOTAL_LOG2),
             child_mask: Mask::OFF,
             value_mask: Mask::filled(active),
-            child_rank: [0; WORDS],
-            children: Vec::new(),
+            children: std::array::from_fn(|_| Vec::new()),
             tiles: vec![value; Self::SIZE].into_boxed_slice(),
         }
     }
@@ -295,24 +286,28 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
     }
 
     fn prune(&mut self, tolerance: C::Value) {
-        let slots: Vec<usize> = self.child_mask.iter_on().collect();
-        let children = std::mem::take(&mut self.children);
-        for (i, mut child) in slots.into_iter().zip(children) {
-            child.prune(tolerance);
-            match child.constant(tolerance) {
-                Some((value, active)) => {
-                    self.child_mask.set_off(i);
-                    self.tiles[i] = value;
-                    self.value_mask.set(i, active);
+        for w in 0..WORDS {
+            let word = self.child_mask.words()[w];
+            let mut slots = BitIter::new(1, move |_| word).map(|b| w * 64 + b);
+            let mut kept = Vec::new();
+            for mut child in std::mem::take(&mut self.children[w]) {
+                let i = slots.next().expect("one child per set bit");
+                child.prune(tolerance);
+                match child.constant(tolerance) {
+                    Some((value, active)) => {
+                        self.child_mask.set_off(i);
+                        self.tiles[i] = value;
+                        self.value_mask.set(i, active);
+                    }
+                    None => kept.push(child),
                 }
-                None => self.children.push(child),
             }
+            self.children[w] = kept;
         }
-        self.rerank();
     }
 
     fn constant(&self, tolerance: C::Value) -> Option<(C::Value, bool)> {
-        if !self.children.is_empty() {
+        if !self.child_mask.is_all_off() {
             return None;
         }
         let active = if self.value_mask.is_all_on() {
@@ -331,13 +326,13 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
         for i in active {
             self.child_or_split(i);
         }
-        for child in &mut self.children {
+        for child in self.children_mut() {
             child.voxelize_active_tiles();
         }
     }
 
     fn reset_background(&mut self, old: C::Value, new: C::Value) {
-        for child in &mut self.children {
+        for child in self.children_mut() {
             child.reset_background(old, new);
         }
         let (cm, vm) = (self.child_mask.words(), self.value_mask.words());
@@ -353,17 +348,12 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
 
     fn active_voxel_count(&self) -> u64 {
         let tiles = self.value_mask.count_on() as u64 * (C::DIM as u64).pow(3);
-        tiles
-            + self
-                .children
-                .iter()
-                .map(|c| c.active_voxel_count())
-                .sum::<u64>()
+        tiles + self.children().map(|c| c.active_voxel_count()).sum::<u64>()
     }
 
     fn node_counts(&self, counts: &mut [u64]) {
         counts[Self::LEVEL as usize] += 1;
-        for child in &self.children {
+        for child in self.children() {
             child.node_counts(counts);
         }
     }
@@ -372,20 +362,20 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
         for i in self.value_mask.iter_on() {
             bbox.expand_box(&self.slot_bbox(i));
         }
-        for child in &self.children {
+        for child in self.children() {
             child.expand_active_bbox(bbox);
         }
     }
 
     fn mem_usage(&self) -> usize {
         std::mem::size_of::<Self>()
-            + self.children.capacity() * std::mem::size_of::<Box<C>>()
+            + self.children.iter().map(Vec::capacity).sum::<usize>() * std::mem::size_of::<Box<C>>()
             + std::mem::size_of_val(&*self.tiles)
-            + self.children.iter().map(|c| c.mem_usage()).sum::<usize>()
+            + self.children().map(|c| c.mem_usage()).sum::<usize>()
     }
 
     fn is_inactive(&self) -> bool {
-        self.value_mask.is_all_off() && self.children.iter().all(|c| c.is_inactive())
+        self.value_mask.is_all_off() && self.children().all(|c| c.is_inactive())
     }
 
     fn same_as(&self, other: &Self) -> bool {
@@ -394,15 +384,14 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             && self.child_mask == other.child_mask
             && self.value_mask == other.value_mask
             && self
-                .children
-                .iter()
-                .zip(&other.children)
+                .children()
+                .zip(other.children())
                 .all(|(a, b)| a.same_as(b))
             && BitIter::new(WORDS, |w| !(cm[w] | ocm[w])).all(|i| self.tiles[i] == other.tiles[i])
     }
 
     fn leaves_mut(&mut self) -> impl Iterator<Item = &mut C::Leaf> {
-        self.children.iter_mut().flat_map(|c| c.leaves_mut())
+        self.children_mut().flat_map(|c| c.leaves_mut())
     }
 
     fn blocks(&self, tiles: Option<ValueFilter>) -> impl Iterator<Item = Block<'_, C::Leaf>> {
@@ -426,7 +415,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             origin: self.origin,
             dim: Self::DIM,
         };
-        std::iter::once(me).chain(self.children.iter().flat_map(|c| c.nodes()))
+        std::iter::once(me).chain(self.children().flat_map(|c| c.nodes()))
     }
 }
 
