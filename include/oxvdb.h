@@ -46,8 +46,9 @@
  *   - Different grids are independent.
  *
  * Rule 4, invalidation. Accessors stay valid across every change to their grid:
- *   operations that free nodes (clear, prune, fill, add_tile) bump the grid's
- *   generation, and an accessor whose cache predates it forgets the cache first.
+ *   every change to the grid's tree made other than through the accessor itself
+ *   (the grid's functions, another accessor) bumps the grid's epoch, and an
+ *   accessor whose cache predates it forgets the cache first.
  *   Value iterators, leaf cursors and the leaf views they give (pointers into the
  *   grid) are valid until the grid's tree is next changed (any set, fill, ...):
  *   after that the handles fail with OXVDB_STATUS_STALE, and old views must not be
@@ -1096,8 +1097,8 @@ oxvdb_status oxvdb_accessor_f32_set_batch(oxvdb_accessor_f32 *accessor,
                                           size_t n);
 
 /**
- * Forgets the cached nodes (never needed for correctness: node-freeing
- * operations are detected).
+ * Forgets the cached nodes (never needed for correctness: changes made other
+ * than through this accessor are detected).
  *
  * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
  */
@@ -1209,8 +1210,8 @@ oxvdb_status oxvdb_accessor_f64_set_batch(oxvdb_accessor_f64 *accessor,
                                           size_t n);
 
 /**
- * Forgets the cached nodes (never needed for correctness: node-freeing
- * operations are detected).
+ * Forgets the cached nodes (never needed for correctness: changes made other
+ * than through this accessor are detected).
  *
  * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
  */
@@ -1322,8 +1323,8 @@ oxvdb_status oxvdb_accessor_i32_set_batch(oxvdb_accessor_i32 *accessor,
                                           size_t n);
 
 /**
- * Forgets the cached nodes (never needed for correctness: node-freeing
- * operations are detected).
+ * Forgets the cached nodes (never needed for correctness: changes made other
+ * than through this accessor are detected).
  *
  * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
  */
@@ -1435,8 +1436,8 @@ oxvdb_status oxvdb_accessor_i64_set_batch(oxvdb_accessor_i64 *accessor,
                                           size_t n);
 
 /**
- * Forgets the cached nodes (never needed for correctness: node-freeing
- * operations are detected).
+ * Forgets the cached nodes (never needed for correctness: changes made other
+ * than through this accessor are detected).
  *
  * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
  */
@@ -1548,8 +1549,8 @@ oxvdb_status oxvdb_accessor_bool_set_batch(oxvdb_accessor_bool *accessor,
                                            size_t n);
 
 /**
- * Forgets the cached nodes (never needed for correctness: node-freeing
- * operations are detected).
+ * Forgets the cached nodes (never needed for correctness: changes made other
+ * than through this accessor are detected).
  *
  * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
  */
@@ -1663,8 +1664,8 @@ oxvdb_status oxvdb_accessor_vec3f_set_batch(oxvdb_accessor_vec3f *accessor,
                                             size_t n);
 
 /**
- * Forgets the cached nodes (never needed for correctness: node-freeing
- * operations are detected).
+ * Forgets the cached nodes (never needed for correctness: changes made other
+ * than through this accessor are detected).
  *
  * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
  */
@@ -1776,8 +1777,8 @@ oxvdb_status oxvdb_accessor_mask_set_batch(oxvdb_accessor_mask *accessor,
                                            size_t n);
 
 /**
- * Forgets the cached nodes (never needed for correctness: node-freeing
- * operations are detected).
+ * Forgets the cached nodes (never needed for correctness: changes made other
+ * than through this accessor are detected).
  *
  * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
  */

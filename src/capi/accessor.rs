@@ -6,11 +6,13 @@
 //!
 //! - The grid is alive: the link's header is never freed and its tag is checked before
 //!   the grid body (whose address the link keeps) is touched.
-//! - No cached node was freed: every operation that may free nodes bumps the grid's
-//!   generation; the accessor remembers the generation its cache was filled under and
-//!   empties the cache ([`CacheChain::clear`]) when it moved on.
-//! - Nodes are not moved by other changes: children are boxed, so adding nodes or
-//!   rehashing the root table leaves cached nodes where they are.
+//! - Nothing else changed the tree since the cache was filled: every change bumps the
+//!   grid's epoch; the accessor remembers the epoch after its own last call and empties
+//!   the cache ([`CacheChain::clear`]) when the grid moved on. A change through the grid
+//!   or another accessor may have freed cached nodes, and even one that frees nothing
+//!   re-borrows them exclusively, which ends the cached pointers' validity under Rust's
+//!   aliasing rules (found under Miri). The accessor's own writes keep its cache:
+//!   children are boxed, so adding nodes leaves cached nodes where they are.
 //! - A write goes only through nodes recorded for writing: the cache remembers whether
 //!   a root walk for reading filled it, and a write after such a walk empties it first.
 //! - Exclusivity: reads only read (many threads, one accessor each); writes need that
@@ -31,8 +33,8 @@ pub(crate) struct Cached<T: CValue> {
     cache: TreeCache<Upper<T>>,
     /// True while every recorded node was recorded for writing.
     writable: bool,
-    /// The grid generation the cache was filled under.
-    generation: u64,
+    /// The grid epoch the cache was filled under.
+    epoch: u64,
 }
 
 impl<T: CValue> Default for Cached<T> {
@@ -40,18 +42,18 @@ impl<T: CValue> Default for Cached<T> {
         Cached {
             cache: TreeCache::<Upper<T>>::default(),
             writable: true,
-            generation: 0,
+            epoch: 0,
         }
     }
 }
 
 impl<T: CValue> Cached<T> {
-    /// Empties the cache if the grid's nodes may have been freed since it was filled.
+    /// Empties the cache if the grid changed since it was filled.
     #[inline(always)]
-    pub(crate) fn sync(&mut self, generation: u64) {
-        if self.generation != generation {
+    pub(crate) fn sync(&mut self, epoch: u64) {
+        if self.epoch != epoch {
             self.forget();
-            self.generation = generation;
+            self.epoch = epoch;
         }
     }
 
@@ -72,31 +74,34 @@ impl<T: CValue> Cached<T> {
         // leaves the cache read-only for the next write (found under Miri).
         self.writable = false;
         // SAFETY: every cached node belongs to `root`'s tree (one accessor, one grid) and
-        // is alive: `sync` emptied the cache after any operation that frees nodes, and
-        // other changes do not move boxed nodes. `root` is borrowed shared, so nothing
-        // mutates the tree meanwhile.
+        // is alive and unaliased by any later exclusive borrow: `sync` emptied the cache
+        // after any change made by others, and this cache's own writes only add boxed
+        // nodes. `root` is borrowed shared, so nothing mutates the tree meanwhile.
         match unsafe { self.cache.probe(xyz) } {
             Some(hit) => hit,
             None => root.probe_cached(xyz, &mut self.cache),
         }
     }
 
-    /// Applies `f` to the value and state at `xyz`.
+    /// Applies `f` to the value and state at `xyz` of `grid`'s tree; the cache stays
+    /// valid for the grid's new epoch.
     #[inline(always)]
     pub(crate) fn modify(
         &mut self,
-        root: &mut RootNode<Upper<T>>,
+        grid: &mut GridBody<T>,
         xyz: crate::math::Coord,
         f: impl FnOnce(&mut T, &mut bool),
     ) {
         if !self.writable {
             self.forget();
         }
+        let root = grid.root_mut();
         // SAFETY: as in `probe`, and every cached node was recorded for writing
         // (`writable`); `root` is borrowed exclusively, so nothing else uses the tree.
         if let Err(f) = unsafe { self.cache.modify(xyz, f) } {
             root.modify_cached(xyz, f, &mut self.cache);
         }
+        self.epoch = grid.epoch;
     }
 
     /// The leaf containing `xyz`, if there is one.
@@ -131,13 +136,13 @@ impl<T: CValue> Cached<T> {
     /// Sets `values[i]` at `coords[i]`, active, in order.
     pub(crate) fn set_batch(
         &mut self,
-        root: &mut RootNode<Upper<T>>,
+        grid: &mut GridBody<T>,
         coords: &[oxvdb_coord],
         values: &[T::C],
     ) {
         for (c, v) in coords.iter().zip(values) {
             let value = T::from_c(*v);
-            self.modify(root, (*c).into(), |x, on| (*x, *on) = (value, true));
+            self.modify(grid, (*c).into(), |x, on| (*x, *on) = (value, true));
         }
     }
 }
@@ -157,7 +162,7 @@ impl<T: CValue> AccessorBody<T> {
     unsafe fn read(&mut self) -> Result<(&GridBody<T>, &mut Cached<T>), Error> {
         // SAFETY: forwarded from the caller.
         let g = unsafe { self.grid.body()? };
-        self.cached.sync(g.generation);
+        self.cached.sync(g.epoch);
         Ok((g, &mut self.cached))
     }
 
@@ -169,7 +174,7 @@ impl<T: CValue> AccessorBody<T> {
     unsafe fn write(&mut self) -> Result<(MutGuard<'_, GridBody<T>>, &mut Cached<T>), Error> {
         // SAFETY: forwarded from the caller.
         let g = unsafe { self.grid.body_mut()? };
-        self.cached.sync(g.generation);
+        self.cached.sync(g.epoch);
         Ok((g, &mut self.cached))
     }
 }
@@ -210,7 +215,7 @@ macro_rules! accessor_api {
                     (super::handle::body_ref(grid.cast_const(), "grid")?, Out::new(accessor_out, "accessor_out")?)
                 };
                 let mut cached = Cached::<$t>::default();
-                cached.sync(g.generation);
+                cached.sync(g.epoch);
                 out.write(new_handle(AccessorBody { grid: Link::new(grid.cast_const()), cached }));
                 Ok(())
             })
@@ -312,7 +317,7 @@ macro_rules! accessor_api {
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
                 let (mut g, c) = unsafe { a.write()? };
                 let value = <$t>::from_c(value);
-                c.modify(g.root_mut(), xyz.into(), |v, on| (*v, *on) = (value, true));
+                c.modify(&mut g, xyz.into(), |v, on| (*v, *on) = (value, true));
                 Ok(())
             })
         }
@@ -331,7 +336,7 @@ macro_rules! accessor_api {
                 let mut a = unsafe { body_mut(accessor, "accessor")? };
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
                 let (mut g, c) = unsafe { a.write()? };
-                c.modify(g.root_mut(), xyz.into(), |_, on| *on = false);
+                c.modify(&mut g, xyz.into(), |_, on| *on = false);
                 Ok(())
             })
         }
@@ -409,13 +414,13 @@ macro_rules! accessor_api {
                 };
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
                 let (mut g, c) = unsafe { a.write()? };
-                c.set_batch(g.root_mut(), coords, values);
+                c.set_batch(&mut g, coords, values);
                 Ok(())
             })
         }
 
-        /// Forgets the cached nodes (never needed for correctness: node-freeing
-        /// operations are detected).
+        /// Forgets the cached nodes (never needed for correctness: changes made other
+        /// than through this accessor are detected).
         ///
         /// Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
         #[unsafe(no_mangle)]

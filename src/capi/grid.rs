@@ -19,11 +19,9 @@ use super::types::{
 pub(crate) struct GridBody<T: CValue> {
     /// The engine grid.
     pub(crate) grid: Grid<T>,
-    /// Bumped by every operation that may free nodes (clear, prune, fill, add_tile): an
-    /// accessor whose cache was filled under another generation empties it first.
-    pub(crate) generation: u64,
     /// Bumped by every change to the tree: iterators and cursors made under another
-    /// epoch refuse to go on (`OXVDB_STATUS_STALE`).
+    /// epoch refuse to go on (`OXVDB_STATUS_STALE`); an accessor whose cache was filled
+    /// under another epoch empties it first.
     pub(crate) epoch: u64,
 }
 
@@ -31,22 +29,16 @@ impl<T: CValue> GridBody<T> {
     fn new(background: T) -> Self {
         GridBody {
             grid: Grid::new(background),
-            generation: 0,
             epoch: 0,
         }
     }
 
-    /// The tree, for a change that only adds nodes or changes values and states.
+    /// The tree, for any change: iterators, cursors and other accessors' caches are
+    /// invalidated.
     #[inline(always)]
     pub(crate) fn tree_mut(&mut self) -> &mut Tree543<T> {
         self.epoch += 1;
         &mut self.grid.tree
-    }
-
-    /// The tree, for a change that may free nodes: every accessor cache is invalidated.
-    pub(crate) fn tree_mut_freeing(&mut self) -> &mut Tree543<T> {
-        self.generation += 1;
-        self.tree_mut()
     }
 
     /// The root, for accessor writes (which only add nodes).
@@ -60,7 +52,6 @@ impl<T: CValue> Clone for GridBody<T> {
     fn clone(&self) -> Self {
         GridBody {
             grid: self.grid.clone(),
-            generation: 0,
             epoch: 0,
         }
     }
@@ -569,7 +560,7 @@ macro_rules! grid_api {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut g = unsafe { body_mut(grid, "grid")? };
-                g.tree_mut_freeing().fill(&bbox.into(), <$t>::from_c(value), active)?;
+                g.tree_mut().fill(&bbox.into(), <$t>::from_c(value), active)?;
                 Ok(())
             })
         }
@@ -591,7 +582,7 @@ macro_rules! grid_api {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut g = unsafe { body_mut(grid, "grid")? };
                 node_level(level)?;
-                g.tree_mut_freeing().add_tile(level, xyz.into(), <$t>::from_c(value), active)?;
+                g.tree_mut().add_tile(level, xyz.into(), <$t>::from_c(value), active)?;
                 Ok(())
             })
         }
@@ -604,7 +595,7 @@ macro_rules! grid_api {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut g = unsafe { body_mut(grid, "grid")? };
-                g.tree_mut_freeing().clear();
+                g.tree_mut().clear();
                 Ok(())
             })
         }
@@ -622,7 +613,7 @@ macro_rules! grid_api {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut g = unsafe { body_mut(grid, "grid")? };
-                g.tree_mut_freeing().prune(<$t>::from_c(tolerance));
+                g.tree_mut().prune(<$t>::from_c(tolerance));
                 Ok(())
             })
         }
@@ -681,7 +672,7 @@ macro_rules! grid_api {
                 let (mut g, coords, values) = unsafe {
                     (body_mut(grid, "grid")?, slice(coords, n, "coords")?, slice(values, n, "values")?)
                 };
-                Cached::<$t>::default().set_batch(g.root_mut(), coords, values);
+                Cached::<$t>::default().set_batch(&mut g, coords, values);
                 Ok(())
             })
         }

@@ -1,5 +1,5 @@
 //! Tests of the C layer from Rust: the boundary rule, handle checks, poisoning and the
-//! accessor generation counter. The C and C++ programs in capi-tests/ test the installed
+//! accessor's epoch check. The C and C++ programs in capi-tests/ test the installed
 //! library end to end.
 
 use std::ffi::CStr;
@@ -144,9 +144,10 @@ fn handle_checks() {
             OXVDB_STATUS_NULL_POINTER
         );
         assert!(last_error().contains("count_out"));
-        let junk = [0u64; 4];
+        // Mutable, as a real handle is: the header check reads it through atomics.
+        let mut junk = [0u64; 4];
         assert_eq!(
-            oxvdb_grid_f32_leaf_count(junk.as_ptr().cast(), &mut n),
+            oxvdb_grid_f32_leaf_count(junk.as_mut_ptr().cast(), &mut n),
             OXVDB_STATUS_INVALID_HANDLE
         );
         assert_eq!(oxvdb_grid_f64_free(d), OXVDB_STATUS_OK);
@@ -189,8 +190,9 @@ fn panicking_mutation_poisons_the_handle() {
     }
 }
 
-/// The generation counter: an accessor that cached a leaf never reads it after clear,
-/// prune, fill or add_tile freed it.
+/// The epoch check: an accessor that cached a leaf never reads it after clear, prune,
+/// fill or add_tile freed it, nor through a pointer that a grid write re-borrowed
+/// (`cargo +nightly miri test --lib capi::tests` checks the latter).
 #[test]
 fn accessor_forgets_freed_nodes() {
     let g = new_grid(-1.0);

@@ -9,11 +9,12 @@
 //! In Rust the borrow checker does it: a [`ReadAccessor`] holds `&Tree`, a
 //! [`WriteAccessor`] holds `&mut Tree`, so nothing can prune, clear or drop nodes while an
 //! accessor exists, and accessor operations themselves only ever add nodes. The C API
-//! cannot borrow: there each grid carries a generation counter that every operation able
-//! to free nodes (clear, prune, fill, add_tile, tools) increments, and each C accessor
-//! remembers the generation its cache was filled under. An accessor call on a grid whose
-//! generation has moved on first empties the cache ([`CacheChain::clear`]) and walks from
-//! the root again, so a stale pointer is never dereferenced.
+//! cannot borrow: there each grid carries an epoch that every change to its tree
+//! increments, and each C accessor remembers the epoch after its own last call. An
+//! accessor call on a grid whose epoch has moved on (a change through the grid or another
+//! accessor: it may have freed nodes, and an exclusive re-borrow of a node ends the
+//! validity of pointers to it) first empties the cache ([`CacheChain::clear`]) and walks
+//! from the root again, so a stale pointer is never dereferenced.
 
 use std::marker::PhantomData;
 use std::ptr::NonNull;
