@@ -4514,16 +4514,8 @@ oxvdb_status oxvdb_leaf_cursor_mask_at(const oxvdb_leaf_cursor_mask *cursor,
                                        oxvdb_leaf_mask *leaf_out);
 
 /**
- * Sets metadata `key` (UTF-8) to a int64 value, replacing any value there.
- *
- * Ownership: copies `key` and the value; the caller keeps them.
- * Threads: writes `grid` (not its tree: iterators and cursors stay valid).
- */
-oxvdb_status oxvdb_grid_f32_meta_set_int64(oxvdb_grid_f32 *grid, const char *key, int64_t value);
-
-/**
- * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
  * `oxvdb_meta_type` for the widening reads).
  *
  * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
@@ -4531,6 +4523,93 @@ oxvdb_status oxvdb_grid_f32_meta_set_int64(oxvdb_grid_f32 *grid, const char *key
 oxvdb_status oxvdb_grid_f32_meta_get_int64(const oxvdb_grid_f32 *grid,
                                            const char *key,
                                            int64_t *value_out);
+
+/**
+ * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_meta_get_double(const oxvdb_grid_f32 *grid,
+                                            const char *key,
+                                            double *value_out);
+
+/**
+ * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_meta_get_bool(const oxvdb_grid_f32 *grid,
+                                          const char *key,
+                                          bool *value_out);
+
+/**
+ * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_meta_get_vec3d(const oxvdb_grid_f32 *grid,
+                                           const char *key,
+                                           oxvdb_vec3d *value_out);
+
+/**
+ * Copies the string value of metadata `key` into `buf` (see "Strings
+ * out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+ * NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+ * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
+ *
+ * Ownership: borrows everything for the call; `buf` stays the caller's.
+ * Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_meta_get_string(const oxvdb_grid_f32 *grid,
+                                            const char *key,
+                                            char *buf,
+                                            size_t capacity,
+                                            size_t *len_out);
+
+/**
+ * The type of metadata `key` (an `oxvdb_meta_type`), or
+ * OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_meta_type(const oxvdb_grid_f32 *grid,
+                                      const char *key,
+                                      uint32_t *type_out);
+
+/**
+ * Number of metadata entries.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_meta_count(const oxvdb_grid_f32 *grid, size_t *count_out);
+
+/**
+ * Copies the name of entry `meta_index` (0 .. count-1, in bytewise
+ * name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE.
+ *
+ * Ownership: borrows everything for the call; `buf` stays the caller's.
+ * Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_meta_key_at(const oxvdb_grid_f32 *grid,
+                                        size_t meta_index,
+                                        char *buf,
+                                        size_t capacity,
+                                        size_t *len_out);
+
+/**
+ * Sets metadata `key` (UTF-8) to a int64 value, replacing any value there.
+ *
+ * Ownership: copies `key` and the value; the caller keeps them.
+ * Threads: writes `grid` (not its tree: iterators and cursors stay valid).
+ */
+oxvdb_status oxvdb_grid_f32_meta_set_int64(oxvdb_grid_f32 *grid, const char *key, int64_t value);
 
 /**
  * Sets metadata `key` (UTF-8) to a double value, replacing any value there.
@@ -4541,34 +4620,12 @@ oxvdb_status oxvdb_grid_f32_meta_get_int64(const oxvdb_grid_f32 *grid,
 oxvdb_status oxvdb_grid_f32_meta_set_double(oxvdb_grid_f32 *grid, const char *key, double value);
 
 /**
- * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_f32_meta_get_double(const oxvdb_grid_f32 *grid,
-                                            const char *key,
-                                            double *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a bool value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
  * Threads: writes `grid` (not its tree: iterators and cursors stay valid).
  */
 oxvdb_status oxvdb_grid_f32_meta_set_bool(oxvdb_grid_f32 *grid, const char *key, bool value);
-
-/**
- * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_f32_meta_get_bool(const oxvdb_grid_f32 *grid,
-                                          const char *key,
-                                          bool *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a vec3d value, replacing any value there.
@@ -4579,17 +4636,6 @@ oxvdb_status oxvdb_grid_f32_meta_get_bool(const oxvdb_grid_f32 *grid,
 oxvdb_status oxvdb_grid_f32_meta_set_vec3d(oxvdb_grid_f32 *grid,
                                            const char *key,
                                            oxvdb_vec3d value);
-
-/**
- * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_f32_meta_get_vec3d(const oxvdb_grid_f32 *grid,
-                                           const char *key,
-                                           oxvdb_vec3d *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
@@ -4603,53 +4649,99 @@ oxvdb_status oxvdb_grid_f32_meta_set_string(oxvdb_grid_f32 *grid,
                                             const char *value);
 
 /**
- * Copies the string value of metadata `key` into `buf` (see "Strings out" in
- * the conventions: `*len_out` is its length in bytes; `capacity` 0 with a NULL
- * `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+ * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid` (not its tree: iterators and cursors stay valid).
+ */
+oxvdb_status oxvdb_grid_f32_meta_remove(oxvdb_grid_f32 *grid,
+                                        const char *key);
+
+/**
+ * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_meta_get_int64(const oxvdb_grid_f64 *grid,
+                                           const char *key,
+                                           int64_t *value_out);
+
+/**
+ * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_meta_get_double(const oxvdb_grid_f64 *grid,
+                                            const char *key,
+                                            double *value_out);
+
+/**
+ * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_meta_get_bool(const oxvdb_grid_f64 *grid,
+                                          const char *key,
+                                          bool *value_out);
+
+/**
+ * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_meta_get_vec3d(const oxvdb_grid_f64 *grid,
+                                           const char *key,
+                                           oxvdb_vec3d *value_out);
+
+/**
+ * Copies the string value of metadata `key` into `buf` (see "Strings
+ * out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+ * NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
  * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_f32_meta_get_string(const oxvdb_grid_f32 *grid,
+oxvdb_status oxvdb_grid_f64_meta_get_string(const oxvdb_grid_f64 *grid,
                                             const char *key,
                                             char *buf,
                                             size_t capacity,
                                             size_t *len_out);
 
 /**
- * The type of metadata `key` (an `oxvdb_meta_type`), or OXVDB_STATUS_NOT_FOUND.
+ * The type of metadata `key` (an `oxvdb_meta_type`), or
+ * OXVDB_STATUS_NOT_FOUND.
  *
  * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_f32_meta_type(const oxvdb_grid_f32 *grid,
+oxvdb_status oxvdb_grid_f64_meta_type(const oxvdb_grid_f64 *grid,
                                       const char *key,
                                       uint32_t *type_out);
-
-/**
- * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid`.
- */
-oxvdb_status oxvdb_grid_f32_meta_remove(oxvdb_grid_f32 *grid, const char *key);
 
 /**
  * Number of metadata entries.
  *
  * Ownership: borrows `grid` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_f32_meta_count(const oxvdb_grid_f32 *grid, size_t *count_out);
+oxvdb_status oxvdb_grid_f64_meta_count(const oxvdb_grid_f64 *grid, size_t *count_out);
 
 /**
- * Copies the name of entry `index` (0 .. count-1, in bytewise name order) into
- * `buf`, as `_meta_get_string` copies values; a larger index fails with
- * OXVDB_STATUS_OUT_OF_RANGE.
+ * Copies the name of entry `meta_index` (0 .. count-1, in bytewise
+ * name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_f32_meta_key_at(const oxvdb_grid_f32 *grid,
-                                        size_t index,
+oxvdb_status oxvdb_grid_f64_meta_key_at(const oxvdb_grid_f64 *grid,
+                                        size_t meta_index,
                                         char *buf,
                                         size_t capacity,
                                         size_t *len_out);
@@ -4663,34 +4755,12 @@ oxvdb_status oxvdb_grid_f32_meta_key_at(const oxvdb_grid_f32 *grid,
 oxvdb_status oxvdb_grid_f64_meta_set_int64(oxvdb_grid_f64 *grid, const char *key, int64_t value);
 
 /**
- * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_f64_meta_get_int64(const oxvdb_grid_f64 *grid,
-                                           const char *key,
-                                           int64_t *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a double value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
  * Threads: writes `grid` (not its tree: iterators and cursors stay valid).
  */
 oxvdb_status oxvdb_grid_f64_meta_set_double(oxvdb_grid_f64 *grid, const char *key, double value);
-
-/**
- * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_f64_meta_get_double(const oxvdb_grid_f64 *grid,
-                                            const char *key,
-                                            double *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a bool value, replacing any value there.
@@ -4701,17 +4771,6 @@ oxvdb_status oxvdb_grid_f64_meta_get_double(const oxvdb_grid_f64 *grid,
 oxvdb_status oxvdb_grid_f64_meta_set_bool(oxvdb_grid_f64 *grid, const char *key, bool value);
 
 /**
- * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_f64_meta_get_bool(const oxvdb_grid_f64 *grid,
-                                          const char *key,
-                                          bool *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a vec3d value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
@@ -4720,17 +4779,6 @@ oxvdb_status oxvdb_grid_f64_meta_get_bool(const oxvdb_grid_f64 *grid,
 oxvdb_status oxvdb_grid_f64_meta_set_vec3d(oxvdb_grid_f64 *grid,
                                            const char *key,
                                            oxvdb_vec3d value);
-
-/**
- * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_f64_meta_get_vec3d(const oxvdb_grid_f64 *grid,
-                                           const char *key,
-                                           oxvdb_vec3d *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
@@ -4744,53 +4792,99 @@ oxvdb_status oxvdb_grid_f64_meta_set_string(oxvdb_grid_f64 *grid,
                                             const char *value);
 
 /**
- * Copies the string value of metadata `key` into `buf` (see "Strings out" in
- * the conventions: `*len_out` is its length in bytes; `capacity` 0 with a NULL
- * `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+ * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid` (not its tree: iterators and cursors stay valid).
+ */
+oxvdb_status oxvdb_grid_f64_meta_remove(oxvdb_grid_f64 *grid,
+                                        const char *key);
+
+/**
+ * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i32_meta_get_int64(const oxvdb_grid_i32 *grid,
+                                           const char *key,
+                                           int64_t *value_out);
+
+/**
+ * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i32_meta_get_double(const oxvdb_grid_i32 *grid,
+                                            const char *key,
+                                            double *value_out);
+
+/**
+ * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i32_meta_get_bool(const oxvdb_grid_i32 *grid,
+                                          const char *key,
+                                          bool *value_out);
+
+/**
+ * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i32_meta_get_vec3d(const oxvdb_grid_i32 *grid,
+                                           const char *key,
+                                           oxvdb_vec3d *value_out);
+
+/**
+ * Copies the string value of metadata `key` into `buf` (see "Strings
+ * out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+ * NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
  * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_f64_meta_get_string(const oxvdb_grid_f64 *grid,
+oxvdb_status oxvdb_grid_i32_meta_get_string(const oxvdb_grid_i32 *grid,
                                             const char *key,
                                             char *buf,
                                             size_t capacity,
                                             size_t *len_out);
 
 /**
- * The type of metadata `key` (an `oxvdb_meta_type`), or OXVDB_STATUS_NOT_FOUND.
+ * The type of metadata `key` (an `oxvdb_meta_type`), or
+ * OXVDB_STATUS_NOT_FOUND.
  *
  * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_f64_meta_type(const oxvdb_grid_f64 *grid,
+oxvdb_status oxvdb_grid_i32_meta_type(const oxvdb_grid_i32 *grid,
                                       const char *key,
                                       uint32_t *type_out);
-
-/**
- * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid`.
- */
-oxvdb_status oxvdb_grid_f64_meta_remove(oxvdb_grid_f64 *grid, const char *key);
 
 /**
  * Number of metadata entries.
  *
  * Ownership: borrows `grid` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_f64_meta_count(const oxvdb_grid_f64 *grid, size_t *count_out);
+oxvdb_status oxvdb_grid_i32_meta_count(const oxvdb_grid_i32 *grid, size_t *count_out);
 
 /**
- * Copies the name of entry `index` (0 .. count-1, in bytewise name order) into
- * `buf`, as `_meta_get_string` copies values; a larger index fails with
- * OXVDB_STATUS_OUT_OF_RANGE.
+ * Copies the name of entry `meta_index` (0 .. count-1, in bytewise
+ * name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_f64_meta_key_at(const oxvdb_grid_f64 *grid,
-                                        size_t index,
+oxvdb_status oxvdb_grid_i32_meta_key_at(const oxvdb_grid_i32 *grid,
+                                        size_t meta_index,
                                         char *buf,
                                         size_t capacity,
                                         size_t *len_out);
@@ -4804,34 +4898,12 @@ oxvdb_status oxvdb_grid_f64_meta_key_at(const oxvdb_grid_f64 *grid,
 oxvdb_status oxvdb_grid_i32_meta_set_int64(oxvdb_grid_i32 *grid, const char *key, int64_t value);
 
 /**
- * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_i32_meta_get_int64(const oxvdb_grid_i32 *grid,
-                                           const char *key,
-                                           int64_t *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a double value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
  * Threads: writes `grid` (not its tree: iterators and cursors stay valid).
  */
 oxvdb_status oxvdb_grid_i32_meta_set_double(oxvdb_grid_i32 *grid, const char *key, double value);
-
-/**
- * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_i32_meta_get_double(const oxvdb_grid_i32 *grid,
-                                            const char *key,
-                                            double *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a bool value, replacing any value there.
@@ -4842,17 +4914,6 @@ oxvdb_status oxvdb_grid_i32_meta_get_double(const oxvdb_grid_i32 *grid,
 oxvdb_status oxvdb_grid_i32_meta_set_bool(oxvdb_grid_i32 *grid, const char *key, bool value);
 
 /**
- * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_i32_meta_get_bool(const oxvdb_grid_i32 *grid,
-                                          const char *key,
-                                          bool *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a vec3d value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
@@ -4861,17 +4922,6 @@ oxvdb_status oxvdb_grid_i32_meta_get_bool(const oxvdb_grid_i32 *grid,
 oxvdb_status oxvdb_grid_i32_meta_set_vec3d(oxvdb_grid_i32 *grid,
                                            const char *key,
                                            oxvdb_vec3d value);
-
-/**
- * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_i32_meta_get_vec3d(const oxvdb_grid_i32 *grid,
-                                           const char *key,
-                                           oxvdb_vec3d *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
@@ -4885,53 +4935,99 @@ oxvdb_status oxvdb_grid_i32_meta_set_string(oxvdb_grid_i32 *grid,
                                             const char *value);
 
 /**
- * Copies the string value of metadata `key` into `buf` (see "Strings out" in
- * the conventions: `*len_out` is its length in bytes; `capacity` 0 with a NULL
- * `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+ * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid` (not its tree: iterators and cursors stay valid).
+ */
+oxvdb_status oxvdb_grid_i32_meta_remove(oxvdb_grid_i32 *grid,
+                                        const char *key);
+
+/**
+ * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i64_meta_get_int64(const oxvdb_grid_i64 *grid,
+                                           const char *key,
+                                           int64_t *value_out);
+
+/**
+ * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i64_meta_get_double(const oxvdb_grid_i64 *grid,
+                                            const char *key,
+                                            double *value_out);
+
+/**
+ * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i64_meta_get_bool(const oxvdb_grid_i64 *grid,
+                                          const char *key,
+                                          bool *value_out);
+
+/**
+ * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i64_meta_get_vec3d(const oxvdb_grid_i64 *grid,
+                                           const char *key,
+                                           oxvdb_vec3d *value_out);
+
+/**
+ * Copies the string value of metadata `key` into `buf` (see "Strings
+ * out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+ * NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
  * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_i32_meta_get_string(const oxvdb_grid_i32 *grid,
+oxvdb_status oxvdb_grid_i64_meta_get_string(const oxvdb_grid_i64 *grid,
                                             const char *key,
                                             char *buf,
                                             size_t capacity,
                                             size_t *len_out);
 
 /**
- * The type of metadata `key` (an `oxvdb_meta_type`), or OXVDB_STATUS_NOT_FOUND.
+ * The type of metadata `key` (an `oxvdb_meta_type`), or
+ * OXVDB_STATUS_NOT_FOUND.
  *
  * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_i32_meta_type(const oxvdb_grid_i32 *grid,
+oxvdb_status oxvdb_grid_i64_meta_type(const oxvdb_grid_i64 *grid,
                                       const char *key,
                                       uint32_t *type_out);
-
-/**
- * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid`.
- */
-oxvdb_status oxvdb_grid_i32_meta_remove(oxvdb_grid_i32 *grid, const char *key);
 
 /**
  * Number of metadata entries.
  *
  * Ownership: borrows `grid` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_i32_meta_count(const oxvdb_grid_i32 *grid, size_t *count_out);
+oxvdb_status oxvdb_grid_i64_meta_count(const oxvdb_grid_i64 *grid, size_t *count_out);
 
 /**
- * Copies the name of entry `index` (0 .. count-1, in bytewise name order) into
- * `buf`, as `_meta_get_string` copies values; a larger index fails with
- * OXVDB_STATUS_OUT_OF_RANGE.
+ * Copies the name of entry `meta_index` (0 .. count-1, in bytewise
+ * name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_i32_meta_key_at(const oxvdb_grid_i32 *grid,
-                                        size_t index,
+oxvdb_status oxvdb_grid_i64_meta_key_at(const oxvdb_grid_i64 *grid,
+                                        size_t meta_index,
                                         char *buf,
                                         size_t capacity,
                                         size_t *len_out);
@@ -4945,34 +5041,12 @@ oxvdb_status oxvdb_grid_i32_meta_key_at(const oxvdb_grid_i32 *grid,
 oxvdb_status oxvdb_grid_i64_meta_set_int64(oxvdb_grid_i64 *grid, const char *key, int64_t value);
 
 /**
- * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_i64_meta_get_int64(const oxvdb_grid_i64 *grid,
-                                           const char *key,
-                                           int64_t *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a double value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
  * Threads: writes `grid` (not its tree: iterators and cursors stay valid).
  */
 oxvdb_status oxvdb_grid_i64_meta_set_double(oxvdb_grid_i64 *grid, const char *key, double value);
-
-/**
- * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_i64_meta_get_double(const oxvdb_grid_i64 *grid,
-                                            const char *key,
-                                            double *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a bool value, replacing any value there.
@@ -4983,17 +5057,6 @@ oxvdb_status oxvdb_grid_i64_meta_get_double(const oxvdb_grid_i64 *grid,
 oxvdb_status oxvdb_grid_i64_meta_set_bool(oxvdb_grid_i64 *grid, const char *key, bool value);
 
 /**
- * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_i64_meta_get_bool(const oxvdb_grid_i64 *grid,
-                                          const char *key,
-                                          bool *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a vec3d value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
@@ -5002,17 +5065,6 @@ oxvdb_status oxvdb_grid_i64_meta_get_bool(const oxvdb_grid_i64 *grid,
 oxvdb_status oxvdb_grid_i64_meta_set_vec3d(oxvdb_grid_i64 *grid,
                                            const char *key,
                                            oxvdb_vec3d value);
-
-/**
- * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_i64_meta_get_vec3d(const oxvdb_grid_i64 *grid,
-                                           const char *key,
-                                           oxvdb_vec3d *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
@@ -5026,56 +5078,102 @@ oxvdb_status oxvdb_grid_i64_meta_set_string(oxvdb_grid_i64 *grid,
                                             const char *value);
 
 /**
- * Copies the string value of metadata `key` into `buf` (see "Strings out" in
- * the conventions: `*len_out` is its length in bytes; `capacity` 0 with a NULL
- * `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+ * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid` (not its tree: iterators and cursors stay valid).
+ */
+oxvdb_status oxvdb_grid_i64_meta_remove(oxvdb_grid_i64 *grid,
+                                        const char *key);
+
+/**
+ * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_bool_meta_get_int64(const oxvdb_grid_bool *grid,
+                                            const char *key,
+                                            int64_t *value_out);
+
+/**
+ * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_bool_meta_get_double(const oxvdb_grid_bool *grid,
+                                             const char *key,
+                                             double *value_out);
+
+/**
+ * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_bool_meta_get_bool(const oxvdb_grid_bool *grid,
+                                           const char *key,
+                                           bool *value_out);
+
+/**
+ * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_bool_meta_get_vec3d(const oxvdb_grid_bool *grid,
+                                            const char *key,
+                                            oxvdb_vec3d *value_out);
+
+/**
+ * Copies the string value of metadata `key` into `buf` (see "Strings
+ * out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+ * NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
  * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_i64_meta_get_string(const oxvdb_grid_i64 *grid,
-                                            const char *key,
-                                            char *buf,
-                                            size_t capacity,
-                                            size_t *len_out);
+oxvdb_status oxvdb_grid_bool_meta_get_string(const oxvdb_grid_bool *grid,
+                                             const char *key,
+                                             char *buf,
+                                             size_t capacity,
+                                             size_t *len_out);
 
 /**
- * The type of metadata `key` (an `oxvdb_meta_type`), or OXVDB_STATUS_NOT_FOUND.
+ * The type of metadata `key` (an `oxvdb_meta_type`), or
+ * OXVDB_STATUS_NOT_FOUND.
  *
  * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_i64_meta_type(const oxvdb_grid_i64 *grid,
-                                      const char *key,
-                                      uint32_t *type_out);
-
-/**
- * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid`.
- */
-oxvdb_status oxvdb_grid_i64_meta_remove(oxvdb_grid_i64 *grid, const char *key);
+oxvdb_status oxvdb_grid_bool_meta_type(const oxvdb_grid_bool *grid,
+                                       const char *key,
+                                       uint32_t *type_out);
 
 /**
  * Number of metadata entries.
  *
  * Ownership: borrows `grid` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_i64_meta_count(const oxvdb_grid_i64 *grid, size_t *count_out);
+oxvdb_status oxvdb_grid_bool_meta_count(const oxvdb_grid_bool *grid, size_t *count_out);
 
 /**
- * Copies the name of entry `index` (0 .. count-1, in bytewise name order) into
- * `buf`, as `_meta_get_string` copies values; a larger index fails with
- * OXVDB_STATUS_OUT_OF_RANGE.
+ * Copies the name of entry `meta_index` (0 .. count-1, in bytewise
+ * name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_i64_meta_key_at(const oxvdb_grid_i64 *grid,
-                                        size_t index,
-                                        char *buf,
-                                        size_t capacity,
-                                        size_t *len_out);
+oxvdb_status oxvdb_grid_bool_meta_key_at(const oxvdb_grid_bool *grid,
+                                         size_t meta_index,
+                                         char *buf,
+                                         size_t capacity,
+                                         size_t *len_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a int64 value, replacing any value there.
@@ -5086,34 +5184,12 @@ oxvdb_status oxvdb_grid_i64_meta_key_at(const oxvdb_grid_i64 *grid,
 oxvdb_status oxvdb_grid_bool_meta_set_int64(oxvdb_grid_bool *grid, const char *key, int64_t value);
 
 /**
- * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_bool_meta_get_int64(const oxvdb_grid_bool *grid,
-                                            const char *key,
-                                            int64_t *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a double value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
  * Threads: writes `grid` (not its tree: iterators and cursors stay valid).
  */
 oxvdb_status oxvdb_grid_bool_meta_set_double(oxvdb_grid_bool *grid, const char *key, double value);
-
-/**
- * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_bool_meta_get_double(const oxvdb_grid_bool *grid,
-                                             const char *key,
-                                             double *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a bool value, replacing any value there.
@@ -5124,17 +5200,6 @@ oxvdb_status oxvdb_grid_bool_meta_get_double(const oxvdb_grid_bool *grid,
 oxvdb_status oxvdb_grid_bool_meta_set_bool(oxvdb_grid_bool *grid, const char *key, bool value);
 
 /**
- * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_bool_meta_get_bool(const oxvdb_grid_bool *grid,
-                                           const char *key,
-                                           bool *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a vec3d value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
@@ -5143,17 +5208,6 @@ oxvdb_status oxvdb_grid_bool_meta_get_bool(const oxvdb_grid_bool *grid,
 oxvdb_status oxvdb_grid_bool_meta_set_vec3d(oxvdb_grid_bool *grid,
                                             const char *key,
                                             oxvdb_vec3d value);
-
-/**
- * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_bool_meta_get_vec3d(const oxvdb_grid_bool *grid,
-                                            const char *key,
-                                            oxvdb_vec3d *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
@@ -5167,56 +5221,102 @@ oxvdb_status oxvdb_grid_bool_meta_set_string(oxvdb_grid_bool *grid,
                                              const char *value);
 
 /**
- * Copies the string value of metadata `key` into `buf` (see "Strings out" in
- * the conventions: `*len_out` is its length in bytes; `capacity` 0 with a NULL
- * `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+ * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid` (not its tree: iterators and cursors stay valid).
+ */
+oxvdb_status oxvdb_grid_bool_meta_remove(oxvdb_grid_bool *grid,
+                                         const char *key);
+
+/**
+ * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_vec3f_meta_get_int64(const oxvdb_grid_vec3f *grid,
+                                             const char *key,
+                                             int64_t *value_out);
+
+/**
+ * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_vec3f_meta_get_double(const oxvdb_grid_vec3f *grid,
+                                              const char *key,
+                                              double *value_out);
+
+/**
+ * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_vec3f_meta_get_bool(const oxvdb_grid_vec3f *grid,
+                                            const char *key,
+                                            bool *value_out);
+
+/**
+ * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_vec3f_meta_get_vec3d(const oxvdb_grid_vec3f *grid,
+                                             const char *key,
+                                             oxvdb_vec3d *value_out);
+
+/**
+ * Copies the string value of metadata `key` into `buf` (see "Strings
+ * out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+ * NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
  * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_bool_meta_get_string(const oxvdb_grid_bool *grid,
-                                             const char *key,
-                                             char *buf,
-                                             size_t capacity,
-                                             size_t *len_out);
+oxvdb_status oxvdb_grid_vec3f_meta_get_string(const oxvdb_grid_vec3f *grid,
+                                              const char *key,
+                                              char *buf,
+                                              size_t capacity,
+                                              size_t *len_out);
 
 /**
- * The type of metadata `key` (an `oxvdb_meta_type`), or OXVDB_STATUS_NOT_FOUND.
+ * The type of metadata `key` (an `oxvdb_meta_type`), or
+ * OXVDB_STATUS_NOT_FOUND.
  *
  * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_bool_meta_type(const oxvdb_grid_bool *grid,
-                                       const char *key,
-                                       uint32_t *type_out);
-
-/**
- * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid`.
- */
-oxvdb_status oxvdb_grid_bool_meta_remove(oxvdb_grid_bool *grid, const char *key);
+oxvdb_status oxvdb_grid_vec3f_meta_type(const oxvdb_grid_vec3f *grid,
+                                        const char *key,
+                                        uint32_t *type_out);
 
 /**
  * Number of metadata entries.
  *
  * Ownership: borrows `grid` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_bool_meta_count(const oxvdb_grid_bool *grid, size_t *count_out);
+oxvdb_status oxvdb_grid_vec3f_meta_count(const oxvdb_grid_vec3f *grid, size_t *count_out);
 
 /**
- * Copies the name of entry `index` (0 .. count-1, in bytewise name order) into
- * `buf`, as `_meta_get_string` copies values; a larger index fails with
- * OXVDB_STATUS_OUT_OF_RANGE.
+ * Copies the name of entry `meta_index` (0 .. count-1, in bytewise
+ * name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_bool_meta_key_at(const oxvdb_grid_bool *grid,
-                                         size_t index,
-                                         char *buf,
-                                         size_t capacity,
-                                         size_t *len_out);
+oxvdb_status oxvdb_grid_vec3f_meta_key_at(const oxvdb_grid_vec3f *grid,
+                                          size_t meta_index,
+                                          char *buf,
+                                          size_t capacity,
+                                          size_t *len_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a int64 value, replacing any value there.
@@ -5229,17 +5329,6 @@ oxvdb_status oxvdb_grid_vec3f_meta_set_int64(oxvdb_grid_vec3f *grid,
                                              int64_t value);
 
 /**
- * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_vec3f_meta_get_int64(const oxvdb_grid_vec3f *grid,
-                                             const char *key,
-                                             int64_t *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a double value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
@@ -5250,34 +5339,12 @@ oxvdb_status oxvdb_grid_vec3f_meta_set_double(oxvdb_grid_vec3f *grid,
                                               double value);
 
 /**
- * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_vec3f_meta_get_double(const oxvdb_grid_vec3f *grid,
-                                              const char *key,
-                                              double *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a bool value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
  * Threads: writes `grid` (not its tree: iterators and cursors stay valid).
  */
 oxvdb_status oxvdb_grid_vec3f_meta_set_bool(oxvdb_grid_vec3f *grid, const char *key, bool value);
-
-/**
- * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_vec3f_meta_get_bool(const oxvdb_grid_vec3f *grid,
-                                            const char *key,
-                                            bool *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a vec3d value, replacing any value there.
@@ -5288,17 +5355,6 @@ oxvdb_status oxvdb_grid_vec3f_meta_get_bool(const oxvdb_grid_vec3f *grid,
 oxvdb_status oxvdb_grid_vec3f_meta_set_vec3d(oxvdb_grid_vec3f *grid,
                                              const char *key,
                                              oxvdb_vec3d value);
-
-/**
- * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_vec3f_meta_get_vec3d(const oxvdb_grid_vec3f *grid,
-                                             const char *key,
-                                             oxvdb_vec3d *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
@@ -5312,56 +5368,102 @@ oxvdb_status oxvdb_grid_vec3f_meta_set_string(oxvdb_grid_vec3f *grid,
                                               const char *value);
 
 /**
- * Copies the string value of metadata `key` into `buf` (see "Strings out" in
- * the conventions: `*len_out` is its length in bytes; `capacity` 0 with a NULL
- * `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+ * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid` (not its tree: iterators and cursors stay valid).
+ */
+oxvdb_status oxvdb_grid_vec3f_meta_remove(oxvdb_grid_vec3f *grid,
+                                          const char *key);
+
+/**
+ * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_mask_meta_get_int64(const oxvdb_grid_mask *grid,
+                                            const char *key,
+                                            int64_t *value_out);
+
+/**
+ * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_mask_meta_get_double(const oxvdb_grid_mask *grid,
+                                             const char *key,
+                                             double *value_out);
+
+/**
+ * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_mask_meta_get_bool(const oxvdb_grid_mask *grid,
+                                           const char *key,
+                                           bool *value_out);
+
+/**
+ * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_mask_meta_get_vec3d(const oxvdb_grid_mask *grid,
+                                            const char *key,
+                                            oxvdb_vec3d *value_out);
+
+/**
+ * Copies the string value of metadata `key` into `buf` (see "Strings
+ * out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+ * NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
  * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_vec3f_meta_get_string(const oxvdb_grid_vec3f *grid,
-                                              const char *key,
-                                              char *buf,
-                                              size_t capacity,
-                                              size_t *len_out);
+oxvdb_status oxvdb_grid_mask_meta_get_string(const oxvdb_grid_mask *grid,
+                                             const char *key,
+                                             char *buf,
+                                             size_t capacity,
+                                             size_t *len_out);
 
 /**
- * The type of metadata `key` (an `oxvdb_meta_type`), or OXVDB_STATUS_NOT_FOUND.
+ * The type of metadata `key` (an `oxvdb_meta_type`), or
+ * OXVDB_STATUS_NOT_FOUND.
  *
  * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_vec3f_meta_type(const oxvdb_grid_vec3f *grid,
-                                        const char *key,
-                                        uint32_t *type_out);
-
-/**
- * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid`.
- */
-oxvdb_status oxvdb_grid_vec3f_meta_remove(oxvdb_grid_vec3f *grid, const char *key);
+oxvdb_status oxvdb_grid_mask_meta_type(const oxvdb_grid_mask *grid,
+                                       const char *key,
+                                       uint32_t *type_out);
 
 /**
  * Number of metadata entries.
  *
  * Ownership: borrows `grid` for the call. Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_vec3f_meta_count(const oxvdb_grid_vec3f *grid, size_t *count_out);
+oxvdb_status oxvdb_grid_mask_meta_count(const oxvdb_grid_mask *grid, size_t *count_out);
 
 /**
- * Copies the name of entry `index` (0 .. count-1, in bytewise name order) into
- * `buf`, as `_meta_get_string` copies values; a larger index fails with
- * OXVDB_STATUS_OUT_OF_RANGE.
+ * Copies the name of entry `meta_index` (0 .. count-1, in bytewise
+ * name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE.
  *
  * Ownership: borrows everything for the call; `buf` stays the caller's.
  * Threads: reads `grid`.
  */
-oxvdb_status oxvdb_grid_vec3f_meta_key_at(const oxvdb_grid_vec3f *grid,
-                                          size_t index,
-                                          char *buf,
-                                          size_t capacity,
-                                          size_t *len_out);
+oxvdb_status oxvdb_grid_mask_meta_key_at(const oxvdb_grid_mask *grid,
+                                         size_t meta_index,
+                                         char *buf,
+                                         size_t capacity,
+                                         size_t *len_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a int64 value, replacing any value there.
@@ -5372,34 +5474,12 @@ oxvdb_status oxvdb_grid_vec3f_meta_key_at(const oxvdb_grid_vec3f *grid,
 oxvdb_status oxvdb_grid_mask_meta_set_int64(oxvdb_grid_mask *grid, const char *key, int64_t value);
 
 /**
- * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_mask_meta_get_int64(const oxvdb_grid_mask *grid,
-                                            const char *key,
-                                            int64_t *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a double value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
  * Threads: writes `grid` (not its tree: iterators and cursors stay valid).
  */
 oxvdb_status oxvdb_grid_mask_meta_set_double(oxvdb_grid_mask *grid, const char *key, double value);
-
-/**
- * The double value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_mask_meta_get_double(const oxvdb_grid_mask *grid,
-                                             const char *key,
-                                             double *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a bool value, replacing any value there.
@@ -5410,17 +5490,6 @@ oxvdb_status oxvdb_grid_mask_meta_get_double(const oxvdb_grid_mask *grid,
 oxvdb_status oxvdb_grid_mask_meta_set_bool(oxvdb_grid_mask *grid, const char *key, bool value);
 
 /**
- * The bool value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_mask_meta_get_bool(const oxvdb_grid_mask *grid,
-                                           const char *key,
-                                           bool *value_out);
-
-/**
  * Sets metadata `key` (UTF-8) to a vec3d value, replacing any value there.
  *
  * Ownership: copies `key` and the value; the caller keeps them.
@@ -5429,17 +5498,6 @@ oxvdb_status oxvdb_grid_mask_meta_get_bool(const oxvdb_grid_mask *grid,
 oxvdb_status oxvdb_grid_mask_meta_set_vec3d(oxvdb_grid_mask *grid,
                                             const char *key,
                                             oxvdb_vec3d value);
-
-/**
- * The vec3d value of metadata `key`: OXVDB_STATUS_NOT_FOUND if
- * there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
- * `oxvdb_meta_type` for the widening reads).
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_mask_meta_get_vec3d(const oxvdb_grid_mask *grid,
-                                            const char *key,
-                                            oxvdb_vec3d *value_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
@@ -5453,56 +5511,12 @@ oxvdb_status oxvdb_grid_mask_meta_set_string(oxvdb_grid_mask *grid,
                                              const char *value);
 
 /**
- * Copies the string value of metadata `key` into `buf` (see "Strings out" in
- * the conventions: `*len_out` is its length in bytes; `capacity` 0 with a NULL
- * `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
- * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
- *
- * Ownership: borrows everything for the call; `buf` stays the caller's.
- * Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_mask_meta_get_string(const oxvdb_grid_mask *grid,
-                                             const char *key,
-                                             char *buf,
-                                             size_t capacity,
-                                             size_t *len_out);
-
-/**
- * The type of metadata `key` (an `oxvdb_meta_type`), or OXVDB_STATUS_NOT_FOUND.
- *
- * Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_mask_meta_type(const oxvdb_grid_mask *grid,
-                                       const char *key,
-                                       uint32_t *type_out);
-
-/**
  * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
  *
- * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid`.
+ * Ownership: borrows `grid` and `key` for the call. Threads: writes `grid` (not its tree: iterators and cursors stay valid).
  */
-oxvdb_status oxvdb_grid_mask_meta_remove(oxvdb_grid_mask *grid, const char *key);
-
-/**
- * Number of metadata entries.
- *
- * Ownership: borrows `grid` for the call. Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_mask_meta_count(const oxvdb_grid_mask *grid, size_t *count_out);
-
-/**
- * Copies the name of entry `index` (0 .. count-1, in bytewise name order) into
- * `buf`, as `_meta_get_string` copies values; a larger index fails with
- * OXVDB_STATUS_OUT_OF_RANGE.
- *
- * Ownership: borrows everything for the call; `buf` stays the caller's.
- * Threads: reads `grid`.
- */
-oxvdb_status oxvdb_grid_mask_meta_key_at(const oxvdb_grid_mask *grid,
-                                         size_t index,
-                                         char *buf,
-                                         size_t capacity,
-                                         size_t *len_out);
+oxvdb_status oxvdb_grid_mask_meta_remove(oxvdb_grid_mask *grid,
+                                         const char *key);
 
 #ifdef __cplusplus
 }  // extern "C"

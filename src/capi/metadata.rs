@@ -1,5 +1,7 @@
-//! Grid metadata: the `oxvdb_grid_*_meta_*` functions over the engine grid's `MetaMap`
-//! (typed values by UTF-8 name, as OpenVDB's `MetaMap`; what `.vdb` files carry).
+//! Metadata: typed values by UTF-8 name, as OpenVDB's `MetaMap`; what `.vdb` files
+//! carry. The `_meta_*` functions of every receiver (grids here; files, grids in a file
+//! and file writers in `file.rs` and `file_writer.rs`) are stamped by the two macros
+//! below, over one function per receiver that checks its handle and yields its map.
 
 use std::ffi::c_char;
 
@@ -43,7 +45,7 @@ pub enum oxvdb_meta_type {
     OXVDB_META_TYPE_OTHER = 9,
 }
 
-fn meta_type(v: &MetaValue) -> oxvdb_meta_type {
+pub(crate) fn meta_type(v: &MetaValue) -> oxvdb_meta_type {
     use oxvdb_meta_type::*;
     match v {
         MetaValue::String(_) => OXVDB_META_TYPE_STRING,
@@ -60,13 +62,13 @@ fn meta_type(v: &MetaValue) -> oxvdb_meta_type {
 }
 
 /// The value named `key`, or `NOT_FOUND`.
-fn get<'a>(meta: &'a MetaMap, key: &str) -> Result<&'a MetaValue, Error> {
+pub(crate) fn get<'a>(meta: &'a MetaMap, key: &str) -> Result<&'a MetaValue, Error> {
     meta.get(key)
         .ok_or_else(|| Error::new(OXVDB_STATUS_NOT_FOUND, format!("no metadata \"{key}\"")))
 }
 
 /// The value named `key` read as a C type by `read`, or `NOT_FOUND` / `TYPE_MISMATCH`.
-fn typed<'a, V>(
+pub(crate) fn typed<'a, V>(
     meta: &'a MetaMap,
     key: &str,
     want: &str,
@@ -84,7 +86,7 @@ fn typed<'a, V>(
     })
 }
 
-fn as_vec3d(v: &MetaValue) -> Option<oxvdb_vec3d> {
+pub(crate) fn as_vec3d(v: &MetaValue) -> Option<oxvdb_vec3d> {
     match v {
         MetaValue::Vec3d(d) => Some((*d).into()),
         MetaValue::Vec3s(s) => Some(s.as_dvec3().into()),
@@ -94,7 +96,7 @@ fn as_vec3d(v: &MetaValue) -> Option<oxvdb_vec3d> {
 }
 
 /// A C metadata value argument.
-trait MetaInput {
+pub(crate) trait MetaInput {
     /// The value to store.
     ///
     /// # Safety
@@ -130,90 +132,27 @@ meta_input!(i64);
 meta_input!(f64);
 meta_input!(bool);
 
-/// Stamps the setter and getter of one metadata type for one grid type.
-macro_rules! metadata_typed {
-    ($s:ident, $name:ident, $c:ty, $read:expr) => { paste::paste! {
-        #[doc = concat!(" Sets metadata `key` (UTF-8) to a ", stringify!($name), " value, replacing any value there.")]
-        ///
-        /// Ownership: copies `key` and the value; the caller keeps them.
-        /// Threads: writes `grid` (not its tree: iterators and cursors stay valid).
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn [<oxvdb_grid_ $s _meta_set_ $name>](
-            grid: *mut super::grid::[<oxvdb_grid_ $s>],
-            key: *const c_char,
-            value: $c,
-        ) -> oxvdb_status {
-            boundary(|| {
-                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let (mut g, key, value) = unsafe {
-                    (body_mut(grid, "grid")?, utf8(key, "key")?, value.into_meta()?)
-                };
-                g.grid.metadata.insert(key, value);
-                Ok(())
-            })
-        }
+/// Stamps the metadata reads of one receiver: `oxvdb_<obj>_meta_get_int64` ... `_meta_key_at`.
+/// `($($p: $pt),+)` are the receiver's leading parameters, `$recv` names them in the docs,
+/// `$whose` says whose metadata it is, and `$meta` is an `unsafe fn` of the parameters that
+/// checks them (header rules 1 and 2) and yields the `&MetaMap`.
+macro_rules! meta_read_api {
+    ($obj:ident, ($($p:ident: $pt:ty),+), $recv:literal, $whose:literal, $meta:path) => { paste::paste! {
+        $crate::capi::metadata::meta_read_api!(@typed $obj, ($($p: $pt),+), $recv, $whose, $meta, int64, i64, MetaValue::as_i64);
+        $crate::capi::metadata::meta_read_api!(@typed $obj, ($($p: $pt),+), $recv, $whose, $meta, double, f64, MetaValue::as_f64);
+        $crate::capi::metadata::meta_read_api!(@typed $obj, ($($p: $pt),+), $recv, $whose, $meta, bool, bool, MetaValue::as_bool);
+        $crate::capi::metadata::meta_read_api!(@typed $obj, ($($p: $pt),+), $recv, $whose, $meta, vec3d, oxvdb_vec3d, $crate::capi::metadata::as_vec3d);
 
-        #[doc = concat!(" The ", stringify!($name), " value of metadata `key`: OXVDB_STATUS_NOT_FOUND if")]
-        /// there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
-        /// `oxvdb_meta_type` for the widening reads).
-        ///
-        /// Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn [<oxvdb_grid_ $s _meta_get_ $name>](
-            grid: *const super::grid::[<oxvdb_grid_ $s>],
-            key: *const c_char,
-            value_out: *mut $c,
-        ) -> oxvdb_status {
-            boundary(|| {
-                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let (g, key, out) = unsafe {
-                    (body_ref(grid, "grid")?, utf8(key, "key")?, Out::new(value_out, "value_out")?)
-                };
-                out.write(typed(&g.grid.metadata, key, stringify!($name), $read)?);
-                Ok(())
-            })
-        }
-    }};
-}
-
-macro_rules! metadata_api {
-    ($s:ident, $t:ty, $v:ty, $e:ty, $what:literal) => { paste::paste! {
-        metadata_typed!($s, int64, i64, MetaValue::as_i64);
-        metadata_typed!($s, double, f64, MetaValue::as_f64);
-        metadata_typed!($s, bool, bool, MetaValue::as_bool);
-        metadata_typed!($s, vec3d, oxvdb_vec3d, as_vec3d);
-
-        /// Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
-        /// any value there; invalid UTF-8 fails with OXVDB_STATUS_INVALID_ARGUMENT.
-        ///
-        /// Ownership: copies `key` and `value`; the caller keeps them.
-        /// Threads: writes `grid` (not its tree: iterators and cursors stay valid).
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn [<oxvdb_grid_ $s _meta_set_string>](
-            grid: *mut super::grid::[<oxvdb_grid_ $s>],
-            key: *const c_char,
-            value: *const c_char,
-        ) -> oxvdb_status {
-            boundary(|| {
-                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let (mut g, key, value) = unsafe {
-                    (body_mut(grid, "grid")?, utf8(key, "key")?, value.into_meta()?)
-                };
-                g.grid.metadata.insert(key, value);
-                Ok(())
-            })
-        }
-
-        /// Copies the string value of metadata `key` into `buf` (see "Strings out" in
-        /// the conventions: `*len_out` is its length in bytes; `capacity` 0 with a NULL
-        /// `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+        #[doc = concat!(" Copies the string value of metadata `key`", $whose, " into `buf` (see \"Strings")]
+        /// out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+        /// NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
         /// key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
         ///
         /// Ownership: borrows everything for the call; `buf` stays the caller's.
-        /// Threads: reads `grid`.
+        #[doc = concat!(" Threads: reads ", $recv, ".")]
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn [<oxvdb_grid_ $s _meta_get_string>](
-            grid: *const super::grid::[<oxvdb_grid_ $s>],
+        pub unsafe extern "C" fn [<oxvdb_ $obj _meta_get_string>](
+            $($p: $pt,)+
             key: *const c_char,
             buf: *mut c_char,
             capacity: usize,
@@ -221,92 +160,221 @@ macro_rules! metadata_api {
         ) -> oxvdb_status {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let (g, key) = unsafe { (body_ref(grid, "grid")?, utf8(key, "key")?) };
-                let s = typed(&g.grid.metadata, key, "string", MetaValue::as_str)?;
+                let (meta, key) = unsafe { ($meta($($p),+)?, utf8(key, "key")?) };
+                let s = $crate::capi::metadata::typed(meta, key, "string", MetaValue::as_str)?;
                 // SAFETY: header rule 1: `buf` holds `capacity` bytes, `len_out` is valid.
                 unsafe { copy_str(s, buf, capacity, len_out) }
             })
         }
 
-        /// The type of metadata `key` (an `oxvdb_meta_type`), or OXVDB_STATUS_NOT_FOUND.
+        #[doc = concat!(" The type of metadata `key`", $whose, " (an `oxvdb_meta_type`), or")]
+        /// OXVDB_STATUS_NOT_FOUND.
         ///
-        /// Ownership: borrows `grid` and `key` for the call. Threads: reads `grid`.
+        #[doc = concat!(" Ownership: borrows ", $recv, " and `key` for the call. Threads: reads ", $recv, ".")]
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn [<oxvdb_grid_ $s _meta_type>](
-            grid: *const super::grid::[<oxvdb_grid_ $s>],
+        pub unsafe extern "C" fn [<oxvdb_ $obj _meta_type>](
+            $($p: $pt,)+
             key: *const c_char,
             type_out: *mut u32,
         ) -> oxvdb_status {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let (g, key, out) = unsafe {
-                    (body_ref(grid, "grid")?, utf8(key, "key")?, Out::new(type_out, "type_out")?)
+                let (meta, key, out) = unsafe {
+                    ($meta($($p),+)?, utf8(key, "key")?, Out::new(type_out, "type_out")?)
                 };
-                out.write(meta_type(get(&g.grid.metadata, key)?) as u32);
+                out.write($crate::capi::metadata::meta_type($crate::capi::metadata::get(meta, key)?) as u32);
                 Ok(())
             })
         }
 
-        /// Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
+        #[doc = concat!(" Number of metadata entries", $whose, ".")]
         ///
-        /// Ownership: borrows `grid` and `key` for the call. Threads: writes `grid`.
+        #[doc = concat!(" Ownership: borrows ", $recv, " for the call. Threads: reads ", $recv, ".")]
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn [<oxvdb_grid_ $s _meta_remove>](
-            grid: *mut super::grid::[<oxvdb_grid_ $s>],
-            key: *const c_char,
-        ) -> oxvdb_status {
-            boundary(|| {
-                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let (mut g, key) = unsafe { (body_mut(grid, "grid")?, utf8(key, "key")?) };
-                g.grid.metadata.remove(key).map(drop).ok_or_else(|| {
-                    Error::new(OXVDB_STATUS_NOT_FOUND, format!("no metadata \"{key}\""))
-                })
-            })
-        }
-
-        /// Number of metadata entries.
-        ///
-        /// Ownership: borrows `grid` for the call. Threads: reads `grid`.
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn [<oxvdb_grid_ $s _meta_count>](
-            grid: *const super::grid::[<oxvdb_grid_ $s>],
+        pub unsafe extern "C" fn [<oxvdb_ $obj _meta_count>](
+            $($p: $pt,)+
             count_out: *mut usize,
         ) -> oxvdb_status {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let (g, out) = unsafe { (body_ref(grid, "grid")?, Out::new(count_out, "count_out")?) };
-                out.write(g.grid.metadata.len());
+                let (meta, out) = unsafe { ($meta($($p),+)?, Out::new(count_out, "count_out")?) };
+                out.write(meta.len());
                 Ok(())
             })
         }
 
-        /// Copies the name of entry `index` (0 .. count-1, in bytewise name order) into
-        /// `buf`, as `_meta_get_string` copies values; a larger index fails with
-        /// OXVDB_STATUS_OUT_OF_RANGE.
+        #[doc = concat!(" Copies the name of entry `meta_index`", $whose, " (0 .. count-1, in bytewise")]
+        /// name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+        /// with OXVDB_STATUS_OUT_OF_RANGE.
         ///
         /// Ownership: borrows everything for the call; `buf` stays the caller's.
-        /// Threads: reads `grid`.
+        #[doc = concat!(" Threads: reads ", $recv, ".")]
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn [<oxvdb_grid_ $s _meta_key_at>](
-            grid: *const super::grid::[<oxvdb_grid_ $s>],
-            index: usize,
+        pub unsafe extern "C" fn [<oxvdb_ $obj _meta_key_at>](
+            $($p: $pt,)+
+            meta_index: usize,
             buf: *mut c_char,
             capacity: usize,
             len_out: *mut usize,
         ) -> oxvdb_status {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let g = unsafe { body_ref(grid, "grid")? };
-                let meta = &g.grid.metadata;
-                let (key, _) = meta.iter().nth(index).ok_or_else(|| Error::new(
-                    OXVDB_STATUS_OUT_OF_RANGE,
-                    format!("metadata index {index} is past the last entry ({} entries)", meta.len()),
-                ))?;
+                let meta = unsafe { $meta($($p),+)? };
+                let key = $crate::capi::metadata::key_at(meta, meta_index)?;
                 // SAFETY: header rule 1: `buf` holds `capacity` bytes, `len_out` is valid.
                 unsafe { copy_str(key, buf, capacity, len_out) }
             })
         }
     }};
+    (@typed $obj:ident, ($($p:ident: $pt:ty),+), $recv:literal, $whose:literal, $meta:path, $name:ident, $c:ty, $read:expr) => { paste::paste! {
+        #[doc = concat!(" The ", stringify!($name), " value of metadata `key`", $whose, ": OXVDB_STATUS_NOT_FOUND")]
+        /// if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+        /// `oxvdb_meta_type` for the widening reads).
+        ///
+        #[doc = concat!(" Ownership: borrows ", $recv, " and `key` for the call. Threads: reads ", $recv, ".")]
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_ $obj _meta_get_ $name>](
+            $($p: $pt,)+
+            key: *const c_char,
+            value_out: *mut $c,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (meta, key, out) = unsafe {
+                    ($meta($($p),+)?, utf8(key, "key")?, Out::new(value_out, "value_out")?)
+                };
+                out.write($crate::capi::metadata::typed(meta, key, stringify!($name), $read)?);
+                Ok(())
+            })
+        }
+    }};
+}
+pub(crate) use meta_read_api;
+
+/// Stamps the metadata writes of one receiver: `oxvdb_<obj>_meta_set_int64` ...
+/// `_meta_set_string` and `_meta_remove`. As [`meta_read_api`], with `$threads` the
+/// Threads line and `$with` an `unsafe fn(params, f)` that checks the parameters and
+/// runs `f` on the `&mut MetaMap`.
+macro_rules! meta_write_api {
+    ($obj:ident, ($($p:ident: $pt:ty),+), $recv:literal, $threads:literal, $with:path) => { paste::paste! {
+        $crate::capi::metadata::meta_write_api!(@typed $obj, ($($p: $pt),+), $threads, $with, int64, i64);
+        $crate::capi::metadata::meta_write_api!(@typed $obj, ($($p: $pt),+), $threads, $with, double, f64);
+        $crate::capi::metadata::meta_write_api!(@typed $obj, ($($p: $pt),+), $threads, $with, bool, bool);
+        $crate::capi::metadata::meta_write_api!(@typed $obj, ($($p: $pt),+), $threads, $with, vec3d, oxvdb_vec3d);
+
+        /// Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
+        /// any value there; invalid UTF-8 fails with OXVDB_STATUS_INVALID_ARGUMENT.
+        ///
+        /// Ownership: copies `key` and `value`; the caller keeps them.
+        #[doc = concat!(" Threads: ", $threads)]
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_ $obj _meta_set_string>](
+            $($p: $pt,)+
+            key: *const c_char,
+            value: *const c_char,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                unsafe {
+                    $with($($p,)+ |meta| {
+                        meta.insert(utf8(key, "key")?, $crate::capi::metadata::MetaInput::into_meta(value)?);
+                        Ok(())
+                    })
+                }
+            })
+        }
+
+        /// Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
+        ///
+        #[doc = concat!(" Ownership: borrows ", $recv, " and `key` for the call. Threads: ", $threads)]
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_ $obj _meta_remove>](
+            $($p: $pt,)+
+            key: *const c_char,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                unsafe {
+                    $with($($p,)+ |meta| {
+                        let key = utf8(key, "key")?;
+                        meta.remove(key).map(drop).ok_or_else(|| {
+                            Error::new(OXVDB_STATUS_NOT_FOUND, format!("no metadata \"{key}\""))
+                        })
+                    })
+                }
+            })
+        }
+    }};
+    (@typed $obj:ident, ($($p:ident: $pt:ty),+), $threads:literal, $with:path, $name:ident, $c:ty) => { paste::paste! {
+        #[doc = concat!(" Sets metadata `key` (UTF-8) to a ", stringify!($name), " value, replacing any value there.")]
+        ///
+        /// Ownership: copies `key` and the value; the caller keeps them.
+        #[doc = concat!(" Threads: ", $threads)]
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_ $obj _meta_set_ $name>](
+            $($p: $pt,)+
+            key: *const c_char,
+            value: $c,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                unsafe {
+                    $with($($p,)+ |meta| {
+                        meta.insert(utf8(key, "key")?, $crate::capi::metadata::MetaInput::into_meta(value)?);
+                        Ok(())
+                    })
+                }
+            })
+        }
+    }};
+}
+pub(crate) use meta_write_api;
+
+/// The name of entry `index` in name order, or `OUT_OF_RANGE`.
+pub(crate) fn key_at(meta: &MetaMap, index: usize) -> Result<&str, Error> {
+    meta.iter().nth(index).map(|(key, _)| key).ok_or_else(|| {
+        Error::new(
+            OXVDB_STATUS_OUT_OF_RANGE,
+            format!(
+                "metadata index {index} is past the last entry ({} entries)",
+                meta.len()
+            ),
+        )
+    })
 }
 
-for_each_value_type!(metadata_api);
+macro_rules! grid_metadata_api {
+    ($s:ident, $t:ty, $v:ty, $e:ty, $what:literal) => { paste::paste! {
+        /// The metadata of a grid handle, checked.
+        ///
+        /// # Safety
+        /// Header rules 1 and 2.
+        unsafe fn [<grid_meta_ $s>]<'a>(grid: *const super::grid::[<oxvdb_grid_ $s>]) -> Result<&'a MetaMap, Error> {
+            // SAFETY: forwarded from the caller.
+            Ok(&unsafe { body_ref(grid, "grid")? }.grid.metadata)
+        }
+
+        /// Runs `f` on the metadata of a grid handle, checked, borrowed exclusively.
+        ///
+        /// # Safety
+        /// Header rules 1 and 2; nothing else uses the grid meanwhile (rule 3).
+        unsafe fn [<grid_meta_mut_ $s>](
+            grid: *mut super::grid::[<oxvdb_grid_ $s>],
+            f: impl FnOnce(&mut MetaMap) -> Result<(), Error>,
+        ) -> Result<(), Error> {
+            // SAFETY: forwarded from the caller.
+            f(&mut unsafe { body_mut(grid, "grid")? }.grid.metadata)
+        }
+
+        meta_read_api!([<grid_ $s>], (grid: *const super::grid::[<oxvdb_grid_ $s>]), "`grid`", "", [<grid_meta_ $s>]);
+        meta_write_api!(
+            [<grid_ $s>],
+            (grid: *mut super::grid::[<oxvdb_grid_ $s>]),
+            "`grid`",
+            "writes `grid` (not its tree: iterators and cursors stay valid).",
+            [<grid_meta_mut_ $s>]
+        );
+    }};
+}
+
+for_each_value_type!(grid_metadata_api);
