@@ -20,8 +20,8 @@ CXX17 := -std=c++17 $(WARN)
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 DEPS := $(PREFIX)/include/oxvdb.h $(OXVDB_LIBDIR)/liboxvdb.so.0 check.h Makefile
 
-PROGRAMS := test_api_asan test_api test_threads_asan test_threads test_cpp_asan \
-	test_cpp smoke_static header_c99.o header_cpp17.o
+PROGRAMS := test_api_asan test_api test_threads_asan test_threads test_file_asan test_file \
+	test_cpp_asan test_cpp smoke_static header_c99.o header_cpp17.o
 
 .PHONY: all run bench cmake
 all: $(addprefix $(B)/,$(PROGRAMS)) cmake

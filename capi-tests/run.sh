@@ -30,7 +30,7 @@ symbols() {
   grep -E '^(#define|typedef|\}|enum) ' "$HEADER" | grep -vE '^(#define|typedef [a-z0-9_ ]+|typedef struct [a-z0-9_]+|\}|enum) (oxvdb_|OXVDB_)|^typedef struct \{$|^\}  //' \
     && { echo "^ header names without the prefix"; return 1; }
   # The tests call every export (preprocessed with the header hidden by its guard).
-  used=$({ $CC -E -DOXVDB_H $OXVDB_CFLAGS test_api.c test_threads.c smoke.c; $CXX -E -DOXVDB_H $OXVDB_CFLAGS test_cpp.cpp; } \
+  used=$({ $CC -E -DOXVDB_H $OXVDB_CFLAGS test_api.c test_threads.c test_file.c smoke.c; $CXX -E -DOXVDB_H $OXVDB_CFLAGS test_cpp.cpp; } \
     | grep -oE '\boxvdb_[a-z0-9_]+' | sort -u)
   missing=$(comm -23 <(echo "$exported") <(echo "$used"))
   [ -z "$missing" ] || { echo "exports no test calls:"; echo "$missing"; return 1; }
@@ -39,7 +39,8 @@ symbols() {
 
 asan() { ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 "$@"; }
 memcheck() {
-  valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect,possible \
+  valgrind -q --error-exitcode=99 --suppressions=valgrind.supp --leak-check=full \
+    --show-leak-kinds=definite,indirect,possible \
     --errors-for-leak-kinds=definite,indirect,possible "$@"
 }
 
@@ -47,9 +48,11 @@ step symbols symbols
 step header_c99_cpp17 test -f "$B/header_c99.o" -a -f "$B/header_cpp17.o"
 step test_api_asan asan "$B/test_api_asan"
 step test_threads_asan asan "$B/test_threads_asan"
+step test_file_asan asan "$B/test_file_asan" "$B"
 step test_cpp_asan asan "$B/test_cpp_asan"
 step test_api_valgrind memcheck "$B/test_api"
 step test_threads_valgrind memcheck "$B/test_threads"
+step test_file_valgrind memcheck "$B/test_file" "$B"
 step test_cpp_valgrind memcheck "$B/test_cpp"
 step smoke_static "$B/smoke_static"
 step smoke_cmake_shared "$B/cmake/smoke_cmake_shared"

@@ -25,16 +25,18 @@
  *   OXVDB_STATUS_NULL_POINTER. Arrays of n elements may be NULL when n == 0, and
  *   input and output arrays must not overlap. Strings are NUL-terminated UTF-8.
  *
- * Rule 2, handles. Grids, accessors, value iterators and leaf cursors are opaque
- *   handles: made by *_new (or *_clone), owned by the caller, freed with the
- *   matching *_free. *_free(NULL) does nothing. A handle is never reused after
- *   *_free: a later call with it (including a second *_free) fails with
- *   OXVDB_STATUS_FREED_HANDLE, a handle of another type with
- *   OXVDB_STATUS_WRONG_HANDLE_TYPE, and a pointer that is no handle, where its
- *   memory is readable, with OXVDB_STATUS_INVALID_HANDLE. (Each handle keeps a
- *   16-byte header allocated for the life of the process to make this possible.)
+ * Rule 2, handles. Grids, accessors, value iterators, leaf cursors, files and
+ *   file writers are opaque handles: made by *_new (or *_clone, oxvdb_file_open,
+ *   oxvdb_file_read_grid_*), owned by the caller, freed with the matching *_free.
+ *   *_free(NULL) does nothing. A handle is never reused after *_free: a later
+ *   call with it (including a second *_free) fails with OXVDB_STATUS_FREED_HANDLE,
+ *   a handle of another type with OXVDB_STATUS_WRONG_HANDLE_TYPE, and a pointer
+ *   that is no handle, where its memory is readable, with
+ *   OXVDB_STATUS_INVALID_HANDLE. (Each handle keeps a 16-byte header allocated
+ *   for the life of the process to make this possible.)
  *   Accessors, iterators and cursors refer to their grid: once it is freed their
  *   calls fail with OXVDB_STATUS_FREED_HANDLE; free them with their own *_free.
+ *   A file writer refers to the grids added to it in the same way.
  *
  * Rule 3, threads. A function either reads or writes a grid, as its comment says.
  *   - Reads of one grid may run concurrently from many threads.
@@ -44,6 +46,9 @@
  *     time; give each thread its own accessor (a leaf cursor's _count and _at are
  *     reads and may be shared).
  *   - Different grids are independent.
+ *   - Every call on a file (oxvdb_file) but _free may run concurrently with
+ *     others on it. A file writer is written by _add_grid_* and the setters, and
+ *     read by _write, which also reads the grids added to it.
  *
  * Rule 4, invalidation. Accessors stay valid across every change to their grid:
  *   operations that free nodes (clear, prune, fill, add_tile) bump the grid's
@@ -149,11 +154,11 @@ enum oxvdb_status
    */
   OXVDB_STATUS_SINGULAR_TRANSFORM = 12,
   /**
-   * No metadata under that key.
+   * No metadata under that key, or no grid of that name in the file.
    */
   OXVDB_STATUS_NOT_FOUND = 13,
   /**
-   * The metadata under that key has another type.
+   * The metadata under that key, or the grid read from a file, has another type.
    */
   OXVDB_STATUS_TYPE_MISMATCH = 14,
   /**
@@ -168,6 +173,21 @@ enum oxvdb_status
    * A caller's string buffer is too small for the string and its NUL.
    */
   OXVDB_STATUS_BUFFER_TOO_SMALL = 17,
+  /**
+   * The operating system failed to open, read, write or rename a file (a missing
+   * file, a missing directory, no permission, a full disk).
+   */
+  OXVDB_STATUS_IO = 18,
+  /**
+   * The file is not a VDB file, is truncated, or its data is inconsistent.
+   */
+  OXVDB_STATUS_CORRUPT_FILE = 19,
+  /**
+   * A valid VDB file with something this library does not read: a format version
+   * outside 222 to 225, a grid type other than the seven value types in a [5,4,3]
+   * tree, a non-linear transform, an unknown codec.
+   */
+  OXVDB_STATUS_UNSUPPORTED = 20,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -267,6 +287,89 @@ typedef uint32_t oxvdb_meta_type;
 #endif // __cplusplus
 
 /**
+ * The value type of a grid in a file, as `oxvdb_file_grid_type` reports it: the
+ * suffix of the `oxvdb_file_read_grid_*` function that reads it.
+ */
+enum oxvdb_value_type
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * `float` (OpenVDB's FloatGrid): read with `oxvdb_file_read_grid_f32`.
+   */
+  OXVDB_VALUE_TYPE_F32 = 0,
+  /**
+   * `double` (DoubleGrid): `_f64`.
+   */
+  OXVDB_VALUE_TYPE_F64 = 1,
+  /**
+   * `int32` (Int32Grid): `_i32`.
+   */
+  OXVDB_VALUE_TYPE_I32 = 2,
+  /**
+   * `int64` (Int64Grid): `_i64`.
+   */
+  OXVDB_VALUE_TYPE_I64 = 3,
+  /**
+   * `bool` (BoolGrid): `_bool`.
+   */
+  OXVDB_VALUE_TYPE_BOOL = 4,
+  /**
+   * `vec3s` (Vec3SGrid): `_vec3f`.
+   */
+  OXVDB_VALUE_TYPE_VEC3F = 5,
+  /**
+   * `mask` (MaskGrid): `_mask`.
+   */
+  OXVDB_VALUE_TYPE_MASK = 6,
+  /**
+   * A grid type this library does not read (another value type or tree shape);
+   * it can be listed, and its metadata read, but not the grid.
+   */
+  OXVDB_VALUE_TYPE_UNSUPPORTED = 7,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_value_type oxvdb_value_type;
+#else
+typedef uint32_t oxvdb_value_type;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * The codec of a file's value arrays, for `oxvdb_file_writer_write`. Passed as
+ * `uint32_t`; other values fail with OXVDB_STATUS_INVALID_ENUM. Every codec is written
+ * with OpenVDB's active-mask compression (inactive values are stored only where they
+ * cannot be rebuilt; lossless).
+ */
+enum oxvdb_compression
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Raw values.
+   */
+  OXVDB_COMPRESSION_NONE = 0,
+  /**
+   * zlib: small files, slow (OpenVDB's COMPRESS_ZIP).
+   */
+  OXVDB_COMPRESSION_ZIP = 1,
+  /**
+   * Blosc with LZ4: fast, nearly as small (OpenVDB's COMPRESS_BLOSC, its default).
+   */
+  OXVDB_COMPRESSION_BLOSC = 2,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_compression oxvdb_compression;
+#else
+typedef uint32_t oxvdb_compression;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A cached accessor of an `oxvdb_grid_bool`: remembers the nodes
  * of its last lookup so that nearby lookups skip the root (OpenVDB's
  * ValueAccessor).
@@ -335,6 +438,20 @@ typedef struct oxvdb_accessor_mask oxvdb_accessor_mask;
  * time; many accessors may read one grid from many threads at once.
  */
 typedef struct oxvdb_accessor_vec3f oxvdb_accessor_vec3f;
+
+/**
+ * An open `.vdb` file (OpenVDB's `io::File` after `open()`).
+ *
+ * Opaque: made by `oxvdb_file_open`, freed by `oxvdb_file_free`.
+ */
+typedef struct oxvdb_file oxvdb_file;
+
+/**
+ * A file writer: a list of grids and the file's metadata.
+ *
+ * Opaque: made by `oxvdb_file_writer_new`, freed by `oxvdb_file_writer_free`.
+ */
+typedef struct oxvdb_file_writer oxvdb_file_writer;
 
 /**
  * A grid of `bool` values (OpenVDB's BoolGrid).
@@ -1801,6 +1918,677 @@ const char *oxvdb_last_error_message(void);
  * Threads: may be called from any thread at any time.
  */
 const char *oxvdb_status_name(uint32_t status);
+
+/**
+ * Opens the `.vdb` file at `path` (UTF-8) and reads its header, file metadata and grid
+ * table; grids are read on request. Fails with OXVDB_STATUS_IO if the file cannot be
+ * opened or read (the message says why, e.g. that it does not exist),
+ * OXVDB_STATUS_CORRUPT_FILE if it is not a VDB file or its table is damaged, and
+ * OXVDB_STATUS_UNSUPPORTED for format versions outside 222 to 225.
+ *
+ * The `oxvdb_file_grid_*` and `oxvdb_file_read_grid_*` functions take a grid index,
+ * 0 .. count-1 in file order, and fail with OXVDB_STATUS_OUT_OF_RANGE past it. The
+ * `oxvdb_file_grid_meta_*` functions read a grid's metadata without its tree (once per
+ * grid; later calls reuse it), as OpenVDB's `readGridMetadata`.
+ *
+ * Ownership: `*file_out` is a new handle owned by the caller; free it with
+ * `oxvdb_file_free`. The file stays open until then. Threads: may run on any thread;
+ * every call on a file handle but `_free` may run concurrently with others on it (grid
+ * data reads take turns).
+ */
+oxvdb_status oxvdb_file_open(const char *path, oxvdb_file **file_out);
+
+/**
+ * Closes the file and frees the handle. NULL is a no-op. Grids read from the file are
+ * independent of it and stay valid.
+ *
+ * Ownership: takes `file`; the pointer is dead afterwards. Threads: nothing else may use
+ * the file meanwhile or afterwards.
+ */
+oxvdb_status oxvdb_file_free(oxvdb_file *file);
+
+/**
+ * Number of grids in the file.
+ *
+ * Ownership: borrows `file` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_count(const oxvdb_file *file, size_t *count_out);
+
+/**
+ * The index of the grid called `name` (UTF-8): the first grid of that name, or, where
+ * names repeat, OpenVDB's unique form `name[1]` for the second, `name[2]` for the
+ * third... `*found_out` tells whether there is one; `*index_out` is written only then.
+ *
+ * Ownership: borrows everything for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_find(const oxvdb_file *file,
+                             const char *name,
+                             size_t *index_out,
+                             bool *found_out);
+
+/**
+ * Copies the name of grid `index` (0 .. count-1, in file order) into `buf` (see
+ * "Strings out" in the conventions); a larger index fails with OXVDB_STATUS_OUT_OF_RANGE.
+ * Several grids may have one name (and a name may be empty).
+ *
+ * Ownership: borrows everything for the call; `buf` stays the caller's.
+ * Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_name(const oxvdb_file *file,
+                                  size_t index,
+                                  char *buf,
+                                  size_t capacity,
+                                  size_t *len_out);
+
+/**
+ * The value type of grid `index` (an `oxvdb_value_type`; OXVDB_VALUE_TYPE_UNSUPPORTED
+ * for a grid this library does not read); a larger index fails with
+ * OXVDB_STATUS_OUT_OF_RANGE.
+ *
+ * Ownership: borrows `file` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_type(const oxvdb_file *file, size_t index, uint32_t *type_out);
+
+/**
+ * Copies the value type name of grid `index` into `buf` (see "Strings out"): OpenVDB's
+ * name ("float", "double", "int32", "int64", "bool", "vec3s" or "mask"), or for a grid
+ * this library does not read, its tree type as stored (e.g. "Tree_vec3d_5_4_3").
+ *
+ * Ownership: borrows everything for the call; `buf` stays the caller's.
+ * Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_type_name(const oxvdb_file *file,
+                                       size_t index,
+                                       char *buf,
+                                       size_t capacity,
+                                       size_t *len_out);
+
+/**
+ * The smallest box holding every active voxel and tile of grid `index`, read from the
+ * grid's topology only (its leaf values are not read or decompressed).
+ * `*found_out` tells whether anything is active; `*bbox_out` is written only then.
+ * A larger index fails with OXVDB_STATUS_OUT_OF_RANGE, a damaged grid with
+ * OXVDB_STATUS_CORRUPT_FILE, a grid type this library does not read with
+ * OXVDB_STATUS_UNSUPPORTED.
+ *
+ * Ownership: borrows `file` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_active_bbox(const oxvdb_file *file,
+                                         size_t index,
+                                         oxvdb_bbox *bbox_out,
+                                         bool *found_out);
+
+/**
+ * The int64 value of metadata `key` of the file: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_meta_get_int64(const oxvdb_file *file, const char *key, int64_t *value_out);
+
+/**
+ * The double value of metadata `key` of the file: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_meta_get_double(const oxvdb_file *file, const char *key, double *value_out);
+
+/**
+ * The bool value of metadata `key` of the file: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_meta_get_bool(const oxvdb_file *file, const char *key, bool *value_out);
+
+/**
+ * The vec3d value of metadata `key` of the file: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_meta_get_vec3d(const oxvdb_file *file,
+                                       const char *key,
+                                       oxvdb_vec3d *value_out);
+
+/**
+ * Copies the string value of metadata `key` of the file into `buf` (see "Strings
+ * out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+ * NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+ * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
+ *
+ * Ownership: borrows everything for the call; `buf` stays the caller's.
+ * Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_meta_get_string(const oxvdb_file *file,
+                                        const char *key,
+                                        char *buf,
+                                        size_t capacity,
+                                        size_t *len_out);
+
+/**
+ * The type of metadata `key` of the file (an `oxvdb_meta_type`), or
+ * OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_meta_type(const oxvdb_file *file, const char *key, uint32_t *type_out);
+
+/**
+ * Number of metadata entries of the file.
+ *
+ * Ownership: borrows `file` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_meta_count(const oxvdb_file *file, size_t *count_out);
+
+/**
+ * Copies the name of entry `meta_index` of the file (0 .. count-1, in bytewise
+ * name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE.
+ *
+ * Ownership: borrows everything for the call; `buf` stays the caller's.
+ * Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_meta_key_at(const oxvdb_file *file,
+                                    size_t meta_index,
+                                    char *buf,
+                                    size_t capacity,
+                                    size_t *len_out);
+
+/**
+ * The int64 value of metadata `key` of grid `index`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_meta_get_int64(const oxvdb_file *file,
+                                            size_t index,
+                                            const char *key,
+                                            int64_t *value_out);
+
+/**
+ * The double value of metadata `key` of grid `index`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_meta_get_double(const oxvdb_file *file,
+                                             size_t index,
+                                             const char *key,
+                                             double *value_out);
+
+/**
+ * The bool value of metadata `key` of grid `index`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_meta_get_bool(const oxvdb_file *file,
+                                           size_t index,
+                                           const char *key,
+                                           bool *value_out);
+
+/**
+ * The vec3d value of metadata `key` of grid `index`: OXVDB_STATUS_NOT_FOUND
+ * if there is none, OXVDB_STATUS_TYPE_MISMATCH if it has another type (see
+ * `oxvdb_meta_type` for the widening reads).
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_meta_get_vec3d(const oxvdb_file *file,
+                                            size_t index,
+                                            const char *key,
+                                            oxvdb_vec3d *value_out);
+
+/**
+ * Copies the string value of metadata `key` of grid `index` into `buf` (see "Strings
+ * out" in the conventions: `*len_out` is its length in bytes; `capacity` 0 with a
+ * NULL `buf` asks for the length only). OXVDB_STATUS_NOT_FOUND if there is no such
+ * key, OXVDB_STATUS_TYPE_MISMATCH if it is not a string.
+ *
+ * Ownership: borrows everything for the call; `buf` stays the caller's.
+ * Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_meta_get_string(const oxvdb_file *file,
+                                             size_t index,
+                                             const char *key,
+                                             char *buf,
+                                             size_t capacity,
+                                             size_t *len_out);
+
+/**
+ * The type of metadata `key` of grid `index` (an `oxvdb_meta_type`), or
+ * OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `file` and `key` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_meta_type(const oxvdb_file *file,
+                                       size_t index,
+                                       const char *key,
+                                       uint32_t *type_out);
+
+/**
+ * Number of metadata entries of grid `index`.
+ *
+ * Ownership: borrows `file` for the call. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_meta_count(const oxvdb_file *file, size_t index, size_t *count_out);
+
+/**
+ * Copies the name of entry `meta_index` of grid `index` (0 .. count-1, in bytewise
+ * name order) into `buf`, as `_meta_get_string` copies values; a larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE.
+ *
+ * Ownership: borrows everything for the call; `buf` stays the caller's.
+ * Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_grid_meta_key_at(const oxvdb_file *file,
+                                         size_t index,
+                                         size_t meta_index,
+                                         char *buf,
+                                         size_t capacity,
+                                         size_t *len_out);
+
+/**
+ * Reads grid `index` of the file, which must hold `float` values (OpenVDB's FloatGrid),
+ * into a new grid handle: tree (values, states, tiles), transform, name and
+ * metadata, as OpenVDB reads it (16-bit floats are widened). A larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE, a grid of another value type with
+ * OXVDB_STATUS_TYPE_MISMATCH (the message names the function that reads it, see
+ * `oxvdb_file_grid_type`), a grid type this library does not read with
+ * OXVDB_STATUS_UNSUPPORTED, damaged data with OXVDB_STATUS_CORRUPT_FILE and a
+ * failing read with OXVDB_STATUS_IO.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_f32(const oxvdb_file *file,
+                                      size_t index,
+                                      oxvdb_grid_f32 **grid_out);
+
+/**
+ * Reads the grid called `name` (UTF-8, found as by `oxvdb_file_find`) as `oxvdb_file_read_grid_f32`
+ * reads it by index; no such grid fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_f32_by_name(const oxvdb_file *file,
+                                              const char *name,
+                                              oxvdb_grid_f32 **grid_out);
+
+/**
+ * Reads grid `index` of the file, which must hold `double` values (OpenVDB's DoubleGrid),
+ * into a new grid handle: tree (values, states, tiles), transform, name and
+ * metadata, as OpenVDB reads it (16-bit floats are widened). A larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE, a grid of another value type with
+ * OXVDB_STATUS_TYPE_MISMATCH (the message names the function that reads it, see
+ * `oxvdb_file_grid_type`), a grid type this library does not read with
+ * OXVDB_STATUS_UNSUPPORTED, damaged data with OXVDB_STATUS_CORRUPT_FILE and a
+ * failing read with OXVDB_STATUS_IO.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_f64(const oxvdb_file *file,
+                                      size_t index,
+                                      oxvdb_grid_f64 **grid_out);
+
+/**
+ * Reads the grid called `name` (UTF-8, found as by `oxvdb_file_find`) as `oxvdb_file_read_grid_f64`
+ * reads it by index; no such grid fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_f64_by_name(const oxvdb_file *file,
+                                              const char *name,
+                                              oxvdb_grid_f64 **grid_out);
+
+/**
+ * Reads grid `index` of the file, which must hold `int32_t` values (OpenVDB's Int32Grid),
+ * into a new grid handle: tree (values, states, tiles), transform, name and
+ * metadata, as OpenVDB reads it (16-bit floats are widened). A larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE, a grid of another value type with
+ * OXVDB_STATUS_TYPE_MISMATCH (the message names the function that reads it, see
+ * `oxvdb_file_grid_type`), a grid type this library does not read with
+ * OXVDB_STATUS_UNSUPPORTED, damaged data with OXVDB_STATUS_CORRUPT_FILE and a
+ * failing read with OXVDB_STATUS_IO.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_i32(const oxvdb_file *file,
+                                      size_t index,
+                                      oxvdb_grid_i32 **grid_out);
+
+/**
+ * Reads the grid called `name` (UTF-8, found as by `oxvdb_file_find`) as `oxvdb_file_read_grid_i32`
+ * reads it by index; no such grid fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_i32_by_name(const oxvdb_file *file,
+                                              const char *name,
+                                              oxvdb_grid_i32 **grid_out);
+
+/**
+ * Reads grid `index` of the file, which must hold `int64_t` values (OpenVDB's Int64Grid),
+ * into a new grid handle: tree (values, states, tiles), transform, name and
+ * metadata, as OpenVDB reads it (16-bit floats are widened). A larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE, a grid of another value type with
+ * OXVDB_STATUS_TYPE_MISMATCH (the message names the function that reads it, see
+ * `oxvdb_file_grid_type`), a grid type this library does not read with
+ * OXVDB_STATUS_UNSUPPORTED, damaged data with OXVDB_STATUS_CORRUPT_FILE and a
+ * failing read with OXVDB_STATUS_IO.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_i64(const oxvdb_file *file,
+                                      size_t index,
+                                      oxvdb_grid_i64 **grid_out);
+
+/**
+ * Reads the grid called `name` (UTF-8, found as by `oxvdb_file_find`) as `oxvdb_file_read_grid_i64`
+ * reads it by index; no such grid fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_i64_by_name(const oxvdb_file *file,
+                                              const char *name,
+                                              oxvdb_grid_i64 **grid_out);
+
+/**
+ * Reads grid `index` of the file, which must hold `bool` values (OpenVDB's BoolGrid),
+ * into a new grid handle: tree (values, states, tiles), transform, name and
+ * metadata, as OpenVDB reads it (16-bit floats are widened). A larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE, a grid of another value type with
+ * OXVDB_STATUS_TYPE_MISMATCH (the message names the function that reads it, see
+ * `oxvdb_file_grid_type`), a grid type this library does not read with
+ * OXVDB_STATUS_UNSUPPORTED, damaged data with OXVDB_STATUS_CORRUPT_FILE and a
+ * failing read with OXVDB_STATUS_IO.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_bool(const oxvdb_file *file,
+                                       size_t index,
+                                       oxvdb_grid_bool **grid_out);
+
+/**
+ * Reads the grid called `name` (UTF-8, found as by `oxvdb_file_find`) as `oxvdb_file_read_grid_bool`
+ * reads it by index; no such grid fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_bool_by_name(const oxvdb_file *file,
+                                               const char *name,
+                                               oxvdb_grid_bool **grid_out);
+
+/**
+ * Reads grid `index` of the file, which must hold `oxvdb_vec3f` values (OpenVDB's Vec3SGrid),
+ * into a new grid handle: tree (values, states, tiles), transform, name and
+ * metadata, as OpenVDB reads it (16-bit floats are widened). A larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE, a grid of another value type with
+ * OXVDB_STATUS_TYPE_MISMATCH (the message names the function that reads it, see
+ * `oxvdb_file_grid_type`), a grid type this library does not read with
+ * OXVDB_STATUS_UNSUPPORTED, damaged data with OXVDB_STATUS_CORRUPT_FILE and a
+ * failing read with OXVDB_STATUS_IO.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_vec3f(const oxvdb_file *file,
+                                        size_t index,
+                                        oxvdb_grid_vec3f **grid_out);
+
+/**
+ * Reads the grid called `name` (UTF-8, found as by `oxvdb_file_find`) as `oxvdb_file_read_grid_vec3f`
+ * reads it by index; no such grid fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_vec3f_by_name(const oxvdb_file *file,
+                                                const char *name,
+                                                oxvdb_grid_vec3f **grid_out);
+
+/**
+ * Reads grid `index` of the file, which must hold active states only (OpenVDB's MaskGrid),
+ * into a new grid handle: tree (values, states, tiles), transform, name and
+ * metadata, as OpenVDB reads it (16-bit floats are widened). A larger index fails
+ * with OXVDB_STATUS_OUT_OF_RANGE, a grid of another value type with
+ * OXVDB_STATUS_TYPE_MISMATCH (the message names the function that reads it, see
+ * `oxvdb_file_grid_type`), a grid type this library does not read with
+ * OXVDB_STATUS_UNSUPPORTED, damaged data with OXVDB_STATUS_CORRUPT_FILE and a
+ * failing read with OXVDB_STATUS_IO.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_mask(const oxvdb_file *file,
+                                       size_t index,
+                                       oxvdb_grid_mask **grid_out);
+
+/**
+ * Reads the grid called `name` (UTF-8, found as by `oxvdb_file_find`) as `oxvdb_file_read_grid_mask`
+ * reads it by index; no such grid fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller, independent of the
+ * file; free it with its `_free`. Threads: reads `file`.
+ */
+oxvdb_status oxvdb_file_read_grid_mask_by_name(const oxvdb_file *file,
+                                               const char *name,
+                                               oxvdb_grid_mask **grid_out);
+
+/**
+ * Makes a writer with no grids and no file metadata, adding OpenVDB's statistics
+ * metadata to each grid (see `oxvdb_file_writer_set_grid_stats`).
+ *
+ * Ownership: `*writer_out` is a new handle owned by the caller; free it with
+ * `oxvdb_file_writer_free`. Threads: may run on any thread.
+ */
+oxvdb_status oxvdb_file_writer_new(oxvdb_file_writer **writer_out);
+
+/**
+ * Frees the writer. NULL is a no-op. The grids added to it are not touched.
+ *
+ * Ownership: takes `writer`; the pointer is dead afterwards. Threads: nothing else may
+ * use the writer meanwhile or afterwards.
+ */
+oxvdb_status oxvdb_file_writer_free(oxvdb_file_writer *writer);
+
+/**
+ * Whether `_write` adds OpenVDB's statistics metadata to each grid (file_bbox_min,
+ * file_bbox_max, file_mem_bytes, file_voxel_count, file_compression), as OpenVDB's
+ * `setGridStatsMetadataEnabled`. On by default; off, each grid's metadata is written
+ * exactly as the grid holds it.
+ *
+ * Ownership: borrows `writer` for the call. Threads: writes `writer`.
+ */
+oxvdb_status oxvdb_file_writer_set_grid_stats(oxvdb_file_writer *writer, bool enabled);
+
+/**
+ * Copies every file-level metadata entry of `file` into the writer (replacing entries
+ * of the same name), with the types the file stores: how a file is rewritten with its
+ * metadata unchanged.
+ *
+ * Ownership: borrows both for the call. Threads: writes `writer`, reads `file`.
+ */
+oxvdb_status oxvdb_file_writer_meta_copy_from_file(oxvdb_file_writer *writer,
+                                                   const oxvdb_file *file);
+
+/**
+ * Sets metadata `key` (UTF-8) to a int64 value, replacing any value there.
+ *
+ * Ownership: copies `key` and the value; the caller keeps them.
+ * Threads: writes `writer`.
+ */
+oxvdb_status oxvdb_file_writer_meta_set_int64(oxvdb_file_writer *writer,
+                                              const char *key,
+                                              int64_t value);
+
+/**
+ * Sets metadata `key` (UTF-8) to a double value, replacing any value there.
+ *
+ * Ownership: copies `key` and the value; the caller keeps them.
+ * Threads: writes `writer`.
+ */
+oxvdb_status oxvdb_file_writer_meta_set_double(oxvdb_file_writer *writer,
+                                               const char *key,
+                                               double value);
+
+/**
+ * Sets metadata `key` (UTF-8) to a bool value, replacing any value there.
+ *
+ * Ownership: copies `key` and the value; the caller keeps them.
+ * Threads: writes `writer`.
+ */
+oxvdb_status oxvdb_file_writer_meta_set_bool(oxvdb_file_writer *writer,
+                                             const char *key,
+                                             bool value);
+
+/**
+ * Sets metadata `key` (UTF-8) to a vec3d value, replacing any value there.
+ *
+ * Ownership: copies `key` and the value; the caller keeps them.
+ * Threads: writes `writer`.
+ */
+oxvdb_status oxvdb_file_writer_meta_set_vec3d(oxvdb_file_writer *writer,
+                                              const char *key,
+                                              oxvdb_vec3d value);
+
+/**
+ * Sets metadata `key` (UTF-8) to a copy of the UTF-8 string `value`, replacing
+ * any value there; invalid UTF-8 fails with OXVDB_STATUS_INVALID_ARGUMENT.
+ *
+ * Ownership: copies `key` and `value`; the caller keeps them.
+ * Threads: writes `writer`.
+ */
+oxvdb_status oxvdb_file_writer_meta_set_string(oxvdb_file_writer *writer,
+                                               const char *key,
+                                               const char *value);
+
+/**
+ * Removes metadata `key`, or fails with OXVDB_STATUS_NOT_FOUND.
+ *
+ * Ownership: borrows `writer` and `key` for the call. Threads: writes `writer`.
+ */
+oxvdb_status oxvdb_file_writer_meta_remove(oxvdb_file_writer *writer, const char *key);
+
+/**
+ * Adds a grid of `float` values (OpenVDB's FloatGrid) to the writer, as the next grid of the
+ * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
+ * the grid is never changed): each `_write` writes the grid as it is then. Free
+ * the grid only after the last `_write`: a grid freed before fails that `_write`
+ * with OXVDB_STATUS_FREED_HANDLE (never a read of freed memory).
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_grid_f32(oxvdb_file_writer *writer, const oxvdb_grid_f32 *grid);
+
+/**
+ * Adds a grid of `double` values (OpenVDB's DoubleGrid) to the writer, as the next grid of the
+ * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
+ * the grid is never changed): each `_write` writes the grid as it is then. Free
+ * the grid only after the last `_write`: a grid freed before fails that `_write`
+ * with OXVDB_STATUS_FREED_HANDLE (never a read of freed memory).
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_grid_f64(oxvdb_file_writer *writer, const oxvdb_grid_f64 *grid);
+
+/**
+ * Adds a grid of `int32_t` values (OpenVDB's Int32Grid) to the writer, as the next grid of the
+ * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
+ * the grid is never changed): each `_write` writes the grid as it is then. Free
+ * the grid only after the last `_write`: a grid freed before fails that `_write`
+ * with OXVDB_STATUS_FREED_HANDLE (never a read of freed memory).
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_grid_i32(oxvdb_file_writer *writer, const oxvdb_grid_i32 *grid);
+
+/**
+ * Adds a grid of `int64_t` values (OpenVDB's Int64Grid) to the writer, as the next grid of the
+ * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
+ * the grid is never changed): each `_write` writes the grid as it is then. Free
+ * the grid only after the last `_write`: a grid freed before fails that `_write`
+ * with OXVDB_STATUS_FREED_HANDLE (never a read of freed memory).
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_grid_i64(oxvdb_file_writer *writer, const oxvdb_grid_i64 *grid);
+
+/**
+ * Adds a grid of `bool` values (OpenVDB's BoolGrid) to the writer, as the next grid of the
+ * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
+ * the grid is never changed): each `_write` writes the grid as it is then. Free
+ * the grid only after the last `_write`: a grid freed before fails that `_write`
+ * with OXVDB_STATUS_FREED_HANDLE (never a read of freed memory).
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_grid_bool(oxvdb_file_writer *writer,
+                                             const oxvdb_grid_bool *grid);
+
+/**
+ * Adds a grid of `oxvdb_vec3f` values (OpenVDB's Vec3SGrid) to the writer, as the next grid of the
+ * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
+ * the grid is never changed): each `_write` writes the grid as it is then. Free
+ * the grid only after the last `_write`: a grid freed before fails that `_write`
+ * with OXVDB_STATUS_FREED_HANDLE (never a read of freed memory).
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_grid_vec3f(oxvdb_file_writer *writer,
+                                              const oxvdb_grid_vec3f *grid);
+
+/**
+ * Adds a grid of active states only (OpenVDB's MaskGrid) to the writer, as the next grid of the
+ * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
+ * the grid is never changed): each `_write` writes the grid as it is then. Free
+ * the grid only after the last `_write`: a grid freed before fails that `_write`
+ * with OXVDB_STATUS_FREED_HANDLE (never a read of freed memory).
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_grid_mask(oxvdb_file_writer *writer,
+                                             const oxvdb_grid_mask *grid);
+
+/**
+ * Writes the grids added so far (in order; repeated names get OpenVDB's unique forms)
+ * and the file metadata as a `.vdb` file at `path` (UTF-8), replacing any file there:
+ * format version 224, read by OpenVDB 10 and later. `compression` is an
+ * `oxvdb_compression`; `half_float` stores every float, double and vec3f grid as 16-bit
+ * floats (lossy; other grids keep full precision, and a grid whose
+ * "is_saved_as_half_float" metadata is true is stored as 16-bit floats either way, as in
+ * OpenVDB). The data goes to a temporary file beside `path`, renamed once complete: on
+ * failure `path` is untouched. Fails with OXVDB_STATUS_INVALID_ENUM for a bad
+ * `compression`, OXVDB_STATUS_FREED_HANDLE (or OXVDB_STATUS_POISONED) if an added grid
+ * was freed (or poisoned), OXVDB_STATUS_IO if the file cannot be written and
+ * OXVDB_STATUS_INVALID_ARGUMENT for metadata a file cannot hold; nothing is written then.
+ * The writer keeps its grids and metadata: it can write again.
+ *
+ * Ownership: borrows everything for the call. Threads: reads `writer` and every grid
+ * added to it (nothing may write them meanwhile).
+ */
+oxvdb_status oxvdb_file_writer_write(const oxvdb_file_writer *writer,
+                                     const char *path,
+                                     uint32_t compression,
+                                     bool half_float);
 
 /**
  * Makes an empty grid: every voxel reads `background`, inactive; identity

@@ -3,6 +3,7 @@
 use std::cell::RefCell;
 use std::ffi::{CString, c_char};
 
+use crate::io::{FileError, FileErrorKind};
 use crate::math::TransformError;
 use crate::tree::TreeError;
 
@@ -40,9 +41,9 @@ pub enum oxvdb_status {
     OXVDB_STATUS_BAD_LEVEL = 11,
     /// A transform that is not invertible or not finite.
     OXVDB_STATUS_SINGULAR_TRANSFORM = 12,
-    /// No metadata under that key.
+    /// No metadata under that key, or no grid of that name in the file.
     OXVDB_STATUS_NOT_FOUND = 13,
-    /// The metadata under that key has another type.
+    /// The metadata under that key, or the grid read from a file, has another type.
     OXVDB_STATUS_TYPE_MISMATCH = 14,
     /// The grid was changed after this iterator or cursor was made; make a new one.
     OXVDB_STATUS_STALE = 15,
@@ -50,13 +51,22 @@ pub enum oxvdb_status {
     OXVDB_STATUS_OUT_OF_RANGE = 16,
     /// A caller's string buffer is too small for the string and its NUL.
     OXVDB_STATUS_BUFFER_TOO_SMALL = 17,
+    /// The operating system failed to open, read, write or rename a file (a missing
+    /// file, a missing directory, no permission, a full disk).
+    OXVDB_STATUS_IO = 18,
+    /// The file is not a VDB file, is truncated, or its data is inconsistent.
+    OXVDB_STATUS_CORRUPT_FILE = 19,
+    /// A valid VDB file with something this library does not read: a format version
+    /// outside 222 to 225, a grid type other than the seven value types in a [5,4,3]
+    /// tree, a non-linear transform, an unknown codec.
+    OXVDB_STATUS_UNSUPPORTED = 20,
 }
 
 pub(crate) use oxvdb_status::*;
 
 impl oxvdb_status {
     /// Every status, in numeric order.
-    pub(crate) const ALL: [oxvdb_status; 18] = [
+    pub(crate) const ALL: [oxvdb_status; 21] = [
         OXVDB_STATUS_OK,
         OXVDB_STATUS_NULL_POINTER,
         OXVDB_STATUS_INVALID_HANDLE,
@@ -75,6 +85,9 @@ impl oxvdb_status {
         OXVDB_STATUS_STALE,
         OXVDB_STATUS_OUT_OF_RANGE,
         OXVDB_STATUS_BUFFER_TOO_SMALL,
+        OXVDB_STATUS_IO,
+        OXVDB_STATUS_CORRUPT_FILE,
+        OXVDB_STATUS_UNSUPPORTED,
     ];
 
     /// The constant's name as a NUL-terminated string.
@@ -98,6 +111,9 @@ impl oxvdb_status {
             OXVDB_STATUS_STALE => c"OXVDB_STATUS_STALE",
             OXVDB_STATUS_OUT_OF_RANGE => c"OXVDB_STATUS_OUT_OF_RANGE",
             OXVDB_STATUS_BUFFER_TOO_SMALL => c"OXVDB_STATUS_BUFFER_TOO_SMALL",
+            OXVDB_STATUS_IO => c"OXVDB_STATUS_IO",
+            OXVDB_STATUS_CORRUPT_FILE => c"OXVDB_STATUS_CORRUPT_FILE",
+            OXVDB_STATUS_UNSUPPORTED => c"OXVDB_STATUS_UNSUPPORTED",
         }
     }
 }
@@ -132,6 +148,24 @@ impl From<TreeError> for Error {
 impl From<TransformError> for Error {
     fn from(e: TransformError) -> Error {
         Error::new(OXVDB_STATUS_SINGULAR_TRANSFORM, e.to_string())
+    }
+}
+
+impl From<FileError> for Error {
+    fn from(e: FileError) -> Error {
+        let status = match e.kind() {
+            FileErrorKind::Io => OXVDB_STATUS_IO,
+            FileErrorKind::NotVdb | FileErrorKind::Truncated | FileErrorKind::Corrupt => {
+                OXVDB_STATUS_CORRUPT_FILE
+            }
+            FileErrorKind::UnsupportedVersion | FileErrorKind::Unsupported => {
+                OXVDB_STATUS_UNSUPPORTED
+            }
+            FileErrorKind::GridNotFound => OXVDB_STATUS_NOT_FOUND,
+            FileErrorKind::TypeMismatch => OXVDB_STATUS_TYPE_MISMATCH,
+            FileErrorKind::InvalidArgument => OXVDB_STATUS_INVALID_ARGUMENT,
+        };
+        Error::new(status, e.to_string())
     }
 }
 

@@ -28,10 +28,24 @@ pub(crate) const ACCESSOR: u32 = 2;
 pub(crate) const VALUE_ITER: u32 = 3;
 /// Leaf cursors.
 pub(crate) const LEAF_CURSOR: u32 = 4;
+/// Files open for reading.
+pub(crate) const FILE: u32 = 5;
+/// File writers.
+pub(crate) const FILE_WRITER: u32 = 6;
+/// The value type index of the families that hold no value type (files, writers).
+pub(crate) const UNTYPED: u32 = 0xFF;
 
-const FAMILIES: [&str; 5] = ["", "grid", "accessor", "value_iter", "leaf_cursor"];
+const FAMILIES: [&str; 7] = [
+    "",
+    "grid",
+    "accessor",
+    "value_iter",
+    "leaf_cursor",
+    "file",
+    "file_writer",
+];
 /// Value type suffixes, indexed by `CValue::INDEX`.
-const SUFFIXES: [&str; 7] = ["f32", "f64", "i32", "i64", "bool", "vec3f", "mask"];
+pub(crate) const SUFFIXES: [&str; 7] = ["f32", "f64", "i32", "i64", "bool", "vec3f", "mask"];
 
 const LIVE: u32 = 0x4F58_0000;
 const DEAD: u32 = 0xDEAD_0000;
@@ -42,7 +56,8 @@ pub(crate) const fn tag(family: u32, index: u32) -> u32 {
     LIVE | family << 8 | index
 }
 
-/// "oxvdb_grid_f32" for a live or dead tag; `None` if the tag is neither.
+/// "oxvdb_grid_f32" (or "oxvdb_file" for an untyped family) for a live or dead tag;
+/// `None` if the tag is neither.
 fn tag_name(tag: u32) -> Option<String> {
     if tag & MAGIC != LIVE && tag & MAGIC != DEAD {
         return None;
@@ -50,6 +65,9 @@ fn tag_name(tag: u32) -> Option<String> {
     let family = FAMILIES
         .get((tag >> 8 & 0xFF) as usize)
         .filter(|f| !f.is_empty())?;
+    if tag & 0xFF == UNTYPED {
+        return Some(format!("oxvdb_{family}"));
+    }
     let suffix = SUFFIXES.get((tag & 0xFF) as usize)?;
     Some(format!("oxvdb_{family}_{suffix}"))
 }

@@ -20,6 +20,8 @@
 mod accessor;
 mod boundary;
 mod error;
+mod file;
+mod file_writer;
 mod grid;
 mod handle;
 mod iter;
@@ -27,6 +29,8 @@ mod leaf_cursor;
 mod metadata;
 mod types;
 
+#[cfg(test)]
+mod file_tests;
 #[cfg(test)]
 mod tests;
 
