@@ -5,6 +5,8 @@
 //   io_check json FILE         what `oxvdb print --json FILE` must print (as JSON)
 //   io_check halfref IN OUT    IN rewritten by OpenVDB with float, vec3s grids as half
 //                              floats and no added metadata: what a --half copy must hold
+//   io_check list FILE         what `io_capi list FILE` must print through the C API
+//                              (grids by name, then in file order)
 #include <openvdb/openvdb.h>
 
 #include <algorithm>
@@ -116,6 +118,14 @@ std::string typeName(const GridBase& g)
 }
 
 double clean(double v) { return v == 0.0 ? 0.0 : v; }
+
+// %.17g, as io_capi prints doubles (negative zero as zero).
+std::string fmt17(double v)
+{
+    char b[64];
+    std::snprintf(b, sizeof b, "%.17g", clean(v));
+    return b;
+}
 
 template <typename GridT> void dumpTree(const GridT& g)
 {
@@ -250,6 +260,93 @@ int json(const char* path)
     return 0;
 }
 
+// A metadata value as io_capi prints it: the C API's widened types (int64, double,
+// three doubles), %.17g.
+std::string listValue(const Metadata& m)
+{
+    const std::string t = m.typeName();
+    auto num = [](double v) { return fmt17(v); };
+    if (t == "string") return " " + static_cast<const StringMetadata&>(m).value();
+    if (t == "bool") return static_cast<const BoolMetadata&>(m).value() ? " 1" : " 0";
+    if (t == "int32") return " " + std::to_string(static_cast<const Int32Metadata&>(m).value());
+    if (t == "int64") return " " + std::to_string(static_cast<const Int64Metadata&>(m).value());
+    if (t == "float") return " " + num(static_cast<const FloatMetadata&>(m).value());
+    if (t == "double") return " " + num(static_cast<const DoubleMetadata&>(m).value());
+    if (t == "vec3i") {
+        const Vec3i v = static_cast<const Vec3IMetadata&>(m).value();
+        return " " + num(v[0]) + " " + num(v[1]) + " " + num(v[2]);
+    }
+    if (t == "vec3s") {
+        const Vec3s v = static_cast<const Vec3SMetadata&>(m).value();
+        return " " + num(v[0]) + " " + num(v[1]) + " " + num(v[2]);
+    }
+    if (t == "vec3d") {
+        const Vec3d v = static_cast<const Vec3DMetadata&>(m).value();
+        return " " + num(v[0]) + " " + num(v[1]) + " " + num(v[2]);
+    }
+    return "";
+}
+
+void listMeta(const char* prefix, const MetaMap& m)
+{
+    static const char* known[] = {"string", "int64", "double", "bool", "vec3d", "int32", "float", "vec3i", "vec3s"};
+    for (auto it = m.beginMeta(); it != m.endMeta(); ++it) {
+        const std::string t = it->second->typeName();
+        const bool isKnown = std::find(std::begin(known), std::end(known), t) != std::end(known);
+        std::printf("%s %s %s%s\n", prefix, it->first.c_str(), isKnown ? t.c_str() : "other",
+            listValue(*it->second).c_str());
+    }
+}
+
+std::string listBg(float v) { return fmt17(v); }
+std::string listBg(double v) { return fmt17(v); }
+std::string listBg(int32_t v) { return std::to_string(v); }
+std::string listBg(int64_t v) { return std::to_string(v); }
+std::string listBg(bool v) { return v ? "1" : "0"; }
+std::string listBg(const Vec3s& v) { return fmt17(v[0]) + " " + fmt17(v[1]) + " " + fmt17(v[2]); }
+
+template <typename GridT> bool tryList(const GridBase::Ptr& base)
+{
+    typename GridT::Ptr g = gridPtrCast<GridT>(base);
+    if (!g) return false;
+    std::printf("counts active=%" PRIu64 " leaves=%u background=%s\n", uint64_t(g->activeVoxelCount()),
+        unsigned(g->tree().leafCount()), listBg(g->background()).c_str());
+    return true;
+}
+
+int list(const char* path)
+{
+    io::File f(path);
+    f.open(false);
+    GridPtrVecPtr grids = f.getGrids();
+    // By name, then file order, as dump.
+    std::stable_sort(grids->begin(), grids->end(),
+        [](const GridBase::Ptr& a, const GridBase::Ptr& b) { return a->getName() < b->getName(); });
+    std::printf("file grids=%zu\n", grids->size());
+    listMeta("meta", *f.getMetadata());
+    for (size_t i = 0; i < grids->size(); ++i) {
+        const GridBase::Ptr& g = (*grids)[i];
+        std::printf("grid %s %s\n", g->getName().c_str(), typeName(*g).c_str());
+        listMeta("gmeta", *g);
+        const CoordBBox b = g->evalActiveVoxelBoundingBox();
+        if (b.empty()) std::printf("bbox empty\n");
+        else std::printf("bbox %d %d %d %d %d %d\n", b.min().x(), b.min().y(), b.min().z(),
+            b.max().x(), b.max().y(), b.max().z());
+        tryList<FloatGrid>(g) || tryList<DoubleGrid>(g) || tryList<Int32Grid>(g) || tryList<Int64Grid>(g)
+            || tryList<BoolGrid>(g) || tryList<Vec3SGrid>(g) || tryList<MaskGrid>(g);
+        const Mat4d m = g->transform().baseMap()->getAffineMap()->getMat4();
+        std::printf("transform");
+        for (int r = 0; r < 4; ++r) for (int c = 0; c < 4; ++c) {
+            double v = clean(m(r, c));
+            uint64_t bits;
+            std::memcpy(&bits, &v, 8);
+            std::printf(" %016" PRIx64, bits);
+        }
+        std::printf("\n");
+    }
+    return 0;
+}
+
 int halfref(const char* in, const char* out)
 {
     io::File f(in);
@@ -277,10 +374,11 @@ int main(int argc, char** argv)
         if (argc == 3 && !std::strcmp(argv[1], "dump")) return dump(argv[2]);
         if (argc == 3 && !std::strcmp(argv[1], "json")) return json(argv[2]);
         if (argc == 4 && !std::strcmp(argv[1], "halfref")) return halfref(argv[2], argv[3]);
+        if (argc == 3 && !std::strcmp(argv[1], "list")) return list(argv[2]);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "io_check: %s: %s\n", argv[2], e.what());
         return 1;
     }
-    std::fprintf(stderr, "usage: io_check dump FILE | json FILE | halfref IN OUT\n");
+    std::fprintf(stderr, "usage: io_check dump FILE | json FILE | halfref IN OUT | list FILE\n");
     return 2;
 }

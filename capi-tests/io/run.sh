@@ -11,9 +11,14 @@
 #    must read each copy as it reads the original (for --half: as it reads OpenVDB's
 #    own half-float rewrite of the original), and vdb_print must accept it.
 # 3. tests/io_openvdb.rs writes files from scratch; OpenVDB must read them as oxvdb does.
+# 4. The C API (io_capi, C99 against the installed library): it must list each file
+#    (metadata, names, types, active boxes, counts, backgrounds, transforms) as OpenVDB
+#    reads it, and its copies of each file (grids read by index and name, written with
+#    every codec, and with 16-bit floats) must read in OpenVDB as the original (as
+#    OpenVDB's own half-float rewrite): values, states, tiles, metadata, transforms.
 set -u
 B=$1
-: "${OXVDB:?}" "${IO_GEN:?}" "${IO_CHECK:?}" "${CARGO:=cargo}"
+: "${OXVDB:?}" "${IO_GEN:?}" "${IO_CHECK:?}" "${IO_CAPI:?}" "${CARGO:=cargo}"
 files=$B/files
 out=$B/out
 rm -rf "$files" "$out" "$B/rust"
@@ -103,6 +108,29 @@ for f in "$B"/rust/*.vdb; do
     same "$out/$n.ox" "$out/$n.ref" "OpenVDB reads oxvdb-written $n as oxvdb does"
     run vdb_print -l "$f"
 done
+
+# The C API.
+for f in "$files"/*.vdb; do
+    n=$(basename "$f" .vdb)
+    "$IO_CHECK" list "$f" > "$out/$n.reflist" 2>&1
+    "$IO_CAPI" list "$f" > "$out/$n.capilist" 2>&1
+    same "$out/$n.reflist" "$out/$n.capilist" "the C API lists $n as OpenVDB does"
+    case $n in *instance*) continue ;; esac  # copies hold each instance's own tree
+    for c in none zip blosc; do
+        o=$out/$n.capi.$c.vdb
+        run "$IO_CAPI" copy "$f" "$o" "$c"
+        "$IO_CHECK" dump "$o" > "$o.dump" 2>&1
+        same "$out/$n.ref" "$o.dump" "OpenVDB reads the C API's $c copy of $n as the original"
+    done
+    o=$out/$n.capi.half.vdb
+    run "$IO_CAPI" copy "$f" "$o" zip half
+    "$IO_CHECK" dump "$o" > "$o.dump" 2>&1
+    same "$out/$n.halfref" "$o.dump" "OpenVDB reads the C API's half copy of $n as its own"
+done
+printf 'not a vdb' > "$out/bad.vdb"
+if "$IO_CAPI" list "$out/bad.vdb" 2> "$out/bad.err" || ! grep -q "OXVDB_STATUS_CORRUPT_FILE" "$out/bad.err"; then
+    fail "the C API rejects a bad file"
+else pass; fi
 
 # Errors: a clear message and a non-zero exit.
 printf 'not a vdb' > "$out/bad.vdb"
