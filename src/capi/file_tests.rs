@@ -718,3 +718,37 @@ fn one_file_many_threads() {
     grids.free();
     std::fs::remove_file(path).unwrap();
 }
+
+/// A path that is not UTF-8, and a grid poisoned after it was added to a writer.
+#[test]
+fn bad_paths_and_poisoned_grids() {
+    let (path, cpath) = temp("poisoned.vdb");
+    let mut f = ptr::null_mut();
+    let mut w = ptr::null_mut();
+    let mut g = ptr::null_mut();
+    // SAFETY: valid pointers; live handles, used by this thread only.
+    unsafe {
+        assert_eq!(
+            oxvdb_file_open(c"/tmp/\xff.vdb".as_ptr(), &mut f),
+            OXVDB_STATUS_INVALID_ARGUMENT
+        );
+        assert!(last_error().contains("`path` is not valid UTF-8"));
+        ok(oxvdb_file_writer_new(&mut w));
+        ok(oxvdb_grid_f32_new(0.0, &mut g));
+        ok(oxvdb_file_writer_add_grid_f32(w, g));
+        let status: oxvdb_status = super::boundary::boundary(|| {
+            let mut body = super::handle::body_mut(g, "grid")?;
+            body.tree_mut().clear();
+            panic!("injected failure");
+        });
+        assert_eq!(status, OXVDB_STATUS_PANIC);
+        assert_eq!(
+            oxvdb_file_writer_write(w, cpath.as_ptr(), 0, false),
+            OXVDB_STATUS_POISONED
+        );
+        assert!(last_error().contains("grid 0 added to the writer"));
+        assert!(!path.exists());
+        ok(oxvdb_grid_f32_free(g));
+        ok(oxvdb_file_writer_free(w));
+    }
+}
