@@ -436,7 +436,7 @@ macro_rules! file_read_api {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let (f, out) = unsafe { (body_ref(file, "file")?, Out::new(grid_out, "grid_out")?) };
                 let grid = f.read::<$t>(index)?;
-                out.write(new_handle(GridBody { grid, generation: 0, epoch: 0 }));
+                out.write(new_handle(GridBody::from_grid(grid)));
                 Ok(())
             })
         }
@@ -462,7 +462,7 @@ macro_rules! file_read_api {
                     format!("no grid {name:?} in {}", f.path),
                 ))?;
                 let grid = f.read::<$t>(index)?;
-                out.write(new_handle(GridBody { grid, generation: 0, epoch: 0 }));
+                out.write(new_handle(GridBody::from_grid(grid)));
                 Ok(())
             })
         }

@@ -27,10 +27,12 @@ pub(crate) struct GridBody<T: CValue> {
 
 impl<T: CValue> GridBody<T> {
     fn new(background: T) -> Self {
-        GridBody {
-            grid: Grid::new(background),
-            epoch: 0,
-        }
+        Self::from_grid(Grid::new(background))
+    }
+
+    /// The body of a handle to `grid` (e.g. one just read from a file).
+    pub(crate) fn from_grid(grid: Grid<T>) -> Self {
+        GridBody { grid, epoch: 0 }
     }
 
     /// The tree, for any change: iterators, cursors and other accessors' caches are
@@ -50,10 +52,7 @@ impl<T: CValue> GridBody<T> {
 
 impl<T: CValue> Clone for GridBody<T> {
     fn clone(&self) -> Self {
-        GridBody {
-            grid: self.grid.clone(),
-            epoch: 0,
-        }
+        Self::from_grid(self.grid.clone())
     }
 }
 
