@@ -88,7 +88,9 @@ static const int32_t PTS[NPTS][3] = {
     oxvdb_leaf_##S leaf;                                                                \
     oxvdb_coord coords[NBATCH], chunk_coords[7];                                        \
     V values[NBATCH], got[NBATCH], chunk_values[7];                                     \
-    uint32_t dims[7];                                                                   \
+    uint32_t dims[7], levels[7];                                                        \
+    bool actives[7];                                                                    \
+    oxvdb_value_iter_##S *ref = NULL;                                                   \
     const V bg = make_##S(0);                                                           \
     V v;                                                                                \
     bool on, found;                                                                     \
@@ -321,6 +323,42 @@ static const int32_t PTS[NPTS][3] = {
     }                                                                                   \
     CHECK(total == leaves * 512 && k == tiles);                                         \
     OK(oxvdb_value_iter_##S##_free(it));                                                \
+    /* next_chunk_full gives every field of next's items, and mixing next and chunks  \
+     * on one iterator goes on where the last call stopped */                         \
+    OK(oxvdb_value_iter_##S##_new(g, OXVDB_VALUE_FILTER_ALL, &it));                     \
+    OK(oxvdb_value_iter_##S##_new(g, OXVDB_VALUE_FILTER_ALL, &ref));                    \
+    for (total = 0, k = 0;; k++) {                                                      \
+      if (k % 3 == 0) {                                                                 \
+        OK(oxvdb_value_iter_##S##_next(it, &item, &found));                             \
+        count = found ? 1 : 0;                                                          \
+        if (found) {                                                                    \
+          chunk_coords[0] = item.coord;                                                 \
+          chunk_values[0] = item.value;                                                 \
+          dims[0] = item.dim;                                                           \
+          levels[0] = item.level;                                                       \
+          actives[0] = item.active;                                                     \
+        }                                                                               \
+      } else {                                                                          \
+        OK(oxvdb_value_iter_##S##_next_chunk_full(it, 7, chunk_coords, chunk_values, dims, \
+                                                  levels, actives, &count));            \
+      }                                                                                 \
+      for (i = 0; i < (int)count; i++) {                                                \
+        OK(oxvdb_value_iter_##S##_next(ref, &item, &found));                            \
+        CHECK(found && coord_eq(item.coord, chunk_coords[i]));                          \
+        CHECK(eq_##S(item.value, chunk_values[i]) && item.dim == dims[i]);              \
+        CHECK(item.level == levels[i] && item.active == actives[i]);                    \
+      }                                                                                 \
+      total += count;                                                                   \
+      if (count == 0) break;                                                            \
+    }                                                                                   \
+    CHECK(total == leaves * 512 + tiles);                                               \
+    OK(oxvdb_value_iter_##S##_next(ref, &item, &found));                                \
+    CHECK(!found);                                                                      \
+    OK(oxvdb_value_iter_##S##_next_chunk_full(it, 7, chunk_coords, chunk_values, NULL,  \
+                                              NULL, NULL, &count));                     \
+    CHECK(count == 0);                                                                  \
+    OK(oxvdb_value_iter_##S##_free(ref));                                               \
+    OK(oxvdb_value_iter_##S##_free(it));                                                \
     OK(oxvdb_value_iter_##S##_new(g, OXVDB_VALUE_FILTER_ON, &it));                      \
     for (total = 0;;) {                                                                 \
       OK(oxvdb_value_iter_##S##_next_chunk(it, 7, chunk_coords, chunk_values, dims, &count)); \
@@ -376,6 +414,20 @@ static const int32_t PTS[NPTS][3] = {
     OK(oxvdb_accessor_##S##_set_off(acc, xyz(3, 3, 3)));                                \
     OK(oxvdb_grid_##S##_probe(g, xyz(3, 3, 3), &v, &on));                               \
     CHECK(!on && eq_##S(v, expect_##S(false, make_##S(11))));                           \
+    OK(oxvdb_accessor_##S##_set_only(acc, xyz(3, 3, 3), make_##S(12)));                 \
+    OK(oxvdb_grid_##S##_probe(g, xyz(3, 3, 3), &v, &on));                               \
+    CHECK(!on && eq_##S(v, expect_##S(false, is_mask_##S ? make_##S(11) : make_##S(12)))); \
+    OK(oxvdb_accessor_##S##_set_active(acc, xyz(3, 3, 3), true));                       \
+    OK(oxvdb_accessor_##S##_probe(acc, xyz(3, 3, 3), &v, &on));                         \
+    CHECK(on && eq_##S(v, expect_##S(true, make_##S(12))));                             \
+    OK(oxvdb_accessor_##S##_set_only(acc, xyz(3, 3, 3), make_##S(11)));                 \
+    OK(oxvdb_grid_##S##_probe(g, xyz(3, 3, 3), &v, &on));                               \
+    CHECK(on && eq_##S(v, expect_##S(true, make_##S(11))));                             \
+    OK(oxvdb_accessor_##S##_set_active(acc, xyz(3, 3, 3), false));                      \
+    OK(oxvdb_grid_##S##_probe(g, xyz(3, 3, 3), &v, &on));                               \
+    CHECK(!on && eq_##S(v, expect_##S(false, make_##S(11))));                           \
+    EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_accessor_##S##_set_only(NULL, xyz(0, 0, 0), bg)); \
+    EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_accessor_##S##_set_active(NULL, xyz(0, 0, 0), true)); \
     OK(oxvdb_accessor_##S##_probe_leaf(acc, xyz(4, 5, 6), &leaf, &found));              \
     CHECK(found && coord_eq(leaf.origin, xyz(0, 0, 0)) && bit(leaf.value_mask, 0));     \
     OK(oxvdb_accessor_##S##_probe_leaf(acc, xyz(500, 500, 500), &leaf, &found));        \

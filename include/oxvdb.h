@@ -1058,6 +1058,28 @@ oxvdb_status oxvdb_accessor_f32_set(oxvdb_accessor_f32 *accessor, oxvdb_coord xy
 oxvdb_status oxvdb_accessor_f32_set_off(oxvdb_accessor_f32 *accessor, oxvdb_coord xyz);
 
 /**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f32_set_only(oxvdb_accessor_f32 *accessor,
+                                         oxvdb_coord xyz,
+                                         float value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f32_set_active(oxvdb_accessor_f32 *accessor,
+                                           oxvdb_coord xyz,
+                                           bool active);
+
+/**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
  * tells whether there is one (a tile or the background covers `xyz`
  * otherwise); `*leaf_out` is written only then.
@@ -1169,6 +1191,28 @@ oxvdb_status oxvdb_accessor_f64_set(oxvdb_accessor_f64 *accessor, oxvdb_coord xy
  * may use it meanwhile.
  */
 oxvdb_status oxvdb_accessor_f64_set_off(oxvdb_accessor_f64 *accessor, oxvdb_coord xyz);
+
+/**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f64_set_only(oxvdb_accessor_f64 *accessor,
+                                         oxvdb_coord xyz,
+                                         double value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f64_set_active(oxvdb_accessor_f64 *accessor,
+                                           oxvdb_coord xyz,
+                                           bool active);
 
 /**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
@@ -1284,6 +1328,28 @@ oxvdb_status oxvdb_accessor_i32_set(oxvdb_accessor_i32 *accessor, oxvdb_coord xy
 oxvdb_status oxvdb_accessor_i32_set_off(oxvdb_accessor_i32 *accessor, oxvdb_coord xyz);
 
 /**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i32_set_only(oxvdb_accessor_i32 *accessor,
+                                         oxvdb_coord xyz,
+                                         int32_t value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i32_set_active(oxvdb_accessor_i32 *accessor,
+                                           oxvdb_coord xyz,
+                                           bool active);
+
+/**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
  * tells whether there is one (a tile or the background covers `xyz`
  * otherwise); `*leaf_out` is written only then.
@@ -1397,6 +1463,28 @@ oxvdb_status oxvdb_accessor_i64_set(oxvdb_accessor_i64 *accessor, oxvdb_coord xy
 oxvdb_status oxvdb_accessor_i64_set_off(oxvdb_accessor_i64 *accessor, oxvdb_coord xyz);
 
 /**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i64_set_only(oxvdb_accessor_i64 *accessor,
+                                         oxvdb_coord xyz,
+                                         int64_t value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i64_set_active(oxvdb_accessor_i64 *accessor,
+                                           oxvdb_coord xyz,
+                                           bool active);
+
+/**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
  * tells whether there is one (a tile or the background covers `xyz`
  * otherwise); `*leaf_out` is written only then.
@@ -1508,6 +1596,28 @@ oxvdb_status oxvdb_accessor_bool_set(oxvdb_accessor_bool *accessor, oxvdb_coord 
  * may use it meanwhile.
  */
 oxvdb_status oxvdb_accessor_bool_set_off(oxvdb_accessor_bool *accessor, oxvdb_coord xyz);
+
+/**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_bool_set_only(oxvdb_accessor_bool *accessor,
+                                          oxvdb_coord xyz,
+                                          bool value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_bool_set_active(oxvdb_accessor_bool *accessor,
+                                            oxvdb_coord xyz,
+                                            bool active);
 
 /**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
@@ -1625,6 +1735,28 @@ oxvdb_status oxvdb_accessor_vec3f_set(oxvdb_accessor_vec3f *accessor,
 oxvdb_status oxvdb_accessor_vec3f_set_off(oxvdb_accessor_vec3f *accessor, oxvdb_coord xyz);
 
 /**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_vec3f_set_only(oxvdb_accessor_vec3f *accessor,
+                                           oxvdb_coord xyz,
+                                           oxvdb_vec3f value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_vec3f_set_active(oxvdb_accessor_vec3f *accessor,
+                                             oxvdb_coord xyz,
+                                             bool active);
+
+/**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
  * tells whether there is one (a tile or the background covers `xyz`
  * otherwise); `*leaf_out` is written only then.
@@ -1736,6 +1868,28 @@ oxvdb_status oxvdb_accessor_mask_set(oxvdb_accessor_mask *accessor, oxvdb_coord 
  * may use it meanwhile.
  */
 oxvdb_status oxvdb_accessor_mask_set_off(oxvdb_accessor_mask *accessor, oxvdb_coord xyz);
+
+/**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_mask_set_only(oxvdb_accessor_mask *accessor,
+                                          oxvdb_coord xyz,
+                                          bool value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_mask_set_active(oxvdb_accessor_mask *accessor,
+                                            oxvdb_coord xyz,
+                                            bool active);
 
 /**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
@@ -3870,6 +4024,7 @@ oxvdb_status oxvdb_value_iter_f32_next(oxvdb_value_iter_f32 *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -3880,6 +4035,24 @@ oxvdb_status oxvdb_value_iter_f32_next_chunk(oxvdb_value_iter_f32 *iter,
                                              float *values_out,
                                              uint32_t *dims_out,
                                              size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_f32_next_chunk_full(oxvdb_value_iter_f32 *iter,
+                                                  size_t capacity,
+                                                  oxvdb_coord *coords_out,
+                                                  float *values_out,
+                                                  uint32_t *dims_out,
+                                                  uint32_t *levels_out,
+                                                  bool *active_out,
+                                                  size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -3918,6 +4091,7 @@ oxvdb_status oxvdb_value_iter_f64_next(oxvdb_value_iter_f64 *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -3928,6 +4102,24 @@ oxvdb_status oxvdb_value_iter_f64_next_chunk(oxvdb_value_iter_f64 *iter,
                                              double *values_out,
                                              uint32_t *dims_out,
                                              size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_f64_next_chunk_full(oxvdb_value_iter_f64 *iter,
+                                                  size_t capacity,
+                                                  oxvdb_coord *coords_out,
+                                                  double *values_out,
+                                                  uint32_t *dims_out,
+                                                  uint32_t *levels_out,
+                                                  bool *active_out,
+                                                  size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -3966,6 +4158,7 @@ oxvdb_status oxvdb_value_iter_i32_next(oxvdb_value_iter_i32 *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -3976,6 +4169,24 @@ oxvdb_status oxvdb_value_iter_i32_next_chunk(oxvdb_value_iter_i32 *iter,
                                              int32_t *values_out,
                                              uint32_t *dims_out,
                                              size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_i32_next_chunk_full(oxvdb_value_iter_i32 *iter,
+                                                  size_t capacity,
+                                                  oxvdb_coord *coords_out,
+                                                  int32_t *values_out,
+                                                  uint32_t *dims_out,
+                                                  uint32_t *levels_out,
+                                                  bool *active_out,
+                                                  size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4014,6 +4225,7 @@ oxvdb_status oxvdb_value_iter_i64_next(oxvdb_value_iter_i64 *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4024,6 +4236,24 @@ oxvdb_status oxvdb_value_iter_i64_next_chunk(oxvdb_value_iter_i64 *iter,
                                              int64_t *values_out,
                                              uint32_t *dims_out,
                                              size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_i64_next_chunk_full(oxvdb_value_iter_i64 *iter,
+                                                  size_t capacity,
+                                                  oxvdb_coord *coords_out,
+                                                  int64_t *values_out,
+                                                  uint32_t *dims_out,
+                                                  uint32_t *levels_out,
+                                                  bool *active_out,
+                                                  size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4062,6 +4292,7 @@ oxvdb_status oxvdb_value_iter_bool_next(oxvdb_value_iter_bool *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4072,6 +4303,24 @@ oxvdb_status oxvdb_value_iter_bool_next_chunk(oxvdb_value_iter_bool *iter,
                                               bool *values_out,
                                               uint32_t *dims_out,
                                               size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_bool_next_chunk_full(oxvdb_value_iter_bool *iter,
+                                                   size_t capacity,
+                                                   oxvdb_coord *coords_out,
+                                                   bool *values_out,
+                                                   uint32_t *dims_out,
+                                                   uint32_t *levels_out,
+                                                   bool *active_out,
+                                                   size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4110,6 +4359,7 @@ oxvdb_status oxvdb_value_iter_vec3f_next(oxvdb_value_iter_vec3f *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4120,6 +4370,24 @@ oxvdb_status oxvdb_value_iter_vec3f_next_chunk(oxvdb_value_iter_vec3f *iter,
                                                oxvdb_vec3f *values_out,
                                                uint32_t *dims_out,
                                                size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_vec3f_next_chunk_full(oxvdb_value_iter_vec3f *iter,
+                                                    size_t capacity,
+                                                    oxvdb_coord *coords_out,
+                                                    oxvdb_vec3f *values_out,
+                                                    uint32_t *dims_out,
+                                                    uint32_t *levels_out,
+                                                    bool *active_out,
+                                                    size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4158,6 +4426,7 @@ oxvdb_status oxvdb_value_iter_mask_next(oxvdb_value_iter_mask *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4168,6 +4437,24 @@ oxvdb_status oxvdb_value_iter_mask_next_chunk(oxvdb_value_iter_mask *iter,
                                               bool *values_out,
                                               uint32_t *dims_out,
                                               size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_mask_next_chunk_full(oxvdb_value_iter_mask *iter,
+                                                   size_t capacity,
+                                                   oxvdb_coord *coords_out,
+                                                   bool *values_out,
+                                                   uint32_t *dims_out,
+                                                   uint32_t *levels_out,
+                                                   bool *active_out,
+                                                   size_t *count_out);
 
 /**
  * Makes a cursor over the leaves `grid` has now (8 bytes of memory per leaf).

@@ -336,6 +336,49 @@ macro_rules! accessor_api {
             })
         }
 
+        /// Sets the value at `xyz`, keeping its active state (mask grids: no change;
+        /// OpenVDB's `setValueOnly`).
+        ///
+        /// Ownership: borrows both for the call. Threads: writes the grid: nothing else
+        /// may use it meanwhile.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _set_only>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            xyz: oxvdb_coord,
+            value: $v,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let mut a = unsafe { body_mut(accessor, "accessor")? };
+                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
+                let (mut g, c) = unsafe { a.write()? };
+                let value = <$t>::from_c(value);
+                c.modify(g.root_mut(), xyz.into(), |v, _| *v = value);
+                Ok(())
+            })
+        }
+
+        /// Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+        /// `setActiveState`).
+        ///
+        /// Ownership: borrows both for the call. Threads: writes the grid: nothing else
+        /// may use it meanwhile.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _set_active>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            xyz: oxvdb_coord,
+            active: bool,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let mut a = unsafe { body_mut(accessor, "accessor")? };
+                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
+                let (mut g, c) = unsafe { a.write()? };
+                c.modify(g.root_mut(), xyz.into(), |_, on| *on = active);
+                Ok(())
+            })
+        }
+
         /// The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
         /// tells whether there is one (a tile or the background covers `xyz`
         /// otherwise); `*leaf_out` is written only then.

@@ -42,50 +42,78 @@ fn value_filter(raw: u32) -> Result<ValueFilter, Error> {
     })
 }
 
-/// What a value iterator owns: the engine iterator over its grid's tree.
+/// How many items `_next` takes from the engine iterator at a time: one leaf's worth.
+const BLOCK: usize = 512;
+
+/// What a value iterator owns: the engine iterator over its grid's tree, and the items
+/// it already took from it for `_next`.
 pub(crate) struct ValueIterBody<T: CValue> {
     grid: Link<GridBody<T>>,
     epoch: u64,
     /// Borrows the grid's tree: advanced only after checking that the grid is alive and
     /// unchanged since (same epoch), dropped without being advanced otherwise.
     iter: Box<dyn Items<T>>,
+    /// Items taken ahead for `_next` (copies: they borrow nothing), handed out from
+    /// `ahead[taken..]`. Every call still checks the grid's liveness and epoch first, so
+    /// a change between calls fails with STALE whether or not items are waiting here.
+    ahead: Vec<ValueItem<T>>,
+    taken: usize,
 }
 
-/// An engine value iterator behind one virtual call per chunk: `fill` runs the loop
-/// inside the monomorphized iterator, so a chunk costs what the Rust iteration costs.
+/// The caller arrays `_next_chunk` writes into, all of one length; the optional ones
+/// are `None` when the caller passed NULL.
+pub(crate) struct ChunkOut<'a, T: CValue> {
+    coords: &'a mut [MaybeUninit<oxvdb_coord>],
+    values: &'a mut [MaybeUninit<T::C>],
+    dims: Option<&'a mut [MaybeUninit<u32>]>,
+    levels: Option<&'a mut [MaybeUninit<u32>]>,
+    active: Option<&'a mut [MaybeUninit<bool>]>,
+}
+
+impl<T: CValue> ChunkOut<'_, T> {
+    fn len(&self) -> usize {
+        self.coords.len()
+    }
+
+    /// Writes `item` at position `n`.
+    #[inline(always)]
+    fn put(&mut self, n: usize, i: &ValueItem<T>) {
+        self.coords[n].write(i.coord.into());
+        self.values[n].write(i.value.to_c(i.active));
+        if let Some(d) = self.dims.as_deref_mut() {
+            d[n].write(i.dim);
+        }
+        if let Some(l) = self.levels.as_deref_mut() {
+            l[n].write(i.level);
+        }
+        if let Some(a) = self.active.as_deref_mut() {
+            a[n].write(i.active);
+        }
+    }
+}
+
+/// An engine value iterator behind one virtual call per block: the loops run inside the
+/// monomorphized iterator, so a block costs what the Rust iteration costs.
 trait Items<T: CValue> {
-    /// The next item.
-    fn next_item(&mut self) -> Option<ValueItem<T>>;
-    /// Writes the next items into the arrays (all of one length) until they are full or
-    /// the iteration ends; returns how many were written.
-    fn fill(
-        &mut self,
-        coords: &mut [MaybeUninit<oxvdb_coord>],
-        values: &mut [MaybeUninit<T::C>],
-        dims: Option<&mut [MaybeUninit<u32>]>,
-    ) -> usize;
+    /// Appends up to `n` next items to `buf`.
+    fn take_into(&mut self, buf: &mut Vec<ValueItem<T>>, n: usize);
+    /// Writes the next items into `out` from position `from` until it is full or the
+    /// iteration ends; returns the position reached.
+    fn fill(&mut self, out: &mut ChunkOut<'_, T>, from: usize) -> usize;
 }
 
 impl<T: CValue, I: Iterator<Item = ValueItem<T>>> Items<T> for I {
-    fn next_item(&mut self) -> Option<ValueItem<T>> {
-        self.next()
-    }
-
-    fn fill(
-        &mut self,
-        coords: &mut [MaybeUninit<oxvdb_coord>],
-        values: &mut [MaybeUninit<T::C>],
-        mut dims: Option<&mut [MaybeUninit<u32>]>,
-    ) -> usize {
+    fn take_into(&mut self, buf: &mut Vec<ValueItem<T>>, n: usize) {
         // Internal iteration (`for_each` folds through the nested flat maps), several
         // times faster than `next` per item.
-        let mut n = 0;
-        self.by_ref().take(coords.len()).for_each(|i| {
-            coords[n].write(i.coord.into());
-            values[n].write(i.value.to_c(i.active));
-            if let Some(d) = dims.as_deref_mut() {
-                d[n].write(i.dim);
-            }
+        self.by_ref().take(n).for_each(|i| buf.push(i));
+    }
+
+    fn fill(&mut self, out: &mut ChunkOut<'_, T>, from: usize) -> usize {
+        let mut n = from;
+        let room = out.len() - from;
+        self.by_ref().take(room).for_each(|i| {
+            out.put(n, &i);
             n += 1;
         });
         n
@@ -99,22 +127,25 @@ impl<T: CValue> ValueIterBody<T> {
     /// `g` is the body of the handle `grid` points to.
     unsafe fn new(grid: Link<GridBody<T>>, g: &GridBody<T>, filter: ValueFilter) -> Self {
         // SAFETY: the tree lives in the grid's boxed body until the grid is freed, and
-        // `next` advances the iterator only while the grid is alive and unchanged (the
-        // link's tag and the epoch are checked first), so the borrow never dangles when
+        // the iterator is advanced only while the grid is alive and unchanged (`check`
+        // reads the link's tag and the epoch first), so the borrow never dangles when
         // used. Dropping the iterator reads nothing through it.
         let tree = unsafe { &*std::ptr::from_ref(&g.grid.tree) };
         ValueIterBody {
             grid,
             epoch: g.epoch,
             iter: Box::new(tree.iter_values(filter)),
+            ahead: Vec::new(),
+            taken: 0,
         }
     }
 
-    /// The engine iterator, once the grid is known alive and unchanged.
+    /// Fails unless the grid is alive and unchanged since the iterator was made.
     ///
     /// # Safety
-    /// The header's rules: the grid is not freed or written while the result is used.
-    unsafe fn live(&mut self) -> Result<&mut dyn Items<T>, Error> {
+    /// The header's rules: the grid is not freed or written during the call.
+    #[inline(always)]
+    unsafe fn check(&self) -> Result<(), Error> {
         // SAFETY: forwarded from the caller.
         let g = unsafe { self.grid.body()? };
         if g.epoch != self.epoch {
@@ -123,8 +154,59 @@ impl<T: CValue> ValueIterBody<T> {
                 "the grid changed after this iterator was made",
             ));
         }
-        Ok(&mut *self.iter)
+        Ok(())
     }
+
+    /// The next item, taking a block from the engine iterator when none is waiting.
+    ///
+    /// # Safety
+    /// As for [`ValueIterBody::check`].
+    #[inline(always)]
+    unsafe fn next_item(&mut self) -> Result<Option<ValueItem<T>>, Error> {
+        // SAFETY: forwarded from the caller.
+        unsafe { self.check()? };
+        if self.taken == self.ahead.len() {
+            self.ahead.clear();
+            self.taken = 0;
+            self.iter.take_into(&mut self.ahead, BLOCK);
+        }
+        let item = self.ahead.get(self.taken).copied();
+        self.taken += item.is_some() as usize;
+        Ok(item)
+    }
+
+    /// Fills `out` with the waiting items, then from the engine iterator; returns how
+    /// many were written.
+    ///
+    /// # Safety
+    /// As for [`ValueIterBody::check`].
+    unsafe fn fill(&mut self, out: &mut ChunkOut<'_, T>) -> Result<usize, Error> {
+        // SAFETY: forwarded from the caller.
+        unsafe { self.check()? };
+        let waiting = &self.ahead[self.taken..];
+        let n = waiting.len().min(out.len());
+        for (k, i) in waiting[..n].iter().enumerate() {
+            out.put(k, i);
+        }
+        self.taken += n;
+        Ok(self.iter.fill(out, n))
+    }
+}
+
+/// An optional output array: `None` for NULL.
+///
+/// # Safety
+/// As for [`slice_out`].
+unsafe fn optional_out<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    name: &str,
+) -> Result<Option<&'a mut [MaybeUninit<T>]>, Error> {
+    if ptr.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: forwarded from the caller.
+    unsafe { slice_out(ptr, n, name).map(Some) }
 }
 
 macro_rules! value_iter_api {
@@ -213,7 +295,7 @@ macro_rules! value_iter_api {
                     (body_mut(iter, "iter")?, Out::new(item_out, "item_out")?, Out::new(found_out, "found_out")?)
                 };
                 // SAFETY: header rule 2: the grid is only read meanwhile.
-                let item = unsafe { it.live()? }.next_item();
+                let item = unsafe { it.next_item()? };
                 found.write(item.is_some());
                 if let Some(i) = item {
                     out.write([<oxvdb_value_item_ $s>] {
@@ -233,6 +315,7 @@ macro_rules! value_iter_api {
         /// into `dims_out` (1 for voxels; tiles have larger ones: call
         /// `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
         /// were written; fewer than `capacity` means the end was reached.
+        /// `_next_chunk_full` also gives levels and active states.
         ///
         /// Ownership: borrows the arrays for the call. Threads: the iterator's thread;
         /// reads the grid.
@@ -245,24 +328,58 @@ macro_rules! value_iter_api {
             dims_out: *mut u32,
             count_out: *mut usize,
         ) -> oxvdb_status {
+            // SAFETY: the caller's contract, the same as `_next_chunk_full`'s.
+            unsafe {
+                [<oxvdb_value_iter_ $s _next_chunk_full>](
+                    iter,
+                    capacity,
+                    coords_out,
+                    values_out,
+                    dims_out,
+                    std::ptr::null_mut(),
+                    std::ptr::null_mut(),
+                    count_out,
+                )
+            }
+        }
+
+        /// `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+        /// NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+        /// states into `active_out`. Mixing `_next`, `_next_chunk` and
+        /// `_next_chunk_full` on one iterator continues where the last call stopped.
+        ///
+        /// Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+        /// reads the grid.
+        #[unsafe(no_mangle)]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn [<oxvdb_value_iter_ $s _next_chunk_full>](
+            iter: *mut [<oxvdb_value_iter_ $s>],
+            capacity: usize,
+            coords_out: *mut oxvdb_coord,
+            values_out: *mut $v,
+            dims_out: *mut u32,
+            levels_out: *mut u32,
+            active_out: *mut bool,
+            count_out: *mut usize,
+        ) -> oxvdb_status {
             boundary(|| {
-                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let (mut it, coords, values, count) = unsafe {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked; a
+                // non-NULL optional array is valid for `capacity` elements.
+                let (mut it, mut out, count) = unsafe {
                     (
                         body_mut(iter, "iter")?,
-                        slice_out(coords_out, capacity, "coords_out")?,
-                        slice_out(values_out, capacity, "values_out")?,
+                        ChunkOut::<$t> {
+                            coords: slice_out(coords_out, capacity, "coords_out")?,
+                            values: slice_out(values_out, capacity, "values_out")?,
+                            dims: optional_out(dims_out, capacity, "dims_out")?,
+                            levels: optional_out(levels_out, capacity, "levels_out")?,
+                            active: optional_out(active_out, capacity, "active_out")?,
+                        },
                         Out::new(count_out, "count_out")?,
                     )
                 };
-                let dims = if dims_out.is_null() {
-                    None
-                } else {
-                    // SAFETY: header rule 1: a non-NULL `dims_out` is valid.
-                    Some(unsafe { slice_out(dims_out, capacity, "dims_out")? })
-                };
                 // SAFETY: header rule 2: the grid is only read meanwhile.
-                let n = unsafe { it.live()? }.fill(coords, values, dims);
+                let n = unsafe { it.fill(&mut out)? };
                 count.write(n);
                 Ok(())
             })
