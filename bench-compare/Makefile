@@ -1,6 +1,6 @@
 # bench-compare: OpenVDB vs oxvdb (C API) side-by-side benchmark.
 #   make            # install liboxvdb into PREFIX, build, run default (R=100)
-#   make full       # full-size run (R=300, larger op counts)
+#   make full       # full-size run (R=300, 10^7 inserts): results/full.{json,md,png}
 #   make build      # just build the binary
 # The program compiles and links against the *installed* library via pkg-config.
 PREFIX  ?= $(abspath ../build/prefix)
@@ -22,7 +22,10 @@ NATIVE_LINK = $(NATIVE_OBJ) -ldl -lm
 NATIVE_DEP  = $(NATIVE_OBJ)
 endif
 
-.PHONY: all run full build install-lib native-lib clean
+# The PNG bar chart of the ratios (plot/, a small Rust binary; shares native's target dir).
+PLOT    = native/target/release/bench-plot
+
+.PHONY: all run full build install-lib native-lib plot-bin clean
 all: run
 
 install-lib:
@@ -36,6 +39,9 @@ native-lib:
 # linked (only what the oxbn_* entry points need) and every symbol but oxbn_* is made
 # local; the check after linking fails the build if the executable still exports a
 # global oxvdb_* definition of its own.
+plot-bin:
+	cargo build --release --manifest-path plot/Cargo.toml --target-dir native/target
+
 $(NATIVE_OBJ): native-lib
 	@mkdir -p build
 	ld -r $$(readelf -sW $(NATIVE_LIB) | awk '$$5=="GLOBAL" && $$7!="UND" && $$8 ~ /^oxbn_/ {print "-u " $$8}' | sort -u) \
@@ -52,13 +58,15 @@ $(BIN): bench_compare.cpp install-lib $(NATIVE_DEP)
 
 build: $(BIN)
 
-run: $(BIN)
+run: $(BIN) plot-bin
 	@mkdir -p results
 	./$(BIN) --out results $(ARGS)
+	./$(PLOT) results/latest.json results/latest.png
 
-full: $(BIN)
+full: $(BIN) plot-bin
 	@mkdir -p results
-	./$(BIN) --full --out results $(ARGS)
+	./$(BIN) --full --name full --out results $(ARGS)
+	./$(PLOT) results/full.json results/full.png
 
 clean:
 	rm -rf build native/target

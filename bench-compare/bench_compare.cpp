@@ -1,11 +1,14 @@
 // bench_compare: times the same f32 workloads on OpenVDB and on oxvdb (C API) in one
 // run, alternating A B A B ..., a warm-up then N repeats; reports medians.
 //
-//   bench_compare [--radius R] [--full] [--repeats N] [--out DIR]
+//   bench_compare [--radius R] [--full] [--repeats N] [--out DIR] [--name STEM]
 //
-// Default: sphere radius 100 voxels. --full: radius 300 and larger op counts.
+// Default: sphere radius 100 voxels. --full: radius 300 and larger op counts (10^7
+// inserts). Writes DIR/STEM.json and DIR/STEM.md (default results/latest).
 #include <openvdb/openvdb.h>
 #include <openvdb/math/Stencils.h>
+#include <openvdb/math/FiniteDifference.h>
+#include <openvdb/io/File.h>
 
 extern "C" {
 #include <oxvdb.h>
@@ -24,6 +27,7 @@ extern "C" {
 #include <sstream>
 #include <string>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 #ifdef OXBN_NATIVE
@@ -40,6 +44,13 @@ double oxbn_insert(const oxvdb_coord*, const float*, size_t, Bn**);
 double oxbn_sum_value_on(const Bn*);
 double oxbn_sum_leaves(const Bn*);
 double oxbn_laplacian(const Bn*);
+Bn* oxbn_clone(const Bn*);
+double oxbn_set_off_prune(Bn*, const oxvdb_coord*, size_t);
+double oxbn_grad_cd(const Bn*);
+double oxbn_weno_norm(const Bn*);
+double oxbn_file_write(const Bn*, const char* path, uint32_t codec);
+double oxbn_file_read(const char* path);
+uint32_t oxbn_threads();
 }
 #define NATIVE(...) __VA_ARGS__
 #else
@@ -137,13 +148,26 @@ struct Row {
     double ov_ns, ox_ns;
     Stat ov, ox;
     double ov_bytes = -1, ox_bytes = -1;
+    // file rows: the sizes of the files each side wrote (also in the *_bytes columns)
+    double ov_file = -1, ox_file = -1;
+    int threads = 1;
     std::string check;
 };
 
 static int g_repeats = 5;
+static int g_mismatches = 0;
+// --only SUBSTR: run only the workloads whose name contains SUBSTR (profiling).
+static std::string g_only;
 
 static Row compare(const std::string& workload, const std::string& mode, double nops, Side a,
                    Side b) {
+    Row r;
+    r.workload = workload;
+    r.mode = mode;
+    if (workload.find(g_only) == std::string::npos) {
+        r.check = "skipped";
+        return r;
+    }
     double ca = 0, cb = 0;
     run_once(a, &ca);  // warm-up
     run_once(b, &cb);
@@ -152,18 +176,17 @@ static Row compare(const std::string& workload, const std::string& mode, double 
         ta.push_back(run_once(a, nullptr) / nops);
         tb.push_back(run_once(b, nullptr) / nops);
     }
-    Row r;
-    r.workload = workload;
-    r.mode = mode;
     r.ov = stat_of(ta);
     r.ox = stat_of(tb);
     r.ov_ns = r.ov.med;
     r.ox_ns = r.ox.med;
     double tol = 1e-4 * std::max(1.0, std::max(std::fabs(ca), std::fabs(cb)));
     r.check = std::fabs(ca - cb) <= tol ? "ok" : "MISMATCH";
-    if (r.check != "ok")
-        std::fprintf(stderr, "warning: %s/%s checksums differ: openvdb %.6f oxvdb %.6f\n",
+    if (r.check != "ok") {
+        std::fprintf(stderr, "error: %s/%s checksums differ: openvdb %.6f oxvdb %.6f\n",
                      workload.c_str(), mode.c_str(), ca, cb);
+        g_mismatches++;
+    }
     std::fprintf(stderr, "  %-28s %-8s openvdb %9.2f ns/op  oxvdb %9.2f ns/op  x%.2f\n",
                  workload.c_str(), mode.c_str(), r.ov_ns, r.ox_ns, r.ox_ns / r.ov_ns);
     return r;
@@ -171,6 +194,135 @@ static Row compare(const std::string& workload, const std::string& mode, double 
 
 // ---------------------------------------------------------------- helpers --
 static inline int ctz64(uint64_t w) { return __builtin_ctzll(w); }
+
+// ------------------------------------------------------------- stencils --
+// Stencil offsets in OpenVDB's order: GradStencil (centre, -x, +x, -y, +y, -z, +z) and
+// WenoStencil (centre, then per axis -3, -2, -1, +1, +2, +3).
+static const int k7[7][3] = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0},
+                             {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+static int k19[19][3];
+static void init_k19() {
+    const int d[6] = {-3, -2, -1, 1, 2, 3};
+    k19[0][0] = k19[0][1] = k19[0][2] = 0;
+    for (int a = 0; a < 3; ++a)
+        for (int j = 0; j < 6; ++j) {
+            int* o = k19[1 + 6 * a + j];
+            o[0] = o[1] = o[2] = 0;
+            o[a] = d[j];
+        }
+}
+
+// The arithmetic of the oxvdb C API rows is OpenVDB's own (math::WENO5,
+// GodunovsNormSqrd, Vec3s), applied to the values oxvdb delivers, exactly as
+// WenoStencil::normSqGrad and GradStencil::gradient apply them: the rows then differ
+// only in how the values are fetched, and the checksums must agree to rounding.
+static inline float laplacian7(const float* v) {
+    return v[1] + v[2] + v[3] + v[4] + v[5] + v[6] - 6 * v[0];
+}
+static inline float grad_len7(const float* v) {
+    return (openvdb::Vec3s(v[2] - v[1], v[4] - v[3], v[6] - v[5]) * 0.5f).length();
+}
+static inline float weno_len19(const float* v) {
+    using openvdb::math::WENO5;
+    const float dx2 = 1.f, inv_dx2 = 1.f;
+    const openvdb::Real
+        xm = WENO5(v[2] - v[1], v[3] - v[2], v[0] - v[3], v[4] - v[0], v[5] - v[4], dx2),
+        xp = WENO5(v[6] - v[5], v[5] - v[4], v[4] - v[0], v[0] - v[3], v[3] - v[2], dx2),
+        ym = WENO5(v[8] - v[7], v[9] - v[8], v[0] - v[9], v[10] - v[0], v[11] - v[10], dx2),
+        yp = WENO5(v[12] - v[11], v[11] - v[10], v[10] - v[0], v[0] - v[9], v[9] - v[8], dx2),
+        zm = WENO5(v[14] - v[13], v[15] - v[14], v[0] - v[15], v[16] - v[0], v[17] - v[16], dx2),
+        zp = WENO5(v[18] - v[17], v[17] - v[16], v[16] - v[0], v[0] - v[15], v[15] - v[14], dx2);
+    return std::sqrt(static_cast<float>(
+        inv_dx2 * openvdb::math::GodunovsNormSqrd(v[0] > 0.f, xm, xp, ym, yp, zm, zp)));
+}
+
+// A leaf of the batched stencil loops and its six face neighbours: zero-copy views, or,
+// where there is no neighbour leaf, a block holding the one value (tile or background)
+// that covers it. Every point of an axis-aligned stencil of radius <= 8 around a voxel
+// of the leaf lies in the leaf or in the face neighbour along its axis.
+struct LeafNbhd {
+    const float* c = nullptr;
+    const float* n[6] = {};  // -x, +x, -y, +y, -z, +z
+    float constant[6][512];
+    void load(oxvdb_accessor_f32* acc, const oxvdb_leaf_f32& leaf) {
+        c = leaf.values;
+        for (int k = 0; k < 6; ++k) {
+            oxvdb_coord o = leaf.origin;
+            int* axis = k < 2 ? &o.x : k < 4 ? &o.y : &o.z;
+            *axis += (k & 1) ? 8 : -8;
+            oxvdb_leaf_f32 nl;
+            bool found;
+            CK(oxvdb_accessor_f32_probe_leaf(acc, o, &nl, &found));
+            if (found) {
+                n[k] = nl.values;
+            } else {
+                float v;
+                CK(oxvdb_accessor_f32_get(acc, o, &v));
+                std::fill(constant[k], constant[k] + 512, v);
+                n[k] = constant[k];
+            }
+        }
+    }
+    // The value d voxels along axis a from voxel offset i, whose coordinate along a is l.
+    inline float at(int i, int a, int l, int d) const {
+        const int stride = a == 0 ? 64 : a == 1 ? 8 : 1;
+        const int m = l + d;
+        if (m < 0) return n[2 * a][i + (d + 8) * stride];
+        if (m > 7) return n[2 * a + 1][i + (d - 8) * stride];
+        return c[i + d * stride];
+    }
+    // The K stencil values of `off` around voxel offset i.
+    template <int K>
+    inline void gather(int i, const int (*off)[3], float* v) const {
+        const int l[3] = {i >> 6, (i >> 3) & 7, i & 7};
+        v[0] = c[i];
+        for (int k = 1; k < K; ++k) {
+            const int a = off[k][0] ? 0 : off[k][1] ? 1 : 2;
+            v[k] = at(i, a, l[a], off[k][a]);
+        }
+    }
+};
+
+// Sum of f(values) over the active voxels, leaves in order (as OpenVDB's ValueOnCIter).
+// batched: leaf cursor views plus LeafNbhd; per call: one accessor get per point.
+template <int K, class F>
+static double stencil_sum(oxvdb_grid_f32* g, const int (*off)[3], bool batched, F f) {
+    oxvdb_leaf_cursor_f32* cur;
+    oxvdb_accessor_f32* acc;
+    CK(oxvdb_leaf_cursor_f32_new(g, &cur));
+    CK(oxvdb_accessor_f32_new(g, &acc));
+    static LeafNbhd nb;
+    double s = 0;
+    oxvdb_leaf_f32 leaf;
+    bool found;
+    float v[K];
+    for (;;) {
+        CK(oxvdb_leaf_cursor_f32_next(cur, &leaf, &found));
+        if (!found) break;
+        if (batched) nb.load(acc, leaf);
+        for (int w = 0; w < 8; ++w) {
+            uint64_t bits = leaf.value_mask[w];
+            while (bits) {
+                const int i = w * 64 + __builtin_ctzll(bits);
+                bits &= bits - 1;
+                if (batched) {
+                    nb.gather<K>(i, off, v);
+                } else {
+                    const oxvdb_coord c = {leaf.origin.x + (i >> 6), leaf.origin.y + ((i >> 3) & 7),
+                                           leaf.origin.z + (i & 7)};
+                    for (int k = 0; k < K; ++k) {
+                        const oxvdb_coord p = {c.x + off[k][0], c.y + off[k][1], c.z + off[k][2]};
+                        if (oxvdb_accessor_f32_get(acc, p, &v[k])) ck(OXVDB_STATUS_PANIC, "get");
+                    }
+                }
+                s += f(v);
+            }
+        }
+    }
+    oxvdb_accessor_f32_free(acc);
+    oxvdb_leaf_cursor_f32_free(cur);
+    return s;
+}
 
 static std::string machine_desc() {
     std::string model = "unknown cpu";
@@ -207,15 +359,17 @@ static std::string json_str(const std::string& s) {
 int main(int argc, char** argv) {
     int radius = 100;
     bool full = false;
-    std::string outdir = "results";
+    std::string outdir = "results", stem = "latest";
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--radius" && i + 1 < argc) radius = std::atoi(argv[++i]);
         else if (a == "--full") full = true;
         else if (a == "--repeats" && i + 1 < argc) g_repeats = std::max(1, std::atoi(argv[++i]));
         else if (a == "--out" && i + 1 < argc) outdir = argv[++i];
+        else if (a == "--name" && i + 1 < argc) stem = argv[++i];
+        else if (a == "--only" && i + 1 < argc) g_only = argv[++i];
         else {
-            std::fprintf(stderr, "usage: %s [--radius R] [--full] [--repeats N] [--out DIR]\n",
+            std::fprintf(stderr, "usage: %s [--radius R] [--full] [--repeats N] [--out DIR] [--name STEM] [--only SUBSTR]\n",
                          argv[0]);
             return 1;
         }
@@ -224,7 +378,7 @@ int main(int argc, char** argv) {
     const size_t n_lookup = full ? 4000000 : 1000000;
     const size_t n_walk = full ? 4000000 : 1000000;
     const size_t n_scan_cap = full ? 16000000 : 4000000;
-    const size_t n_insert = 1000000;
+    const size_t n_insert = full ? 10000000 : 1000000;
     const size_t n_setoff_cap = full ? 1000000 : 200000;
     const float half_width = 3.0f;
 
@@ -273,11 +427,12 @@ int main(int argc, char** argv) {
     const int lo = -radius - 3, hi = radius + 3;  // bbox of the band (inclusive)
     std::vector<Row> rows;
     auto add = [&](Row r, bool sphere_mem) {
+        if (r.check == "skipped") return;
         if (sphere_mem) {
             r.ov_bytes = ov_mem;
             r.ox_bytes = r.mode == "native" ? NATIVE(nb_mem +) 0.0 : (double)ox_mem;
         }
-        rows.push_back(r);
+        if (r.check != "skipped") rows.push_back(r);
     };
 
     std::vector<float> outbuf(std::max({n_lookup, n_walk, n_scan_cap}));
@@ -459,7 +614,7 @@ int main(int argc, char** argv) {
         Row r = compare("random_insert_accessor", "per_call", n_insert, mk_a(), b);
         r.ov_bytes = ovb;
         r.ox_bytes = oxb;
-        rows.push_back(r);
+        if (r.check != "skipped") rows.push_back(r);
         Side bb{xsetup,
                 [&]() {
                     oxvdb_accessor_f32* acc;
@@ -472,7 +627,7 @@ int main(int argc, char** argv) {
         r = compare("random_insert_accessor", "batched", n_insert, mk_a(), bb);
         r.ov_bytes = ovb;
         r.ox_bytes = oxb;
-        rows.push_back(r);
+        if (r.check != "skipped") rows.push_back(r);
 #ifdef OXBN_NATIVE
         Bn* nt = nullptr;
         Side bn{{}, [&]() { return oxbn_insert(ins.data(), insv.data(), n_insert, &nt); },
@@ -484,7 +639,7 @@ int main(int argc, char** argv) {
         r = compare("random_insert_accessor", "native", n_insert, mk_a(), bn);
         r.ov_bytes = ovb;
         r.ox_bytes = oxb;
-        rows.push_back(r);
+        if (r.check != "skipped") rows.push_back(r);
 #endif
     }
 
@@ -523,6 +678,16 @@ int main(int argc, char** argv) {
                    xg = nullptr;
                }};
         add(compare("set_off_then_prune", "per_call", m, a, b), true);
+#ifdef OXBN_NATIVE
+        Bn* nx = nullptr;
+        Side bn{[&]() { nx = oxbn_clone(nb); },
+                [&]() { return oxbn_set_off_prune(nx, off.data(), off.size()); },
+                [&]() {
+                    oxbn_free(nx);
+                    nx = nullptr;
+                }};
+        add(compare("set_off_then_prune", "native", m, a, bn), true);
+#endif
     }
 
     // ------------------------------------------------- value-on iteration --
@@ -613,100 +778,150 @@ int main(int argc, char** argv) {
                    true);)
     }
 
-    // --------------------------------------------- 7-point Laplacian stencil --
-    {
-        Side a{{}, [&]() {
-                   openvdb::math::GradStencil<FloatGrid> st(*ovg);
-                   double s = 0;
-                   for (auto it = ovg->cbeginValueOn(); it; ++it) {
-                       st.moveTo(it);
-                       s += st.laplacian();
-                   }
-                   return s;
-               }, {}};
-        auto lap7 = [](oxvdb_accessor_f32* acc, oxvdb_coord c) {
-            float v[7];
-            oxvdb_coord p[7] = {c,
-                                {c.x - 1, c.y, c.z}, {c.x + 1, c.y, c.z},
-                                {c.x, c.y - 1, c.z}, {c.x, c.y + 1, c.z},
-                                {c.x, c.y, c.z - 1}, {c.x, c.y, c.z + 1}};
-            for (int k = 0; k < 7; ++k)
-                if (oxvdb_accessor_f32_get(acc, p[k], &v[k])) ck(OXVDB_STATUS_PANIC, "get");
-            return v[1] + v[2] + v[3] + v[4] + v[5] + v[6] - 6 * v[0];
-        };
-        Side b{{}, [&]() {
-                   oxvdb_leaf_cursor_f32* cur;
-                   oxvdb_accessor_f32* acc;
-                   CK(oxvdb_leaf_cursor_f32_new(oxg, &cur));
-                   CK(oxvdb_accessor_f32_new(oxg, &acc));
-                   double s = 0;
-                   oxvdb_leaf_f32 leaf;
-                   bool found;
-                   // visit active voxels in leaf order (as OpenVDB's ValueOnCIter) and
-                   // fetch all 7 points through the accessor
-                   for (;;) {
-                       CK(oxvdb_leaf_cursor_f32_next(cur, &leaf, &found));
-                       if (!found) break;
-                       for (int w = 0; w < 8; ++w) {
-                           uint64_t bits = leaf.value_mask[w];
-                           while (bits) {
-                               int i = w * 64 + ctz64(bits);
-                               bits &= bits - 1;
-                               oxvdb_coord c = {leaf.origin.x + (i >> 6),
-                                                leaf.origin.y + ((i >> 3) & 7),
-                                                leaf.origin.z + (i & 7)};
-                               s += lap7(acc, c);
-                           }
-                       }
-                   }
-                   oxvdb_accessor_f32_free(acc);
-                   oxvdb_leaf_cursor_f32_free(cur);
-                   return s;
-               }, {}};
-        add(compare("laplacian_7pt", "per_call", n_active, a, b), true);
-        Side bb{{}, [&]() {
-                    oxvdb_leaf_cursor_f32* cur;
-                    oxvdb_accessor_f32* acc;
-                    CK(oxvdb_leaf_cursor_f32_new(oxg, &cur));
-                    CK(oxvdb_accessor_f32_new(oxg, &acc));
-                    double s = 0;
-                    oxvdb_leaf_f32 leaf;
-                    bool found;
-                    for (;;) {
-                        CK(oxvdb_leaf_cursor_f32_next(cur, &leaf, &found));
-                        if (!found) break;
-                        const float* v = leaf.values;
-                        for (int w = 0; w < 8; ++w) {
-                            uint64_t bits = leaf.value_mask[w];
-                            while (bits) {
-                                int i = w * 64 + ctz64(bits);
-                                bits &= bits - 1;
-                                int lx = i >> 6, ly = (i >> 3) & 7, lz = i & 7;
-                                if (lx > 0 && lx < 7 && ly > 0 && ly < 7 && lz > 0 && lz < 7) {
-                                    s += v[i - 64] + v[i + 64] + v[i - 8] + v[i + 8] + v[i - 1] +
-                                         v[i + 1] - 6 * v[i];
-                                } else {
-                                    oxvdb_coord c = {leaf.origin.x + lx, leaf.origin.y + ly,
-                                                     leaf.origin.z + lz};
-                                    s += lap7(acc, c);
-                                }
-                            }
+    // --------------------------------------------------------- stencils --
+    // Every active voxel, leaves in order. OpenVDB: GradStencil / WenoStencil moveTo the
+    // ValueOnCIter; oxvdb per_call: an accessor get per point; batched: leaf views
+    // (stencil_sum); native: the engine's Stencil (src/math/stencil.rs).
+    init_k19();
+    auto ov_grad = [&](auto f) {
+        return Side{{}, [&, f]() {
+                        openvdb::math::GradStencil<FloatGrid> st(*ovg);
+                        double s = 0;
+                        for (auto it = ovg->cbeginValueOn(); it; ++it) {
+                            st.moveTo(it);
+                            s += f(st);
                         }
-                    }
-                    oxvdb_accessor_f32_free(acc);
-                    oxvdb_leaf_cursor_f32_free(cur);
-                    return s;
-                }, {}};
-        add(compare("laplacian_7pt", "batched", n_active, a, bb), true);
+                        return s;
+                    }, {}};
+    };
+    {
+        Side a = ov_grad([](auto& st) { return st.laplacian(); });
+        auto f = [](const float* v) { return laplacian7(v); };
+        add(compare("laplacian_7pt", "per_call", n_active, a,
+                    {{}, [&]() { return stencil_sum<7>(oxg, k7, false, f); }, {}}),
+            true);
+        add(compare("laplacian_7pt", "batched", n_active, a,
+                    {{}, [&]() { return stencil_sum<7>(oxg, k7, true, f); }, {}}),
+            true);
         NATIVE(add(compare("laplacian_7pt", "native", n_active, a,
                            {{}, [&]() { return oxbn_laplacian(nb); }, {}}),
                    true);)
     }
+    {
+        Side a = ov_grad([](auto& st) { return st.gradient().length(); });
+        auto f = [](const float* v) { return grad_len7(v); };
+        add(compare("gradient_cd_norm", "per_call", n_active, a,
+                    {{}, [&]() { return stencil_sum<7>(oxg, k7, false, f); }, {}}),
+            true);
+        add(compare("gradient_cd_norm", "batched", n_active, a,
+                    {{}, [&]() { return stencil_sum<7>(oxg, k7, true, f); }, {}}),
+            true);
+        NATIVE(add(compare("gradient_cd_norm", "native", n_active, a,
+                           {{}, [&]() { return oxbn_grad_cd(nb); }, {}}),
+                   true);)
+    }
+    {
+        Side a{{}, [&]() {
+                   openvdb::math::WenoStencil<FloatGrid> st(*ovg);
+                   double s = 0;
+                   for (auto it = ovg->cbeginValueOn(); it; ++it) {
+                       st.moveTo(it);
+                       s += std::sqrt(st.normSqGrad());
+                   }
+                   return s;
+               }, {}};
+        auto f = [](const float* v) { return weno_len19(v); };
+        add(compare("weno5_upwind_grad_norm", "per_call", n_active, a,
+                    {{}, [&]() { return stencil_sum<19>(oxg, k19, false, f); }, {}}),
+            true);
+        add(compare("weno5_upwind_grad_norm", "batched", n_active, a,
+                    {{}, [&]() { return stencil_sum<19>(oxg, k19, true, f); }, {}}),
+            true);
+        NATIVE(add(compare("weno5_upwind_grad_norm", "native", n_active, a,
+                           {{}, [&]() { return oxbn_weno_norm(nb); }, {}}),
+                   true);)
+    }
+
+    // ------------------------------------------------------------ files --
+    // Write and read the sphere grid as a .vdb file: OpenVDB io::File vs oxvdb's src/io
+    // (native). ns/op = per active voxel; the *_bytes columns hold the file sizes.
+    bool have_blosc = openvdb::io::Archive::hasBloscCompression();
+#ifdef OXBN_NATIVE
+    {
+        const char* td = std::getenv("TMPDIR");
+        const std::string base = std::string(td && *td ? td : "/tmp") + "/bench_compare_" +
+                                 std::to_string((long)getpid());
+        const std::string ovp = base + "_openvdb.vdb", oxp = base + "_oxvdb.vdb";
+        ovg->setName("sphere");
+        struct Codec {
+            const char* name;
+            uint32_t openvdb_flags, oxbn_codec;
+        };
+        std::vector<Codec> codecs = {
+            {"none", openvdb::io::COMPRESS_NONE, 0},
+            {"zip", openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK, 1}};
+        if (have_blosc)
+            codecs.push_back(
+                {"blosc", openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK, 2});
+        else
+            std::fprintf(stderr, "  (this OpenVDB has no blosc: no blosc file rows)\n");
+        auto fsize = [](const std::string& p) {
+            std::ifstream f(p, std::ios::binary | std::ios::ate);
+            return f ? (double)f.tellg() : -1.0;
+        };
+        const int threads = (int)oxbn_threads();
+        for (const Codec& k : codecs) {
+            Side wa{{}, [&]() {
+                        openvdb::io::File f(ovp);
+                        f.setCompression(k.openvdb_flags);
+                        f.write(openvdb::GridCPtrVec{ovg});
+                        f.close();
+                        return (double)ovg->activeVoxelCount();
+                    }, {}};
+            Side wb{{}, [&]() { return oxbn_file_write(nb, oxp.c_str(), k.oxbn_codec); }, {}};
+            Row r = compare(std::string("file_write_") + k.name, "native", n_active, wa, wb);
+            r.ov_bytes = r.ov_file = fsize(ovp);
+            r.ox_bytes = r.ox_file = fsize(oxp);
+            r.threads = threads;
+            if (r.check != "skipped") rows.push_back(r);
+            Side ra{{}, [&]() {
+                        openvdb::io::File f(ovp);
+                        f.open(false);  // no delayed loading: every leaf buffer is read now
+                        openvdb::GridBase::Ptr g = f.readGrid("sphere");
+                        f.close();
+                        return (double)g->activeVoxelCount();
+                    }, {}};
+            Side rb{{}, [&]() { return oxbn_file_read(oxp.c_str()); }, {}};
+            r = compare(std::string("file_read_") + k.name, "native", n_active, ra, rb);
+            r.ov_bytes = r.ov_file = fsize(ovp);
+            r.ox_bytes = r.ox_file = fsize(oxp);
+            r.threads = threads;
+            if (r.check != "skipped") rows.push_back(r);
+            if (r.check == "skipped") continue;
+            // The formats agree: OpenVDB reads oxvdb's file back to the same grid.
+            openvdb::io::File f(oxp);
+            f.open(false);
+            FloatGrid::Ptr back = openvdb::gridPtrCast<FloatGrid>(f.readGrid("sphere"));
+            f.close();
+            double sb = 0, sa = 0;
+            if (back)
+                for (auto it = back->cbeginValueOn(); it; ++it) sb += *it;
+            for (auto it = ovg->cbeginValueOn(); it; ++it) sa += *it;
+            if (!back || back->activeVoxelCount() != ovg->activeVoxelCount() || sa != sb) {
+                std::fprintf(stderr, "error: OpenVDB reads oxvdb's %s file differently\n",
+                             k.name);
+                g_mismatches++;
+            }
+        }
+        std::remove(ovp.c_str());
+        std::remove(oxp.c_str());
+    }
+#endif
 
     // ----------------------------------------------------------- report --
     std::string machine = machine_desc();
     char buf[512];
-    std::ostringstream tbl, md, js;
+    std::ostringstream tbl, md, js, files;
     std::snprintf(buf, sizeof buf, "%-26s %-8s %12s %12s %8s  %-21s %-21s\n", "workload", "mode",
                   "OpenVDB ns", "oxvdb ns", "ox/ovdb", "OpenVDB min-max", "oxvdb min-max");
     tbl << buf;
@@ -737,14 +952,25 @@ int main(int argc, char** argv) {
             return std::string(t);
         };
         std::snprintf(buf, sizeof buf,
-                      "    {\"workload\": \"%s\", \"mode\": \"%s\", \"threads\": 1, "
+                      "    {\"workload\": \"%s\", \"mode\": \"%s\", \"threads\": %d, "
                       "\"openvdb_ns\": %.3f, \"oxvdb_ns\": %.3f, \"ratio\": %.4f, "
                       "\"openvdb_bytes\": %s, \"oxvdb_bytes\": %s, "
                       "\"openvdb_min_ns\": %.3f, \"openvdb_max_ns\": %.3f, "
-                      "\"oxvdb_min_ns\": %.3f, \"oxvdb_max_ns\": %.3f, \"check\": \"%s\"}%s\n",
-                      r.workload.c_str(), r.mode.c_str(), r.ov_ns, r.ox_ns, ratio,
+                      "\"oxvdb_min_ns\": %.3f, \"oxvdb_max_ns\": %.3f, \"check\": \"%s\"%s}%s\n",
+                      r.workload.c_str(), r.mode.c_str(), r.threads, r.ov_ns, r.ox_ns, ratio,
                       num(r.ov_bytes).c_str(), num(r.ox_bytes).c_str(), r.ov.mn, r.ov.mx,
-                      r.ox.mn, r.ox.mx, r.check.c_str(), i + 1 < rows.size() ? "," : "");
+                      r.ox.mn, r.ox.mx, r.check.c_str(),
+                      r.ov_file < 0 ? ""
+                                    : (", \"openvdb_file_bytes\": " + num(r.ov_file) +
+                                       ", \"oxvdb_file_bytes\": " + num(r.ox_file))
+                                          .c_str(),
+                      i + 1 < rows.size() ? "," : "");
+        if (r.ov_file >= 0) {
+            std::snprintf(buf, sizeof buf, "| %s | %.0f | %.0f | %.3f | %d |\n",
+                          r.workload.c_str(), r.ov_file, r.ox_file, r.ox_file / r.ov_file,
+                          r.threads);
+            files << buf;
+        }
         js << buf;
     }
     js << "  ]\n}\n";
@@ -754,14 +980,22 @@ int main(int argc, char** argv) {
                   radius, n_active, (unsigned long long)ox_leaves, ov_mem,
                   (unsigned long long)ox_mem, (double)ox_mem / ov_mem);
     std::string memline = buf;
+    std::string filetbl;
+    if (!files.str().empty())
+        filetbl = "\nfiles (the sphere grid written by each side; ns/op above is per active "
+                  "voxel; oxvdb encodes and decodes leaves on the threads given, OpenVDB on "
+                  "one):\n\n| workload | OpenVDB file bytes | oxvdb file bytes | ratio | oxvdb "
+                  "threads |\n|---|---:|---:|---:|---:|\n" +
+                  files.str();
+    if (!have_blosc) filetbl += "\nno blosc file rows: this OpenVDB was built without blosc.\n";
 
     std::printf("machine: %s\ncompiler flags: %s\nsphere R=%d, half width 3, voxel size 1; "
                 "threads 1; warm-up + %d repeats, medians (ns/op)\n\n",
                 machine.c_str(), BENCH_CXXFLAGS, radius, g_repeats);
-    std::printf("%s\n%s", tbl.str().c_str(), memline.c_str());
+    std::printf("%s\n%s%s", tbl.str().c_str(), memline.c_str(), filetbl.c_str());
 #ifdef OXBN_NATIVE
     std::printf("native rows: the Rust engine (bench-compare/native staticlib, same sphere built "
-                "natively; memory %.0f bytes); no native row for set_off_then_prune\n", nb_mem);
+                "natively; memory %.0f bytes)\n", nb_mem);
     oxbn_free(nb);
 #else
     std::printf("native (Rust engine) rows: not built (make NATIVE=0)\n");
@@ -772,16 +1006,20 @@ int main(int argc, char** argv) {
                          std::to_string(radius) + ", half width 3, voxel size 1; threads 1; "
                          "warm-up + " + std::to_string(g_repeats) +
                          " repeats, alternating OpenVDB/oxvdb, medians\n\n" + md.str() + "\n" +
-                         memline +
+                         memline + filetbl +
 #ifdef OXBN_NATIVE
                          "\nnative rows: the Rust engine itself (bench-compare/native staticlib), "
-                         "same sphere built natively; no native row for set_off_then_prune.\n";
+                         "same sphere built natively.\n";
 #else
-                         "\nNative (Rust engine) rows: not built (NATIVE=0).\n";
+                         "\nNative (Rust engine) rows, file rows included: not built (NATIVE=0).\n";
 #endif
-    std::ofstream(outdir + "/latest.json") << js.str();
-    std::ofstream(outdir + "/latest.md") << mdfull;
-    std::fprintf(stderr, "wrote %s/latest.json and %s/latest.md\n", outdir.c_str(),
-                 outdir.c_str());
+    std::ofstream(outdir + "/" + stem + ".json") << js.str();
+    std::ofstream(outdir + "/" + stem + ".md") << mdfull;
+    std::fprintf(stderr, "wrote %s/%s.json and %s/%s.md\n", outdir.c_str(), stem.c_str(),
+                 outdir.c_str(), stem.c_str());
+    if (g_mismatches) {
+        std::fprintf(stderr, "error: %d checksum mismatches (see above)\n", g_mismatches);
+        return 4;
+    }
     return 0;
 }

@@ -2,14 +2,31 @@
 //! Every `oxbn_*` function runs one whole workload and returns a checksum.
 #![allow(clippy::missing_safety_doc)]
 
+use oxvdb::io::{Compression, FileWriter, VdbReader, WriteOptions};
+use oxvdb::math::stencil::{SevenPoint, Stencil, Weno19};
 use oxvdb::prelude::*;
 use oxvdb::tools::narrow_band_sphere;
+use std::ffi::{CStr, c_char};
+use std::fs::File;
+use std::io::BufWriter;
 use std::slice;
 
-pub struct Bn(Tree543<f32>);
+/// A grid of the native rows (its tree is what most workloads use).
+pub struct Bn(Grid<f32>);
+
+fn boxed(tree: Tree543<f32>) -> *mut Bn {
+    let mut grid = Grid::new(tree.background());
+    grid.tree = tree;
+    grid.name = "sphere".into();
+    Box::into_raw(Box::new(Bn(grid)))
+}
 
 unsafe fn coords<'a>(p: *const [i32; 3], n: usize) -> &'a [[i32; 3]] {
-    if n == 0 { &[] } else { unsafe { slice::from_raw_parts(p, n) } }
+    if n == 0 {
+        &[]
+    } else {
+        unsafe { slice::from_raw_parts(p, n) }
+    }
 }
 #[inline(always)]
 fn c(p: &[i32; 3]) -> Coord {
@@ -19,7 +36,7 @@ fn c(p: &[i32; 3]) -> Coord {
 /// The same narrow-band sphere as the C++ side builds (src/tools/sphere.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn oxbn_sphere_new(radius: f32, half_width: f32) -> *mut Bn {
-    Box::into_raw(Box::new(Bn(narrow_band_sphere(radius, half_width))))
+    boxed(narrow_band_sphere(radius, half_width))
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_free(t: *mut Bn) {
@@ -29,15 +46,15 @@ pub unsafe extern "C" fn oxbn_free(t: *mut Bn) {
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_active_voxel_count(t: *const Bn) -> u64 {
-    unsafe { &*t }.0.active_voxel_count()
+    unsafe { &*t }.0.tree.active_voxel_count()
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_mem_usage(t: *const Bn) -> u64 {
-    unsafe { &*t }.0.mem_usage() as u64
+    unsafe { &*t }.0.tree.mem_usage() as u64
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_lookup_accessor(t: *const Bn, p: *const [i32; 3], n: usize) -> f64 {
-    let tree = &unsafe { &*t }.0;
+    let tree = &unsafe { &*t }.0.tree;
     let mut acc = tree.read_accessor();
     let mut s = 0.0f64;
     for q in unsafe { coords(p, n) } {
@@ -47,7 +64,7 @@ pub unsafe extern "C" fn oxbn_lookup_accessor(t: *const Bn, p: *const [i32; 3], 
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_lookup_tree(t: *const Bn, p: *const [i32; 3], n: usize) -> f64 {
-    let tree = &unsafe { &*t }.0;
+    let tree = &unsafe { &*t }.0.tree;
     let mut s = 0.0f64;
     for q in unsafe { coords(p, n) } {
         s += tree.get_value(c(q)) as f64;
@@ -66,19 +83,23 @@ pub unsafe extern "C" fn oxbn_insert(
     let mut tree = Tree543::<f32>::new(0.0);
     {
         let mut acc = tree.write_accessor();
-        let vals = if n == 0 { &[][..] } else { unsafe { slice::from_raw_parts(v, n) } };
+        let vals = if n == 0 {
+            &[][..]
+        } else {
+            unsafe { slice::from_raw_parts(v, n) }
+        };
         for (q, &x) in unsafe { coords(p, n) }.iter().zip(vals) {
             acc.set_value(c(q), x);
         }
     }
     let count = tree.active_voxel_count() as f64;
-    unsafe { *out = Box::into_raw(Box::new(Bn(tree))) };
+    unsafe { *out = boxed(tree) };
     count
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_sum_value_on(t: *const Bn) -> f64 {
     let mut s = 0.0f64;
-    for it in unsafe { &*t }.0.iter_value_on() {
+    for it in unsafe { &*t }.0.tree.iter_value_on() {
         s += it.value as f64;
     }
     s
@@ -86,7 +107,7 @@ pub unsafe extern "C" fn oxbn_sum_value_on(t: *const Bn) -> f64 {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_sum_leaves(t: *const Bn) -> f64 {
     let mut s = 0.0f64;
-    for leaf in unsafe { &*t }.0.leaves() {
+    for leaf in unsafe { &*t }.0.tree.leaves() {
         let vals = leaf.values_slice().expect("f32 leaves store values");
         for (w, &word) in leaf.value_mask_words().iter().enumerate() {
             let mut bits = word;
@@ -101,7 +122,7 @@ pub unsafe extern "C" fn oxbn_sum_leaves(t: *const Bn) -> f64 {
 /// 7-point Laplacian at every active voxel, the 7 points read through one accessor.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_laplacian(t: *const Bn) -> f64 {
-    let tree = &unsafe { &*t }.0;
+    let tree = &unsafe { &*t }.0.tree;
     let mut acc = tree.read_accessor();
     let mut s = 0.0f64;
     for leaf in tree.leaves() {
@@ -115,12 +136,127 @@ pub unsafe extern "C" fn oxbn_laplacian(t: *const Bn) -> f64 {
                     acc.get_value(p.offset(dx, dy, dz))
                 };
                 let v0 = g(&mut acc, 0, 0, 0);
-                let l = g(&mut acc, -1, 0, 0) + g(&mut acc, 1, 0, 0) + g(&mut acc, 0, -1, 0)
-                    + g(&mut acc, 0, 1, 0) + g(&mut acc, 0, 0, -1) + g(&mut acc, 0, 0, 1)
+                let l = g(&mut acc, -1, 0, 0)
+                    + g(&mut acc, 1, 0, 0)
+                    + g(&mut acc, 0, -1, 0)
+                    + g(&mut acc, 0, 1, 0)
+                    + g(&mut acc, 0, 0, -1)
+                    + g(&mut acc, 0, 0, 1)
                     - 6.0 * v0;
                 s += l as f64;
             }
         }
     }
     s
+}
+/// A deep copy (free with oxbn_free).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_clone(t: *const Bn) -> *mut Bn {
+    boxed(unsafe { &*t }.0.tree.clone())
+}
+/// Deactivates the voxels at `p` through a write accessor, then prunes (tolerance 0);
+/// returns the active voxel count left.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_set_off_prune(t: *mut Bn, p: *const [i32; 3], n: usize) -> f64 {
+    let tree = &mut unsafe { &mut *t }.0.tree;
+    {
+        let mut acc = tree.write_accessor();
+        for q in unsafe { coords(p, n) } {
+            acc.set_value_off(c(q));
+        }
+    }
+    tree.prune(0.0);
+    tree.active_voxel_count() as f64
+}
+/// Sum over the active voxels of |grad| by central differences (the engine's 7-point
+/// stencil, leaves in order as OpenVDB's ValueOnCIter).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_grad_cd(t: *const Bn) -> f64 {
+    let tree = &unsafe { &*t }.0.tree;
+    let mut st = Stencil::<_, SevenPoint>::new(tree, 1.0);
+    let mut s = 0.0f64;
+    for_each_active(tree, |p| {
+        st.move_to(p);
+        let [x, y, z] = st.gradient();
+        s += (x * x + y * y + z * z).sqrt() as f64;
+    });
+    s
+}
+/// Sum over the active voxels of the WENO5 upwind |grad| (the engine's 19-point stencil
+/// and `norm_sq_grad`, iso value 0).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_weno_norm(t: *const Bn) -> f64 {
+    let tree = &unsafe { &*t }.0.tree;
+    let mut st = Stencil::<_, Weno19>::new(tree, 1.0);
+    let mut s = 0.0f64;
+    for_each_active(tree, |p| {
+        st.move_to(p);
+        s += st.norm_sq_grad(0.0).sqrt() as f64;
+    });
+    s
+}
+fn for_each_active(tree: &Tree543<f32>, mut f: impl FnMut(Coord)) {
+    for leaf in tree.leaves() {
+        for (w, &word) in leaf.value_mask_words().iter().enumerate() {
+            let mut bits = word;
+            while bits != 0 {
+                f(leaf.offset_to_coord(w * 64 + bits.trailing_zeros() as usize));
+                bits &= bits - 1;
+            }
+        }
+    }
+}
+/// Codec number of the file rows: 0 none, 1 zip, 2 blosc (both with active-mask
+/// compression, as OpenVDB's defaults).
+fn write_options(codec: u32) -> WriteOptions {
+    let (compression, active_mask) = match codec {
+        0 => (Compression::None, false),
+        1 => (Compression::Zip, true),
+        _ => (Compression::Blosc, true),
+    };
+    WriteOptions {
+        compression,
+        active_mask,
+        ..WriteOptions::default()
+    }
+}
+/// Writes the grid to `path` (buffered, no fsync, as OpenVDB's io::File); returns its
+/// active voxel count, or -1 on failure.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_file_write(t: *const Bn, path: *const c_char, codec: u32) -> f64 {
+    let grid = &unsafe { &*t }.0;
+    let Ok(path) = unsafe { CStr::from_ptr(path) }.to_str() else {
+        return -1.0;
+    };
+    let mut w = FileWriter::new(write_options(codec));
+    w.add(grid);
+    let written = File::create(path)
+        .map_err(oxvdb::io::FileError::from)
+        .and_then(|f| w.write(&mut BufWriter::new(f)));
+    match written {
+        Ok(()) => grid.tree.active_voxel_count() as f64,
+        Err(e) => {
+            eprintln!("oxbn_file_write {path}: {e}");
+            -1.0
+        }
+    }
+}
+/// Reads the first grid of `path`; returns its active voxel count, or -1 on failure.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_file_read(path: *const c_char) -> f64 {
+    let Ok(path) = unsafe { CStr::from_ptr(path) }.to_str() else {
+        return -1.0;
+    };
+    match VdbReader::open(path).and_then(|mut r| r.read_grid_as::<f32>(0)) {
+        Ok(g) => g.tree.active_voxel_count() as f64,
+        Err(e) => {
+            eprintln!("oxbn_file_read {path}: {e}");
+            -1.0
+        }
+    }
+}
+/// Threads rayon (the parallel leaf encoding and decoding of src/io) runs on.
+#[unsafe(no_mangle)]
+pub extern "C" fn oxbn_threads() -> u32 {
+    rayon::current_num_threads() as u32
 }
