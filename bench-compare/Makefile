@@ -10,6 +10,10 @@ PKG     = PKG_CONFIG_PATH=$(PREFIX)/lib/pkgconfig pkg-config
 OX_CFLAGS = $(shell $(PKG) --cflags oxvdb)
 OX_LIBS   = $(shell $(PKG) --libs oxvdb)
 BIN     = build/bench_compare
+# oxvdb is compiled for the same CPU as the C++ side (-march=native): liboxvdb in its own
+# target dir (so the flags do not force rebuilds elsewhere), native/ and plot/ alike.
+BENCH_RUSTFLAGS ?= -C target-cpu=native
+CARGO_BENCH = RUSTFLAGS="$(BENCH_RUSTFLAGS)" cargo
 ARGS    ?=
 # NATIVE=1 (default): also build bench-compare/native (Rust staticlib, the engine itself)
 # and add "native" rows. NATIVE=0 leaves them out.
@@ -29,10 +33,11 @@ PLOT    = native/target/release/bench-plot
 all: run
 
 install-lib:
-	$(MAKE) -C .. install PREFIX=$(PREFIX)
+	RUSTFLAGS="$(BENCH_RUSTFLAGS)" CARGO_TARGET_DIR=$(abspath build/cargo) \
+	  $(MAKE) -C .. install PREFIX=$(PREFIX)
 
 native-lib:
-	cargo build --release --manifest-path native/Cargo.toml --target-dir native/target
+	$(CARGO_BENCH) build --release --manifest-path native/Cargo.toml --target-dir native/target
 
 # The staticlib embeds the whole engine, C API included. So that every oxvdb_* call of
 # the benchmark binds to the installed liboxvdb.so, the staticlib is first partially
@@ -40,7 +45,7 @@ native-lib:
 # local; the check after linking fails the build if the executable still exports a
 # global oxvdb_* definition of its own.
 plot-bin:
-	cargo build --release --manifest-path plot/Cargo.toml --target-dir native/target
+	$(CARGO_BENCH) build --release --manifest-path plot/Cargo.toml --target-dir native/target
 
 $(NATIVE_OBJ): native-lib
 	@mkdir -p build
@@ -51,7 +56,8 @@ $(NATIVE_OBJ): native-lib
 
 $(BIN): bench_compare.cpp install-lib $(NATIVE_DEP)
 	@mkdir -p build
-	$(CXX) $(CXXFLAGS) $(NATIVE_DEFS) -DBENCH_CXXFLAGS='"$(CXX) $(CXXFLAGS)"' $(OX_CFLAGS) \
+	$(CXX) $(CXXFLAGS) $(NATIVE_DEFS) -DBENCH_CXXFLAGS='"$(CXX) $(CXXFLAGS)"' \
+	  -DBENCH_RUSTFLAGS='"RUSTFLAGS=$(BENCH_RUSTFLAGS)"' $(OX_CFLAGS) \
 	  bench_compare.cpp -o $@ $(OX_LIBS) -Wl,-rpath,$(PREFIX)/lib -lopenvdb -ltbb $(NATIVE_LINK) -lpthread
 	@if readelf -sW $@ | awk '$$5!="LOCAL" && $$7!="UND" && $$8 ~ /^oxvdb_/' | grep -q .; then \
 	  echo "error: $@ defines oxvdb_* itself instead of using liboxvdb.so"; exit 1; fi

@@ -60,6 +60,9 @@ uint32_t oxbn_threads();
 #ifndef BENCH_CXXFLAGS
 #define BENCH_CXXFLAGS "(unknown)"
 #endif
+#ifndef BENCH_RUSTFLAGS
+#define BENCH_RUSTFLAGS "(unknown)"
+#endif
 
 using openvdb::FloatGrid;
 using openvdb::FloatTree;
@@ -929,6 +932,7 @@ int main(int argc, char** argv) {
           "min-max | oxvdb min-max | check |\n|---|---|---:|---:|---:|---|---|---|\n";
     js << "{\n  \"machine\": " << json_str(machine) << ",\n";
     js << "  \"compiler_flags\": " << json_str(BENCH_CXXFLAGS) << ",\n";
+    js << "  \"rust_flags\": " << json_str(BENCH_RUSTFLAGS) << ",\n";
     js << "  \"radius\": " << radius << ", \"half_width\": 3, \"repeats\": " << g_repeats
        << ", \"active_voxels\": " << n_active << ",\n  \"rows\": [\n";
     for (size_t i = 0; i < rows.size(); ++i) {
@@ -989,9 +993,9 @@ int main(int argc, char** argv) {
                   files.str();
     if (!have_blosc) filetbl += "\nno blosc file rows: this OpenVDB was built without blosc.\n";
 
-    std::printf("machine: %s\ncompiler flags: %s\nsphere R=%d, half width 3, voxel size 1; "
-                "threads 1; warm-up + %d repeats, medians (ns/op)\n\n",
-                machine.c_str(), BENCH_CXXFLAGS, radius, g_repeats);
+    std::printf("machine: %s\ncompiler flags: %s; oxvdb: %s\nsphere R=%d, half width 3, voxel "
+                "size 1; threads 1; warm-up + %d repeats, medians (ns/op)\n\n",
+                machine.c_str(), BENCH_CXXFLAGS, BENCH_RUSTFLAGS, radius, g_repeats);
     std::printf("%s\n%s%s", tbl.str().c_str(), memline.c_str(), filetbl.c_str());
 #ifdef OXBN_NATIVE
     std::printf("native rows: the Rust engine (bench-compare/native staticlib, same sphere built "
@@ -1002,7 +1006,8 @@ int main(int argc, char** argv) {
 #endif
 
     std::string mdfull = "# bench-compare results\n\nmachine: " + machine +
-                         "  \ncompiler flags: `" + BENCH_CXXFLAGS + "`  \nsphere R=" +
+                         "  \ncompiler flags: `" + BENCH_CXXFLAGS + "`; oxvdb: `" + BENCH_RUSTFLAGS +
+                         "`  \nsphere R=" +
                          std::to_string(radius) + ", half width 3, voxel size 1; threads 1; "
                          "warm-up + " + std::to_string(g_repeats) +
                          " repeats, alternating OpenVDB/oxvdb, medians\n\n" + md.str() + "\n" +
