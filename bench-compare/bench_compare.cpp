@@ -969,13 +969,13 @@ int main(int argc, char** argv) {
                                        ", \"oxvdb_file_bytes\": " + num(r.ox_file))
                                           .c_str(),
                       i + 1 < rows.size() ? "," : "");
+        js << buf;
         if (r.ov_file >= 0) {
             std::snprintf(buf, sizeof buf, "| %s | %.0f | %.0f | %.3f | %d |\n",
                           r.workload.c_str(), r.ov_file, r.ox_file, r.ox_file / r.ov_file,
                           r.threads);
             files << buf;
         }
-        js << buf;
     }
     js << "  ]\n}\n";
     std::snprintf(buf, sizeof buf,
@@ -996,7 +996,7 @@ int main(int argc, char** argv) {
     std::printf("machine: %s\ncompiler flags: %s; oxvdb: %s\nsphere R=%d, half width 3, voxel "
                 "size 1; threads 1; warm-up + %d repeats, medians (ns/op)\n\n",
                 machine.c_str(), BENCH_CXXFLAGS, BENCH_RUSTFLAGS, radius, g_repeats);
-    std::printf("%s\n%s%s", tbl.str().c_str(), memline.c_str(), filetbl.c_str());
+    std::printf("%s\n%s%s\n", tbl.str().c_str(), memline.c_str(), filetbl.c_str());
 #ifdef OXBN_NATIVE
     std::printf("native rows: the Rust engine (bench-compare/native staticlib, same sphere built "
                 "natively; memory %.0f bytes)\n", nb_mem);
