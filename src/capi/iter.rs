@@ -8,7 +8,7 @@ use crate::tree::{ValueFilter, ValueItem};
 use super::boundary::{Out, boundary, slice_out};
 use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, OXVDB_STATUS_STALE, oxvdb_status};
 use super::grid::GridBody;
-use super::handle::{Link, body_mut, body_ref, free, new_handle};
+use super::handle::{Kind, Link, body_mut, body_ref, free, new_handle};
 use super::types::{CValue, for_each_value_type, oxvdb_coord, oxvdb_vec3f};
 
 /// Which values an iterator visits. Passed as `uint32_t`; other values fail with
@@ -209,6 +209,43 @@ unsafe fn optional_out<'a, T>(
     unsafe { slice_out(ptr, n, name).map(Some) }
 }
 
+/// The body of `_next_chunk` and `_next_chunk_full`.
+///
+/// # Safety
+/// The header's rules 1 and 2: valid (or NULL) pointers, arrays of `capacity`
+/// elements, the grid only read meanwhile.
+#[allow(clippy::too_many_arguments)]
+unsafe fn next_chunk<K: Kind<Body = ValueIterBody<T>>, T: CValue>(
+    iter: *mut K,
+    capacity: usize,
+    coords_out: *mut oxvdb_coord,
+    values_out: *mut T::C,
+    dims_out: *mut u32,
+    levels_out: *mut u32,
+    active_out: *mut bool,
+    count_out: *mut usize,
+) -> Result<(), Error> {
+    // SAFETY: forwarded from the caller: valid pointers, handles checked; a non-NULL
+    // optional array is valid for `capacity` elements.
+    let (mut it, mut out, count) = unsafe {
+        (
+            body_mut(iter, "iter")?,
+            ChunkOut::<T> {
+                coords: slice_out(coords_out, capacity, "coords_out")?,
+                values: slice_out(values_out, capacity, "values_out")?,
+                dims: optional_out(dims_out, capacity, "dims_out")?,
+                levels: optional_out(levels_out, capacity, "levels_out")?,
+                active: optional_out(active_out, capacity, "active_out")?,
+            },
+            Out::new(count_out, "count_out")?,
+        )
+    };
+    // SAFETY: forwarded from the caller: the grid is only read meanwhile.
+    let n = unsafe { it.fill(&mut out)? };
+    count.write(n);
+    Ok(())
+}
+
 macro_rules! value_iter_api {
     ($s:ident, $t:ty, $v:ty, $e:ty, $what:literal) => { paste::paste! {
         /// One value met by an iterator: a voxel (`dim` 1, `level` 0) or a tile covering
@@ -328,19 +365,15 @@ macro_rules! value_iter_api {
             dims_out: *mut u32,
             count_out: *mut usize,
         ) -> oxvdb_status {
-            // SAFETY: the caller's contract, the same as `_next_chunk_full`'s.
-            unsafe {
-                [<oxvdb_value_iter_ $s _next_chunk_full>](
-                    iter,
-                    capacity,
-                    coords_out,
-                    values_out,
-                    dims_out,
-                    std::ptr::null_mut(),
-                    std::ptr::null_mut(),
-                    count_out,
-                )
-            }
+            boundary(|| {
+                let (levels, active) = (std::ptr::null_mut(), std::ptr::null_mut());
+                // SAFETY: header rules 1 and 2, forwarded.
+                unsafe {
+                    next_chunk::<[<oxvdb_value_iter_ $s>], $t>(
+                        iter, capacity, coords_out, values_out, dims_out, levels, active, count_out,
+                    )
+                }
+            })
         }
 
         /// `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
@@ -363,25 +396,13 @@ macro_rules! value_iter_api {
             count_out: *mut usize,
         ) -> oxvdb_status {
             boundary(|| {
-                // SAFETY: header rules 1 and 2: valid pointers, handles checked; a
-                // non-NULL optional array is valid for `capacity` elements.
-                let (mut it, mut out, count) = unsafe {
-                    (
-                        body_mut(iter, "iter")?,
-                        ChunkOut::<$t> {
-                            coords: slice_out(coords_out, capacity, "coords_out")?,
-                            values: slice_out(values_out, capacity, "values_out")?,
-                            dims: optional_out(dims_out, capacity, "dims_out")?,
-                            levels: optional_out(levels_out, capacity, "levels_out")?,
-                            active: optional_out(active_out, capacity, "active_out")?,
-                        },
-                        Out::new(count_out, "count_out")?,
+                // SAFETY: header rules 1 and 2, forwarded.
+                unsafe {
+                    next_chunk::<[<oxvdb_value_iter_ $s>], $t>(
+                        iter, capacity, coords_out, values_out, dims_out, levels_out, active_out,
+                        count_out,
                     )
-                };
-                // SAFETY: header rule 2: the grid is only read meanwhile.
-                let n = unsafe { it.fill(&mut out)? };
-                count.write(n);
-                Ok(())
+                }
             })
         }
     }};
