@@ -1,6 +1,6 @@
 # bench-compare: OpenVDB vs oxvdb (C API) side-by-side benchmark.
 #   make            # install liboxvdb into PREFIX, build, run default (R=100)
-#   make full       # full-size run (R=300, larger op counts)
+#   make full       # full-size run (R=300, 10^7 inserts): results/full.{json,md,png}
 #   make build      # just build the binary
 # The program compiles and links against the *installed* library via pkg-config.
 PREFIX  ?= $(abspath ../build/prefix)
@@ -10,6 +10,10 @@ PKG     = PKG_CONFIG_PATH=$(PREFIX)/lib/pkgconfig pkg-config
 OX_CFLAGS = $(shell $(PKG) --cflags oxvdb)
 OX_LIBS   = $(shell $(PKG) --libs oxvdb)
 BIN     = build/bench_compare
+# oxvdb is compiled for the same CPU as the C++ side (-march=native): liboxvdb in its own
+# target dir (so the flags do not force rebuilds elsewhere), native/ and plot/ alike.
+BENCH_RUSTFLAGS ?= -C target-cpu=native
+CARGO_BENCH = RUSTFLAGS="$(BENCH_RUSTFLAGS)" cargo
 ARGS    ?=
 # NATIVE=1 (default): also build bench-compare/native (Rust staticlib, the engine itself)
 # and add "native" rows. NATIVE=0 leaves them out.
@@ -22,20 +26,27 @@ NATIVE_LINK = $(NATIVE_OBJ) -ldl -lm
 NATIVE_DEP  = $(NATIVE_OBJ)
 endif
 
-.PHONY: all run full build install-lib native-lib clean
+# The PNG bar chart of the ratios (plot/, a small Rust binary; shares native's target dir).
+PLOT    = native/target/release/bench-plot
+
+.PHONY: all run full build install-lib native-lib plot-bin clean
 all: run
 
 install-lib:
-	$(MAKE) -C .. install PREFIX=$(PREFIX)
+	RUSTFLAGS="$(BENCH_RUSTFLAGS)" CARGO_TARGET_DIR=$(abspath build/cargo) \
+	  $(MAKE) -C .. install PREFIX=$(PREFIX)
 
 native-lib:
-	cargo build --release --manifest-path native/Cargo.toml --target-dir native/target
+	$(CARGO_BENCH) build --release --manifest-path native/Cargo.toml --target-dir native/target
 
 # The staticlib embeds the whole engine, C API included. So that every oxvdb_* call of
 # the benchmark binds to the installed liboxvdb.so, the staticlib is first partially
 # linked (only what the oxbn_* entry points need) and every symbol but oxbn_* is made
 # local; the check after linking fails the build if the executable still exports a
 # global oxvdb_* definition of its own.
+plot-bin:
+	$(CARGO_BENCH) build --release --manifest-path plot/Cargo.toml --target-dir native/target
+
 $(NATIVE_OBJ): native-lib
 	@mkdir -p build
 	ld -r $$(readelf -sW $(NATIVE_LIB) | awk '$$5=="GLOBAL" && $$7!="UND" && $$8 ~ /^oxbn_/ {print "-u " $$8}' | sort -u) \
@@ -45,20 +56,23 @@ $(NATIVE_OBJ): native-lib
 
 $(BIN): bench_compare.cpp install-lib $(NATIVE_DEP)
 	@mkdir -p build
-	$(CXX) $(CXXFLAGS) $(NATIVE_DEFS) -DBENCH_CXXFLAGS='"$(CXX) $(CXXFLAGS)"' $(OX_CFLAGS) \
+	$(CXX) $(CXXFLAGS) $(NATIVE_DEFS) -DBENCH_CXXFLAGS='"$(CXX) $(CXXFLAGS)"' \
+	  -DBENCH_RUSTFLAGS='"RUSTFLAGS=$(BENCH_RUSTFLAGS)"' $(OX_CFLAGS) \
 	  bench_compare.cpp -o $@ $(OX_LIBS) -Wl,-rpath,$(PREFIX)/lib -lopenvdb -ltbb $(NATIVE_LINK) -lpthread
 	@if readelf -sW $@ | awk '$$5!="LOCAL" && $$7!="UND" && $$8 ~ /^oxvdb_/' | grep -q .; then \
 	  echo "error: $@ defines oxvdb_* itself instead of using liboxvdb.so"; exit 1; fi
 
 build: $(BIN)
 
-run: $(BIN)
+run: $(BIN) plot-bin
 	@mkdir -p results
 	./$(BIN) --out results $(ARGS)
+	./$(PLOT) results/latest.json results/latest.png
 
-full: $(BIN)
+full: $(BIN) plot-bin
 	@mkdir -p results
-	./$(BIN) --full --out results $(ARGS)
+	./$(BIN) --full --name full --out results $(ARGS)
+	./$(PLOT) results/full.json results/full.png
 
 clean:
 	rm -rf build native/target

@@ -1176,6 +1176,28 @@ oxvdb_status oxvdb_accessor_f32_set(oxvdb_accessor_f32 *accessor, oxvdb_coord xy
 oxvdb_status oxvdb_accessor_f32_set_off(oxvdb_accessor_f32 *accessor, oxvdb_coord xyz);
 
 /**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f32_set_only(oxvdb_accessor_f32 *accessor,
+                                         oxvdb_coord xyz,
+                                         float value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f32_set_active(oxvdb_accessor_f32 *accessor,
+                                           oxvdb_coord xyz,
+                                           bool active);
+
+/**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
  * tells whether there is one (a tile or the background covers `xyz`
  * otherwise); `*leaf_out` is written only then.
@@ -1287,6 +1309,28 @@ oxvdb_status oxvdb_accessor_f64_set(oxvdb_accessor_f64 *accessor, oxvdb_coord xy
  * may use it meanwhile.
  */
 oxvdb_status oxvdb_accessor_f64_set_off(oxvdb_accessor_f64 *accessor, oxvdb_coord xyz);
+
+/**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f64_set_only(oxvdb_accessor_f64 *accessor,
+                                         oxvdb_coord xyz,
+                                         double value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f64_set_active(oxvdb_accessor_f64 *accessor,
+                                           oxvdb_coord xyz,
+                                           bool active);
 
 /**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
@@ -1402,6 +1446,28 @@ oxvdb_status oxvdb_accessor_i32_set(oxvdb_accessor_i32 *accessor, oxvdb_coord xy
 oxvdb_status oxvdb_accessor_i32_set_off(oxvdb_accessor_i32 *accessor, oxvdb_coord xyz);
 
 /**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i32_set_only(oxvdb_accessor_i32 *accessor,
+                                         oxvdb_coord xyz,
+                                         int32_t value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i32_set_active(oxvdb_accessor_i32 *accessor,
+                                           oxvdb_coord xyz,
+                                           bool active);
+
+/**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
  * tells whether there is one (a tile or the background covers `xyz`
  * otherwise); `*leaf_out` is written only then.
@@ -1515,6 +1581,28 @@ oxvdb_status oxvdb_accessor_i64_set(oxvdb_accessor_i64 *accessor, oxvdb_coord xy
 oxvdb_status oxvdb_accessor_i64_set_off(oxvdb_accessor_i64 *accessor, oxvdb_coord xyz);
 
 /**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i64_set_only(oxvdb_accessor_i64 *accessor,
+                                         oxvdb_coord xyz,
+                                         int64_t value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i64_set_active(oxvdb_accessor_i64 *accessor,
+                                           oxvdb_coord xyz,
+                                           bool active);
+
+/**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
  * tells whether there is one (a tile or the background covers `xyz`
  * otherwise); `*leaf_out` is written only then.
@@ -1626,6 +1714,28 @@ oxvdb_status oxvdb_accessor_bool_set(oxvdb_accessor_bool *accessor, oxvdb_coord 
  * may use it meanwhile.
  */
 oxvdb_status oxvdb_accessor_bool_set_off(oxvdb_accessor_bool *accessor, oxvdb_coord xyz);
+
+/**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_bool_set_only(oxvdb_accessor_bool *accessor,
+                                          oxvdb_coord xyz,
+                                          bool value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_bool_set_active(oxvdb_accessor_bool *accessor,
+                                            oxvdb_coord xyz,
+                                            bool active);
 
 /**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
@@ -1743,6 +1853,28 @@ oxvdb_status oxvdb_accessor_vec3f_set(oxvdb_accessor_vec3f *accessor,
 oxvdb_status oxvdb_accessor_vec3f_set_off(oxvdb_accessor_vec3f *accessor, oxvdb_coord xyz);
 
 /**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_vec3f_set_only(oxvdb_accessor_vec3f *accessor,
+                                           oxvdb_coord xyz,
+                                           oxvdb_vec3f value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_vec3f_set_active(oxvdb_accessor_vec3f *accessor,
+                                             oxvdb_coord xyz,
+                                             bool active);
+
+/**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
  * tells whether there is one (a tile or the background covers `xyz`
  * otherwise); `*leaf_out` is written only then.
@@ -1854,6 +1986,28 @@ oxvdb_status oxvdb_accessor_mask_set(oxvdb_accessor_mask *accessor, oxvdb_coord 
  * may use it meanwhile.
  */
 oxvdb_status oxvdb_accessor_mask_set_off(oxvdb_accessor_mask *accessor, oxvdb_coord xyz);
+
+/**
+ * Sets the value at `xyz`, keeping its active state (mask grids: no change;
+ * OpenVDB's `setValueOnly`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_mask_set_only(oxvdb_accessor_mask *accessor,
+                                          oxvdb_coord xyz,
+                                          bool value);
+
+/**
+ * Sets the active state of the voxel at `xyz`, keeping its value (OpenVDB's
+ * `setActiveState`).
+ *
+ * Ownership: borrows both for the call. Threads: writes the grid: nothing else
+ * may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_mask_set_active(oxvdb_accessor_mask *accessor,
+                                            oxvdb_coord xyz,
+                                            bool active);
 
 /**
  * The leaf containing `xyz`, for stencils that cross leaf borders: `*found_out`
@@ -4659,6 +4813,7 @@ oxvdb_status oxvdb_value_iter_f32_next(oxvdb_value_iter_f32 *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4669,6 +4824,24 @@ oxvdb_status oxvdb_value_iter_f32_next_chunk(oxvdb_value_iter_f32 *iter,
                                              float *values_out,
                                              uint32_t *dims_out,
                                              size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_f32_next_chunk_full(oxvdb_value_iter_f32 *iter,
+                                                  size_t capacity,
+                                                  oxvdb_coord *coords_out,
+                                                  float *values_out,
+                                                  uint32_t *dims_out,
+                                                  uint32_t *levels_out,
+                                                  bool *active_out,
+                                                  size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4707,6 +4880,7 @@ oxvdb_status oxvdb_value_iter_f64_next(oxvdb_value_iter_f64 *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4717,6 +4891,24 @@ oxvdb_status oxvdb_value_iter_f64_next_chunk(oxvdb_value_iter_f64 *iter,
                                              double *values_out,
                                              uint32_t *dims_out,
                                              size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_f64_next_chunk_full(oxvdb_value_iter_f64 *iter,
+                                                  size_t capacity,
+                                                  oxvdb_coord *coords_out,
+                                                  double *values_out,
+                                                  uint32_t *dims_out,
+                                                  uint32_t *levels_out,
+                                                  bool *active_out,
+                                                  size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4755,6 +4947,7 @@ oxvdb_status oxvdb_value_iter_i32_next(oxvdb_value_iter_i32 *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4765,6 +4958,24 @@ oxvdb_status oxvdb_value_iter_i32_next_chunk(oxvdb_value_iter_i32 *iter,
                                              int32_t *values_out,
                                              uint32_t *dims_out,
                                              size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_i32_next_chunk_full(oxvdb_value_iter_i32 *iter,
+                                                  size_t capacity,
+                                                  oxvdb_coord *coords_out,
+                                                  int32_t *values_out,
+                                                  uint32_t *dims_out,
+                                                  uint32_t *levels_out,
+                                                  bool *active_out,
+                                                  size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4803,6 +5014,7 @@ oxvdb_status oxvdb_value_iter_i64_next(oxvdb_value_iter_i64 *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4813,6 +5025,24 @@ oxvdb_status oxvdb_value_iter_i64_next_chunk(oxvdb_value_iter_i64 *iter,
                                              int64_t *values_out,
                                              uint32_t *dims_out,
                                              size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_i64_next_chunk_full(oxvdb_value_iter_i64 *iter,
+                                                  size_t capacity,
+                                                  oxvdb_coord *coords_out,
+                                                  int64_t *values_out,
+                                                  uint32_t *dims_out,
+                                                  uint32_t *levels_out,
+                                                  bool *active_out,
+                                                  size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4851,6 +5081,7 @@ oxvdb_status oxvdb_value_iter_bool_next(oxvdb_value_iter_bool *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4861,6 +5092,24 @@ oxvdb_status oxvdb_value_iter_bool_next_chunk(oxvdb_value_iter_bool *iter,
                                               bool *values_out,
                                               uint32_t *dims_out,
                                               size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_bool_next_chunk_full(oxvdb_value_iter_bool *iter,
+                                                   size_t capacity,
+                                                   oxvdb_coord *coords_out,
+                                                   bool *values_out,
+                                                   uint32_t *dims_out,
+                                                   uint32_t *levels_out,
+                                                   bool *active_out,
+                                                   size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4899,6 +5148,7 @@ oxvdb_status oxvdb_value_iter_vec3f_next(oxvdb_value_iter_vec3f *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4909,6 +5159,24 @@ oxvdb_status oxvdb_value_iter_vec3f_next_chunk(oxvdb_value_iter_vec3f *iter,
                                                oxvdb_vec3f *values_out,
                                                uint32_t *dims_out,
                                                size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_vec3f_next_chunk_full(oxvdb_value_iter_vec3f *iter,
+                                                    size_t capacity,
+                                                    oxvdb_coord *coords_out,
+                                                    oxvdb_vec3f *values_out,
+                                                    uint32_t *dims_out,
+                                                    uint32_t *levels_out,
+                                                    bool *active_out,
+                                                    size_t *count_out);
 
 /**
  * Makes an iterator over the values of `grid` that `filter` (an
@@ -4947,6 +5215,7 @@ oxvdb_status oxvdb_value_iter_mask_next(oxvdb_value_iter_mask *iter,
  * into `dims_out` (1 for voxels; tiles have larger ones: call
  * `_voxelize_active_tiles` first to get voxels only). `*count_out` tells how many
  * were written; fewer than `capacity` means the end was reached.
+ * `_next_chunk_full` also gives levels and active states.
  *
  * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
  * reads the grid.
@@ -4957,6 +5226,24 @@ oxvdb_status oxvdb_value_iter_mask_next_chunk(oxvdb_value_iter_mask *iter,
                                               bool *values_out,
                                               uint32_t *dims_out,
                                               size_t *count_out);
+
+/**
+ * `_next_chunk` with every field of `oxvdb_value_item_*`: as there, plus, unless
+ * NULL, node levels into `levels_out` (0 for voxels, as `item.level`) and active
+ * states into `active_out`. Mixing `_next`, `_next_chunk` and
+ * `_next_chunk_full` on one iterator continues where the last call stopped.
+ *
+ * Ownership: borrows the arrays for the call. Threads: the iterator's thread;
+ * reads the grid.
+ */
+oxvdb_status oxvdb_value_iter_mask_next_chunk_full(oxvdb_value_iter_mask *iter,
+                                                   size_t capacity,
+                                                   oxvdb_coord *coords_out,
+                                                   bool *values_out,
+                                                   uint32_t *dims_out,
+                                                   uint32_t *levels_out,
+                                                   bool *active_out,
+                                                   size_t *count_out);
 
 /**
  * Makes a cursor over the leaves `grid` has now (8 bytes of memory per leaf).
