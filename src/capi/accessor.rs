@@ -358,7 +358,7 @@ macro_rules! accessor_api {
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
                 let (mut g, c) = unsafe { a.write()? };
                 let value = <$t>::from_c(value);
-                c.modify(g.root_mut(), xyz.into(), |v, _| *v = value);
+                c.modify(&mut g, xyz.into(), |v, _| *v = value);
                 Ok(())
             })
         }
@@ -379,7 +379,7 @@ macro_rules! accessor_api {
                 let mut a = unsafe { body_mut(accessor, "accessor")? };
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
                 let (mut g, c) = unsafe { a.write()? };
-                c.modify(g.root_mut(), xyz.into(), |_, on| *on = active);
+                c.modify(&mut g, xyz.into(), |_, on| *on = active);
                 Ok(())
             })
         }
