@@ -267,6 +267,61 @@ typedef uint32_t oxvdb_meta_type;
 #endif // __cplusplus
 
 /**
+ * An interpolation scheme (OpenVDB's samplers in tools/Interpolation.h).
+ */
+enum oxvdb_sampler
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * The nearest voxel: coordinates rounded half away from zero (`PointSampler`).
+   */
+  OXVDB_SAMPLER_POINT = 0,
+  /**
+   * Trilinear over the 8 voxels from floor(p) to floor(p) + 1 (`BoxSampler`).
+   */
+  OXVDB_SAMPLER_BOX = 1,
+  /**
+   * Triquadratic over the 27 voxels floor(p) - 1 to floor(p) + 1
+   * (`QuadraticSampler`).
+   */
+  OXVDB_SAMPLER_QUADRATIC = 2,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_sampler oxvdb_sampler;
+#else
+typedef uint32_t oxvdb_sampler;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * The space sample positions are given in.
+ */
+enum oxvdb_space
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Fractional voxel coordinates (voxel centres at integers).
+   */
+  OXVDB_SPACE_INDEX = 0,
+  /**
+   * World coordinates, mapped to index space by the grid's transform.
+   */
+  OXVDB_SPACE_WORLD = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_space oxvdb_space;
+#else
+typedef uint32_t oxvdb_space;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A cached accessor of an `oxvdb_grid_bool`: remembers the nodes
  * of its last lookup so that nearby lookups skip the root (OpenVDB's
  * ValueAccessor).
@@ -5503,6 +5558,217 @@ oxvdb_status oxvdb_grid_mask_meta_key_at(const oxvdb_grid_mask *grid,
                                          char *buf,
                                          size_t capacity,
                                          size_t *len_out);
+
+/**
+ * The gradient of `grid` by second-order central differences, in world space
+ * through the grid's transform (OpenVDB's `tools::gradient`): a new vec3f grid
+ * with the active topology of `grid` (active tiles voxelized), background
+ * (0, 0, 0), the same transform, no name, and `vector_type` metadata
+ * "covariant". Double grids give float components (rounded).
+ *
+ * Ownership: `*gradient_out` is a new handle owned by the caller; free it with
+ * `oxvdb_grid_vec3f_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f32_gradient(const oxvdb_grid_f32 *grid, oxvdb_grid_vec3f **gradient_out);
+
+/**
+ * The fifth-order WENO upwind gradient of the level set `grid`: per axis the
+ * one-sided WENO5 derivative that Godunov's scheme selects, upwinding away from
+ * the iso-surface `iso` (its squared length is OpenVDB's
+ * `WenoStencil::normSqGrad`). Output as for `_gradient`.
+ *
+ * Ownership: `*gradient_out` is a new handle owned by the caller; free it with
+ * `oxvdb_grid_vec3f_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f32_gradient_weno5(const oxvdb_grid_f32 *grid,
+                                           float iso,
+                                           oxvdb_grid_vec3f **gradient_out);
+
+/**
+ * The Laplacian of `grid` by second-order central differences, in world space
+ * (OpenVDB's `tools::laplacian`): a new grid of the same type with the active
+ * topology of `grid`, background 0, the same transform and no name.
+ *
+ * Ownership: `*laplacian_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f32_laplacian(const oxvdb_grid_f32 *grid, oxvdb_grid_f32 **laplacian_out);
+
+/**
+ * The mean curvature (k1 + k2) / 2 of the level sets of `grid`, in world space,
+ * 0 where the gradient vanishes (OpenVDB's `tools::meanCurvature`). Output as
+ * for `_laplacian`.
+ *
+ * Ownership: `*curvature_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f32_mean_curvature(const oxvdb_grid_f32 *grid,
+                                           oxvdb_grid_f32 **curvature_out);
+
+/**
+ * The gradient of `grid` by second-order central differences, in world space
+ * through the grid's transform (OpenVDB's `tools::gradient`): a new vec3f grid
+ * with the active topology of `grid` (active tiles voxelized), background
+ * (0, 0, 0), the same transform, no name, and `vector_type` metadata
+ * "covariant". Double grids give float components (rounded).
+ *
+ * Ownership: `*gradient_out` is a new handle owned by the caller; free it with
+ * `oxvdb_grid_vec3f_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f64_gradient(const oxvdb_grid_f64 *grid, oxvdb_grid_vec3f **gradient_out);
+
+/**
+ * The fifth-order WENO upwind gradient of the level set `grid`: per axis the
+ * one-sided WENO5 derivative that Godunov's scheme selects, upwinding away from
+ * the iso-surface `iso` (its squared length is OpenVDB's
+ * `WenoStencil::normSqGrad`). Output as for `_gradient`.
+ *
+ * Ownership: `*gradient_out` is a new handle owned by the caller; free it with
+ * `oxvdb_grid_vec3f_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f64_gradient_weno5(const oxvdb_grid_f64 *grid,
+                                           double iso,
+                                           oxvdb_grid_vec3f **gradient_out);
+
+/**
+ * The Laplacian of `grid` by second-order central differences, in world space
+ * (OpenVDB's `tools::laplacian`): a new grid of the same type with the active
+ * topology of `grid`, background 0, the same transform and no name.
+ *
+ * Ownership: `*laplacian_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f64_laplacian(const oxvdb_grid_f64 *grid, oxvdb_grid_f64 **laplacian_out);
+
+/**
+ * The mean curvature (k1 + k2) / 2 of the level sets of `grid`, in world space,
+ * 0 where the gradient vanishes (OpenVDB's `tools::meanCurvature`). Output as
+ * for `_laplacian`.
+ *
+ * Ownership: `*curvature_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f64_mean_curvature(const oxvdb_grid_f64 *grid,
+                                           oxvdb_grid_f64 **curvature_out);
+
+/**
+ * The divergence of the vector field `grid` by second-order central differences, in
+ * world space (OpenVDB's `tools::divergence`): a new float grid with the active topology
+ * of `grid`, background 0, the same transform and no name.
+ *
+ * Ownership: `*divergence_out` is a new handle owned by the caller; free it with
+ * `oxvdb_grid_f32_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_vec3f_divergence(const oxvdb_grid_vec3f *grid,
+                                         oxvdb_grid_f32 **divergence_out);
+
+/**
+ * The curl of the vector field `grid` by second-order central differences, in world
+ * space (OpenVDB's `tools::curl`): a new vec3f grid with the active topology of `grid`,
+ * background (0, 0, 0), the same transform, no name, `vector_type` "covariant".
+ *
+ * Ownership: `*curl_out` is a new handle owned by the caller; free it with
+ * `oxvdb_grid_vec3f_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_vec3f_curl(const oxvdb_grid_vec3f *grid, oxvdb_grid_vec3f **curl_out);
+
+/**
+ * The length of every active vector of `grid` (OpenVDB's `tools::magnitude`): a new
+ * float grid with the active topology of `grid`, whose active tiles stay tiles of their
+ * value's length; the background is the length of `grid`'s background.
+ *
+ * Ownership: `*magnitude_out` is a new handle owned by the caller; free it with
+ * `oxvdb_grid_f32_free`. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_vec3f_magnitude(const oxvdb_grid_vec3f *grid,
+                                        oxvdb_grid_f32 **magnitude_out);
+
+/**
+ * The value of `grid` at `point` interpolated by `sampler` (an `oxvdb_sampler`),
+ * `point` in `space` (an `oxvdb_space`); bad enums fail with
+ * OXVDB_STATUS_INVALID_ENUM. Inactive voxels and the background take part like
+ * any value, as in OpenVDB.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_sample(const oxvdb_grid_f32 *grid,
+                                   uint32_t sampler,
+                                   uint32_t space,
+                                   oxvdb_vec3d point,
+                                   float *value_out);
+
+/**
+ * Samples `grid` at `n` points (`points[i]` into `values_out[i]`) as `_sample`
+ * does, in parallel; each value equals the single-point call's. `n == 0` allows
+ * NULL arrays; the arrays must not overlap.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid`; runs in
+ * parallel inside.
+ */
+oxvdb_status oxvdb_grid_f32_sample_batch(const oxvdb_grid_f32 *grid,
+                                         uint32_t sampler,
+                                         uint32_t space,
+                                         const oxvdb_vec3d *points,
+                                         size_t n,
+                                         float *values_out);
+
+/**
+ * The value of `grid` at `point` interpolated by `sampler` (an `oxvdb_sampler`),
+ * `point` in `space` (an `oxvdb_space`); bad enums fail with
+ * OXVDB_STATUS_INVALID_ENUM. Inactive voxels and the background take part like
+ * any value, as in OpenVDB.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_sample(const oxvdb_grid_f64 *grid,
+                                   uint32_t sampler,
+                                   uint32_t space,
+                                   oxvdb_vec3d point,
+                                   double *value_out);
+
+/**
+ * Samples `grid` at `n` points (`points[i]` into `values_out[i]`) as `_sample`
+ * does, in parallel; each value equals the single-point call's. `n == 0` allows
+ * NULL arrays; the arrays must not overlap.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid`; runs in
+ * parallel inside.
+ */
+oxvdb_status oxvdb_grid_f64_sample_batch(const oxvdb_grid_f64 *grid,
+                                         uint32_t sampler,
+                                         uint32_t space,
+                                         const oxvdb_vec3d *points,
+                                         size_t n,
+                                         double *values_out);
+
+/**
+ * The value of `grid` at `point` interpolated by `sampler` (an `oxvdb_sampler`),
+ * `point` in `space` (an `oxvdb_space`); bad enums fail with
+ * OXVDB_STATUS_INVALID_ENUM. Inactive voxels and the background take part like
+ * any value, as in OpenVDB.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_vec3f_sample(const oxvdb_grid_vec3f *grid,
+                                     uint32_t sampler,
+                                     uint32_t space,
+                                     oxvdb_vec3d point,
+                                     oxvdb_vec3f *value_out);
+
+/**
+ * Samples `grid` at `n` points (`points[i]` into `values_out[i]`) as `_sample`
+ * does, in parallel; each value equals the single-point call's. `n == 0` allows
+ * NULL arrays; the arrays must not overlap.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid`; runs in
+ * parallel inside.
+ */
+oxvdb_status oxvdb_grid_vec3f_sample_batch(const oxvdb_grid_vec3f *grid,
+                                           uint32_t sampler,
+                                           uint32_t space,
+                                           const oxvdb_vec3d *points,
+                                           size_t n,
+                                           oxvdb_vec3f *values_out);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -25,6 +25,8 @@ mod handle;
 mod iter;
 mod leaf_cursor;
 mod metadata;
+mod operators;
+mod sampler;
 mod types;
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 
 mod bbox;
 pub(crate) mod coord;
+pub mod operators;
 pub mod stencil;
 mod transform;
 

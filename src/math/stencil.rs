@@ -2,9 +2,10 @@
 //! plus the neighbour values of one voxel, read straight from the leaf buffer whenever
 //! the whole stencil lies inside the centre's leaf.
 
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use crate::math::Coord;
+use crate::math::operators::{self, Map, Neighbours};
 use crate::tree::{Leaf, Node, ReadAccessor, Tree, Value};
 
 /// Scalar value types finite differences run on (f32, f64).
@@ -14,8 +15,11 @@ pub trait Real:
     + Add<Output = Self>
     + Sub<Output = Self>
     + Mul<Output = Self>
+    + Div<Output = Self>
     + Neg<Output = Self>
 {
+    /// OpenVDB's `math::Tolerance` of the type (1e-8 for float, 1e-15 for double).
+    const TOLERANCE: f64;
     /// Conversion from f64 (rounding for f32).
     fn from_f64(v: f64) -> Self;
     /// Conversion to f64 (exact).
@@ -23,6 +27,7 @@ pub trait Real:
 }
 
 impl Real for f32 {
+    const TOLERANCE: f64 = 1e-8;
     #[inline(always)]
     fn from_f64(v: f64) -> Self {
         v as f32
@@ -34,6 +39,7 @@ impl Real for f32 {
 }
 
 impl Real for f64 {
+    const TOLERANCE: f64 = 1e-15;
     #[inline(always)]
     fn from_f64(v: f64) -> Self {
         v
@@ -52,6 +58,25 @@ pub trait Shape {
     const RADIUS: i32;
     /// The offsets, `[0]` the centre.
     fn offsets() -> &'static [[i32; 3]];
+    /// The position of offset `(dx, dy, dz)` in [`Shape::offsets`]; panics if the shape
+    /// has no such point.
+    fn index(dx: i32, dy: i32, dz: i32) -> usize;
+}
+
+/// Position of a point on one axis of a centre-first axis stencil of radius `r`
+/// (centre, then per axis -r..-1, 1..r).
+#[inline(always)]
+fn axis_index(dx: i32, dy: i32, dz: i32, r: i32) -> usize {
+    let (axis, d) = match (dx, dy, dz) {
+        (0, 0, 0) => return 0,
+        (d, 0, 0) => (0, d),
+        (0, d, 0) => (1, d),
+        (0, 0, d) => (2, d),
+        _ => panic!("({dx}, {dy}, {dz}) is not on an axis"),
+    };
+    assert!(d.abs() <= r, "offset {d} beyond the stencil radius {r}");
+    let within = if d < 0 { d + r } else { d + r - 1 };
+    1 + axis * 2 * r as usize + within as usize
 }
 
 /// The 7-point stencil: centre, then -x, +x, -y, +y, -z, +z.
@@ -70,6 +95,50 @@ impl Shape for SevenPoint {
             [0, 0, -1],
             [0, 0, 1],
         ]
+    }
+    #[inline(always)]
+    fn index(dx: i32, dy: i32, dz: i32) -> usize {
+        axis_index(dx, dy, dz, 1)
+    }
+}
+
+/// The 27-point box stencil (every offset in `[-1, 1]^3`): centre, then the other 26 in
+/// x-major order (x slowest, z fastest), as the neighbours of a voxel in a leaf buffer.
+pub struct Box27;
+
+const BOX27: [[i32; 3]; 27] = {
+    let mut o = [[0; 3]; 27];
+    let mut k: i32 = 0;
+    let mut n = 1;
+    while k < 27 {
+        let d = [k / 9 - 1, (k / 3) % 3 - 1, k % 3 - 1];
+        if k != 13 {
+            o[n] = d;
+            n += 1;
+        }
+        k += 1;
+    }
+    o
+};
+
+impl Shape for Box27 {
+    const N: usize = 27;
+    const RADIUS: i32 = 1;
+    fn offsets() -> &'static [[i32; 3]] {
+        &BOX27
+    }
+    #[inline(always)]
+    fn index(dx: i32, dy: i32, dz: i32) -> usize {
+        assert!(
+            dx.abs() <= 1 && dy.abs() <= 1 && dz.abs() <= 1,
+            "({dx}, {dy}, {dz}) is outside the 27-point box"
+        );
+        let k = ((dx + 1) * 9 + (dy + 1) * 3 + dz + 1) as usize;
+        match k {
+            13 => 0,
+            k if k < 13 => k + 1,
+            k => k,
+        }
     }
 }
 
@@ -102,6 +171,10 @@ impl Shape for Weno19 {
             [0, 0, 2],
             [0, 0, 3],
         ]
+    }
+    #[inline(always)]
+    fn index(dx: i32, dy: i32, dz: i32) -> usize {
+        axis_index(dx, dy, dz, 3)
     }
 }
 
@@ -165,6 +238,42 @@ impl<'a, C: Node, S: Shape> Stencil<'a, C, S> {
     }
 }
 
+impl<C: Node, S: Shape> Neighbours<C::Value> for Stencil<'_, C, S> {
+    #[inline(always)]
+    fn at(&self, dx: i32, dy: i32, dz: i32) -> C::Value {
+        self.values[S::index(dx, dy, dz)]
+    }
+}
+
+impl<C: Node<Value = T>, T: Real> Stencil<'_, C, Box27> {
+    /// The gradient by second-order central differences.
+    #[inline]
+    pub fn gradient(&self) -> [T; 3] {
+        operators::gradient(self, &self.map())
+    }
+
+    /// The Laplacian by second-order central differences.
+    #[inline]
+    pub fn laplacian(&self) -> T {
+        operators::laplacian(self, &self.map())
+    }
+
+    /// The mean curvature `(k1 + k2) / 2` of the level sets through the centre (0 where
+    /// the gradient vanishes), as OpenVDB's `meanCurvature`.
+    #[inline]
+    pub fn mean_curvature(&self) -> T {
+        operators::mean_curvature(self, &self.map())
+    }
+}
+
+impl<C: Node, S: Shape> Stencil<'_, C, S> {
+    fn map(&self) -> Map {
+        Map::Uniform {
+            inv_dx: self.inv_dx,
+        }
+    }
+}
+
 impl<C: Node<Value = T>, T: Real> Stencil<'_, C, SevenPoint> {
     /// The Laplacian by second-order central differences.
     #[inline]
@@ -215,6 +324,13 @@ pub fn godunov_norm_sqrd(outside: bool, m: [f64; 3], p: [f64; 3]) -> f64 {
 }
 
 impl<C: Node<Value = T>, T: Real> Stencil<'_, C, Weno19> {
+    /// The WENO5 upwind gradient: per axis the one-sided derivative Godunov's scheme
+    /// selects, upwinding away from `iso`; its squared length is [`Self::norm_sq_grad`].
+    #[inline]
+    pub fn gradient_weno5(&self, iso: T) -> [T; 3] {
+        operators::gradient_weno5(self, &self.map(), iso)
+    }
+
     /// |grad phi|^2 by WENO5 upwind differences and Godunov's scheme, upwinding away from
     /// the iso-surface `iso` (OpenVDB's `WenoStencil::normSqGrad`).
     #[inline]
@@ -279,6 +395,39 @@ mod tests {
     }
 
     #[test]
+    fn box_stencil_curvature_of_a_sphere() {
+        assert_eq!(Box27::offsets().len(), 27);
+        for (i, &[x, y, z]) in Box27::offsets().iter().enumerate() {
+            assert_eq!(Box27::index(x, y, z), i);
+        }
+        for (i, &[x, y, z]) in Weno19::offsets().iter().enumerate() {
+            assert_eq!(Weno19::index(x, y, z), i);
+        }
+        let mut t = Tree543::<f64>::new(0.0);
+        for x in -20..20 {
+            for y in -20..20 {
+                for z in -20..20 {
+                    let r = ((x * x + y * y + z * z) as f64).sqrt();
+                    t.set_value(Coord::new(x, y, z), r - 10.0);
+                }
+            }
+        }
+        let mut s = Stencil::<_, Box27>::new(&t, 0.5);
+        for c in [
+            Coord::new(10, 1, 2),
+            Coord::new(-8, 0, -7),
+            Coord::new(3, 4, 5),
+        ] {
+            s.move_to(c);
+            let r = 0.5 * ((c.x * c.x + c.y * c.y + c.z * c.z) as f64).sqrt();
+            assert!((s.mean_curvature() - 1.0 / r).abs() < 0.02 / r, "{c}");
+            assert!((s.laplacian() - 4.0 / r).abs() < 0.1 / r, "{c}");
+            let g = s.gradient();
+            assert!(((g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt() - 2.0).abs() < 0.05);
+        }
+    }
+
+    #[test]
     fn weno_norm_of_a_linear_field_is_exact() {
         let mut t = Tree543::<f32>::new(0.0);
         for x in -10..10 {
@@ -295,6 +444,8 @@ mod tests {
             Coord::new(-3, 2, 0),
         ] {
             s.move_to(c);
+            let g = s.gradient_weno5(0.0);
+            assert!((g[0] - 0.6).abs() < 1e-5 && g[1] == 0.0 && (g[2] - 0.8).abs() < 1e-5);
             assert!(
                 (s.norm_sq_grad(0.0) - 1.0).abs() < 1e-5,
                 "{c}: {}",

@@ -3,3 +3,5 @@
 mod sphere;
 
 pub use sphere::narrow_band_sphere;
+pub mod operators;
+pub mod sampler;

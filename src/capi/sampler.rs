@@ -1,0 +1,135 @@
+//! Sampling grids at fractional positions: point, box (trilinear) and quadratic
+//! interpolation in index or world space, one point or a batch.
+
+use std::mem::MaybeUninit;
+
+use glam::DVec3;
+
+use crate::tools::sampler::{self, SamplerKind, Space};
+
+use super::boundary::{Out, boundary, slice, slice_out};
+use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
+use super::grid::{oxvdb_grid_f32, oxvdb_grid_f64, oxvdb_grid_vec3f};
+use super::handle::body_ref;
+use super::types::{CValue, oxvdb_vec3d, oxvdb_vec3f};
+
+/// An interpolation scheme (OpenVDB's samplers in tools/Interpolation.h).
+#[repr(u32)]
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum oxvdb_sampler {
+    /// The nearest voxel: coordinates rounded half away from zero (`PointSampler`).
+    OXVDB_SAMPLER_POINT = 0,
+    /// Trilinear over the 8 voxels from floor(p) to floor(p) + 1 (`BoxSampler`).
+    OXVDB_SAMPLER_BOX = 1,
+    /// Triquadratic over the 27 voxels floor(p) - 1 to floor(p) + 1
+    /// (`QuadraticSampler`).
+    OXVDB_SAMPLER_QUADRATIC = 2,
+}
+
+/// The space sample positions are given in.
+#[repr(u32)]
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum oxvdb_space {
+    /// Fractional voxel coordinates (voxel centres at integers).
+    OXVDB_SPACE_INDEX = 0,
+    /// World coordinates, mapped to index space by the grid's transform.
+    OXVDB_SPACE_WORLD = 1,
+}
+
+fn sampler_kind(raw: u32) -> Result<SamplerKind, Error> {
+    use oxvdb_sampler::*;
+    [
+        (OXVDB_SAMPLER_POINT, SamplerKind::Point),
+        (OXVDB_SAMPLER_BOX, SamplerKind::Box),
+        (OXVDB_SAMPLER_QUADRATIC, SamplerKind::Quadratic),
+    ]
+    .into_iter()
+    .find(|(c, _)| *c as u32 == raw)
+    .map(|(_, k)| k)
+    .ok_or_else(|| {
+        Error::new(
+            OXVDB_STATUS_INVALID_ENUM,
+            format!("sampler {raw} is not an oxvdb_sampler (0, 1 or 2)"),
+        )
+    })
+}
+
+fn space(raw: u32) -> Result<Space, Error> {
+    use oxvdb_space::*;
+    [
+        (OXVDB_SPACE_INDEX, Space::Index),
+        (OXVDB_SPACE_WORLD, Space::World),
+    ]
+    .into_iter()
+    .find(|(c, _)| *c as u32 == raw)
+    .map(|(_, s)| s)
+    .ok_or_else(|| {
+        Error::new(
+            OXVDB_STATUS_INVALID_ENUM,
+            format!("space {raw} is not an oxvdb_space (0 or 1)"),
+        )
+    })
+}
+
+macro_rules! sampler_api {
+    ($s:ident, $t:ty, $v:ty) => { paste::paste! {
+        /// The value of `grid` at `point` interpolated by `sampler` (an `oxvdb_sampler`),
+        /// `point` in `space` (an `oxvdb_space`); bad enums fail with
+        /// OXVDB_STATUS_INVALID_ENUM. Inactive voxels and the background take part like
+        /// any value, as in OpenVDB.
+        ///
+        /// Ownership: borrows `grid` for the call. Threads: reads `grid`.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_grid_ $s _sample>](
+            grid: *const [<oxvdb_grid_ $s>],
+            sampler: u32,
+            space: u32,
+            point: oxvdb_vec3d,
+            value_out: *mut $v,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (g, out) = unsafe { (body_ref(grid, "grid")?, Out::new(value_out, "value_out")?) };
+                let (kind, space) = (sampler_kind(sampler)?, self::space(space)?);
+                let mut v = [<$t>::default()];
+                sampler::sample_batch(&g.grid, kind, space, &[DVec3::from(point)], &mut v);
+                out.write(v[0].to_c(true));
+                Ok(())
+            })
+        }
+
+        /// Samples `grid` at `n` points (`points[i]` into `values_out[i]`) as `_sample`
+        /// does, in parallel; each value equals the single-point call's. `n == 0` allows
+        /// NULL arrays; the arrays must not overlap.
+        ///
+        /// Ownership: borrows the arrays for the call. Threads: reads `grid`; runs in
+        /// parallel inside.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_grid_ $s _sample_batch>](
+            grid: *const [<oxvdb_grid_ $s>],
+            sampler: u32,
+            space: u32,
+            points: *const oxvdb_vec3d,
+            n: usize,
+            values_out: *mut $v,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (g, points, out) = unsafe {
+                    (body_ref(grid, "grid")?, slice(points, n, "points")?, slice_out(values_out, n, "values_out")?)
+                };
+                let (kind, space) = (sampler_kind(sampler)?, self::space(space)?);
+                sampler::sample_batch_with(
+                    &g.grid, kind, space, points, out,
+                    DVec3::from,
+                    |v: $t| MaybeUninit::new(v.to_c(true)),
+                );
+                Ok(())
+            })
+        }
+    }};
+}
+
+sampler_api!(f32, f32, f32);
+sampler_api!(f64, f64, f64);
+sampler_api!(vec3f, glam::Vec3, oxvdb_vec3f);
