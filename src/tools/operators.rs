@@ -161,36 +161,50 @@ fn apply<S: Value, T: Value>(
         }
         tree.voxelize_active_tiles();
     }
-    tree.par_leaves_mut().for_each_init(
-        || (input.tree.read_accessor(), Halo::<S>::new(radius)),
-        |(acc, halo), leaf| {
-            let words: [u64; 8] = std::array::from_fn(|w| leaf.value_mask_words()[w]);
-            if words.iter().all(|&w| w == 0) {
-                return;
-            }
-            halo.load(acc, leaf.origin());
-            for i in BitIter::new(words.len(), |w| words[w]) {
-                let (x, y, z) = (
-                    (i / (DIM * DIM)) as i32,
-                    ((i / DIM) % DIM) as i32,
-                    (i % DIM) as i32,
-                );
-                let at = At {
-                    buf: &halo.buf,
-                    base: halo.idx(x, y, z),
-                    p: halo.p,
-                };
-                leaf.set_value_at(i, op(&at));
-            }
-        },
-    );
-    tree.prune(T::default());
+    let prunable = tree
+        .par_leaves_mut()
+        .map_init(
+            || (input.tree.read_accessor(), Halo::<S>::new(radius)),
+            |(acc, halo), leaf| {
+                let words: [u64; 8] = std::array::from_fn(|w| leaf.value_mask_words()[w]);
+                if words.iter().all(|&w| w == 0) {
+                    return true;
+                }
+                halo.load(acc, leaf.origin());
+                for i in BitIter::new(words.len(), |w| words[w]) {
+                    let (x, y, z) = (
+                        (i / (DIM * DIM)) as i32,
+                        ((i / DIM) % DIM) as i32,
+                        (i % DIM) as i32,
+                    );
+                    let at = At {
+                        buf: &halo.buf,
+                        base: halo.idx(x, y, z),
+                        p: halo.p,
+                    };
+                    leaf.set_value_at(i, op(&at));
+                }
+                words.iter().all(|&w| w == !0) && is_uniform(leaf)
+            },
+        )
+        .reduce(|| false, |a, b| a || b);
+    // Only a constant leaf (all inactive, or all active with one value) can make
+    // anything prunable: skip the walk over the whole tree otherwise.
+    if prunable {
+        tree.prune(T::default());
+    }
     Grid {
         tree,
         transform: input.transform,
         name: String::new(),
         metadata: MetaMap::new(),
     }
+}
+
+/// Whether every value of `leaf` is the same.
+fn is_uniform<T: Value>(leaf: &Leaf3<T>) -> bool {
+    let first = leaf.value_at(0);
+    (1..Leaf3::<T>::SIZE).all(|i| leaf.value_at(i) == first)
 }
 
 /// Marks a vector grid with OpenVDB's `vector_type` metadata.
