@@ -133,3 +133,126 @@ macro_rules! sampler_api {
 sampler_api!(f32, f32, f32);
 sampler_api!(f64, f64, f64);
 sampler_api!(vec3f, glam::Vec3, oxvdb_vec3f);
+
+#[cfg(test)]
+mod tests {
+    use std::ptr;
+
+    use super::super::error::{
+        OXVDB_STATUS_FREED_HANDLE, OXVDB_STATUS_NULL_POINTER, OXVDB_STATUS_OK,
+        OXVDB_STATUS_WRONG_HANDLE_TYPE,
+    };
+    use super::super::grid::{
+        oxvdb_grid_f32_free, oxvdb_grid_f32_new, oxvdb_grid_f32_set,
+        oxvdb_grid_f32_set_scale_translation, oxvdb_grid_vec3f_free,
+    };
+    use super::super::operators::{
+        oxvdb_grid_f32_gradient, oxvdb_grid_f32_laplacian, oxvdb_grid_vec3f_curl,
+        oxvdb_grid_vec3f_divergence,
+    };
+    use super::super::types::oxvdb_coord;
+    use super::*;
+
+    /// Status paths of the operator and sampler exports: NULL arguments, wrong and freed
+    /// handles, bad enums; outputs untouched on failure; a sample through the C API
+    /// equals the engine's.
+    #[test]
+    fn status_paths() {
+        // SAFETY: every pointer is NULL, a valid output, or a handle of this library
+        // (live or freed), as the header's rules allow.
+        unsafe {
+            let mut g = ptr::null_mut();
+            assert_eq!(oxvdb_grid_f32_new(2.0, &mut g), OXVDB_STATUS_OK);
+            let half = oxvdb_vec3d {
+                x: 0.5,
+                y: 0.5,
+                z: 0.5,
+            };
+            assert_eq!(
+                oxvdb_grid_f32_set_scale_translation(g, half, oxvdb_vec3d::default()),
+                OXVDB_STATUS_OK
+            );
+            assert_eq!(
+                oxvdb_grid_f32_set(g, oxvdb_coord { x: 1, y: 0, z: 0 }, 4.0),
+                OXVDB_STATUS_OK
+            );
+            let mut v = -7.0f32;
+            let p = oxvdb_vec3d {
+                x: 0.25,
+                y: 0.0,
+                z: 0.0,
+            };
+            assert_eq!(
+                oxvdb_grid_f32_sample(g, 3, 0, p, &mut v),
+                OXVDB_STATUS_INVALID_ENUM
+            );
+            assert_eq!(
+                oxvdb_grid_f32_sample(g, 1, 2, p, &mut v),
+                OXVDB_STATUS_INVALID_ENUM
+            );
+            assert_eq!(v, -7.0);
+            assert_eq!(
+                oxvdb_grid_f32_sample(g, 1, 0, p, ptr::null_mut()),
+                OXVDB_STATUS_NULL_POINTER
+            );
+            assert_eq!(
+                oxvdb_grid_f32_sample(ptr::null(), 1, 0, p, &mut v),
+                OXVDB_STATUS_NULL_POINTER
+            );
+            // Box in index space: a quarter of the way from 2 (background) to 4.
+            assert_eq!(oxvdb_grid_f32_sample(g, 1, 0, p, &mut v), OXVDB_STATUS_OK);
+            assert_eq!(v, 2.5);
+            // World (0.625, 0, 0) is index 1.25: between 4 and the background 2.
+            let w = oxvdb_vec3d {
+                x: 0.625,
+                y: 0.0,
+                z: 0.0,
+            };
+            assert_eq!(oxvdb_grid_f32_sample(g, 1, 1, w, &mut v), OXVDB_STATUS_OK);
+            assert_eq!(v, 3.5);
+            // Point sampler in index space: 0.25 rounds to voxel 0, 0.625 to voxel 1.
+            let pts = [p, w];
+            let mut out = [0.0f32; 2];
+            assert_eq!(
+                oxvdb_grid_f32_sample_batch(g, 0, 0, pts.as_ptr(), 2, out.as_mut_ptr()),
+                OXVDB_STATUS_OK
+            );
+            assert_eq!(out, [2.0, 4.0]);
+            assert_eq!(
+                oxvdb_grid_f32_sample_batch(g, 0, 1, ptr::null(), 2, out.as_mut_ptr()),
+                OXVDB_STATUS_NULL_POINTER
+            );
+            assert_eq!(
+                oxvdb_grid_f32_sample_batch(g, 0, 1, ptr::null(), 0, ptr::null_mut()),
+                OXVDB_STATUS_OK
+            );
+
+            let mut grad = ptr::null_mut();
+            assert_eq!(
+                oxvdb_grid_f32_gradient(g, ptr::null_mut()),
+                OXVDB_STATUS_NULL_POINTER
+            );
+            assert_eq!(oxvdb_grid_f32_gradient(g, &mut grad), OXVDB_STATUS_OK);
+            let mut div = ptr::null_mut();
+            assert_eq!(
+                oxvdb_grid_vec3f_divergence(g.cast(), &mut div),
+                OXVDB_STATUS_WRONG_HANDLE_TYPE
+            );
+            assert!(div.is_null());
+            assert_eq!(oxvdb_grid_vec3f_divergence(grad, &mut div), OXVDB_STATUS_OK);
+            let mut curl = ptr::null_mut();
+            assert_eq!(oxvdb_grid_vec3f_curl(grad, &mut curl), OXVDB_STATUS_OK);
+            assert_eq!(oxvdb_grid_vec3f_free(curl), OXVDB_STATUS_OK);
+            assert_eq!(oxvdb_grid_vec3f_free(grad), OXVDB_STATUS_OK);
+            assert_eq!(
+                oxvdb_grid_vec3f_curl(grad, &mut curl),
+                OXVDB_STATUS_FREED_HANDLE
+            );
+            assert_eq!(oxvdb_grid_f32_free(div), OXVDB_STATUS_OK);
+            let mut lap = ptr::null_mut();
+            assert_eq!(oxvdb_grid_f32_laplacian(g, &mut lap), OXVDB_STATUS_OK);
+            assert_eq!(oxvdb_grid_f32_free(lap), OXVDB_STATUS_OK);
+            assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+        }
+    }
+}
