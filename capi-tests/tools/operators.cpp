@@ -154,6 +154,47 @@ TOOLS_TEST("operators/scalar_spheres")
     for (const SphereCase& s : kSpheres) compareScalarOps("sphere " + label(s), *sphere(s));
 }
 
+TOOLS_TEST("operators/scalar_double")
+{
+    // Double grids: Laplacian and mean curvature stay double; the gradient comes back as
+    // vec3f (oxvdb has no vec3d grid), compared with OpenVDB's Vec3DGrid rounded to float.
+    for (const SphereCase& s : {kSpheres[0], kSpheres[1]}) {
+        const std::string what = "double sphere " + label(s);
+        auto v = openvdb::tools::createLevelSetSphere<openvdb::DoubleGrid>(s.radius, s.centre,
+                                                                           s.voxel, 3.f);
+        TF64::Grid* g = toOxvdb<TF64>(*v);
+        if (!g) continue;
+        {
+            auto ref = openvdb::tools::laplacian(*v);
+            TF64::Grid* out = nullptr;
+            if (okStatus(oxvdb_grid_f64_laplacian(g, &out), what + " laplacian"))
+                compareGrids<TF64>(what + " laplacian", out, *ref, 1e-5 * scaleOf(*ref));
+            TF64::grid_free(out);
+        }
+        {
+            auto ref = openvdb::tools::meanCurvature(*v);
+            TF64::Grid* out = nullptr;
+            if (okStatus(oxvdb_grid_f64_mean_curvature(g, &out), what + " mean curvature"))
+                compareGrids<TF64>(what + " mean curvature", out, *ref, 1e-5 * scaleOf(*ref));
+            TF64::grid_free(out);
+        }
+        {
+            auto ref = openvdb::tools::gradient(*v);
+            openvdb::Vec3SGrid rounded(openvdb::Vec3s(0.f));
+            rounded.setTree(openvdb::Vec3STree::Ptr(
+                new openvdb::Vec3STree(ref->tree(), openvdb::Vec3s(0.f), openvdb::TopologyCopy())));
+            auto acc = rounded.getAccessor();
+            for (auto it = ref->cbeginValueOn(); it; ++it)
+                acc.setValueOnly(it.getCoord(), openvdb::Vec3s(*it));
+            oxvdb_grid_vec3f* out = nullptr;
+            if (okStatus(oxvdb_grid_f64_gradient(g, &out), what + " gradient"))
+                compareGrids<TVec3>(what + " gradient", out, rounded, 1e-5 * scaleOf(rounded));
+            oxvdb_grid_vec3f_free(out);
+        }
+        TF64::grid_free(g);
+    }
+}
+
 TOOLS_TEST("operators/scalar_scale_map")
 {
     // The same band under a per-axis voxel size: OpenVDB's ScaleMap formulas.

@@ -80,9 +80,18 @@ impl<T: Value> Halo<T> {
                                     ));
                                     let n = (z1 - z0) as usize;
                                     match leaf.values_slice() {
-                                        Some(values) => self.buf[dst..dst + n]
-                                            .copy_from_slice(&values[src..src + n]),
-                                        None => {
+                                        // A whole row: a fixed-size copy the compiler
+                                        // inlines (a call to memmove per row costs more).
+                                        Some(values) if n == DIM => {
+                                            let row: &mut [T; DIM] = (&mut self.buf
+                                                [dst..dst + DIM])
+                                                .try_into()
+                                                .expect("a row of DIM values");
+                                            *row = values[src..src + DIM]
+                                                .try_into()
+                                                .expect("a row of DIM values");
+                                        }
+                                        _ => {
                                             for k in 0..n {
                                                 self.buf[dst + k] = leaf.value_at(src + k);
                                             }
