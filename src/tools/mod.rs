@@ -1,5 +1,17 @@
 //! Algorithms built on the tree, one file per family.
 
-mod sphere;
+mod flood_fill;
+mod level_set;
+mod prune;
 
-pub use sphere::narrow_band_sphere;
+pub use flood_fill::{
+    FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,
+};
+pub use level_set::{
+    LevelSetError, LevelSetValue, level_set_box, level_set_platonic, level_set_sphere,
+    narrow_band_sphere,
+};
+pub use prune::{
+    PruneError, PruneNode, prune_inactive, prune_inactive_with_value, prune_level_set,
+    prune_level_set_with_values,
+};

@@ -98,6 +98,24 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         self.children.iter().map(|c| &**c)
     }
 
+    /// The children in slot order, mutable (tools recurse into them in parallel).
+    pub(crate) fn children_mut(&mut self) -> impl Iterator<Item = &mut C> {
+        self.children.iter_mut().map(|c| &mut **c)
+    }
+
+    /// Puts `child` (whose origin must be slot `i`'s) into slot `i`, returning the child
+    /// it replaces, if any.
+    pub(crate) fn set_child(&mut self, i: usize, child: Box<C>) -> Option<Box<C>> {
+        debug_assert_eq!(child.origin(), self.offset_to_origin(i));
+        match self.child_index(i) {
+            Some(k) => Some(std::mem::replace(&mut self.children[k], child)),
+            None => {
+                self.insert_child(i, child);
+                None
+            }
+        }
+    }
+
     /// The child at slot `i`, created from the tile there if the slot holds none.
     pub(crate) fn child_or_split(&mut self, i: usize) -> &mut C {
         let k = match self.child_index(i) {

@@ -120,6 +120,26 @@ impl<C: Node> RootNode<C> {
         self.table.insert(key, slot)
     }
 
+    /// The table entries in ascending key order, mutable (tools rewrite children and
+    /// tiles in place, in parallel over the entries).
+    pub(crate) fn entries_mut(&mut self) -> Vec<(Coord, &mut RootSlot<C>)> {
+        let mut v: Vec<_> = self.table.iter_mut().map(|(k, s)| (*k, s)).collect();
+        v.sort_unstable_by_key(|e| e.0);
+        v
+    }
+
+    /// Removes and returns the table entry at `key`, if any.
+    pub(crate) fn remove_slot(&mut self, key: Coord) -> Option<RootSlot<C>> {
+        self.table.remove(&key)
+    }
+
+    /// Replaces the background value only: unlike `set_background`, tiles and inactive
+    /// voxels keep their values (OpenVDB's `setBackground(v, updateChildNodes=false)`,
+    /// which signed flood fill uses after it has written every inactive value itself).
+    pub(crate) fn set_background_only(&mut self, background: C::Value) {
+        self.background = background;
+    }
+
     #[inline(always)]
     pub(crate) fn probe_cached(&self, xyz: Coord, cache: &mut TreeCache<C>) -> (C::Value, bool) {
         match self.table.get(&Self::key(xyz)) {
