@@ -2,7 +2,9 @@
 
 mod flood_fill;
 mod level_set;
+mod level_set_check;
 mod prune;
+mod statistics;
 
 pub use flood_fill::{
     FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,
@@ -11,7 +13,9 @@ pub use level_set::{
     LevelSetError, LevelSetValue, level_set_box, level_set_platonic, level_set_sphere,
     narrow_band_sphere,
 };
+pub use level_set_check::{LEVEL_SET_HALF_WIDTH, LevelSetIssue, check_level_set};
 pub use prune::{
     PruneError, PruneNode, prune_inactive, prune_inactive_with_value, prune_level_set,
     prune_level_set_with_values,
 };
+pub use statistics::{Histogram, HistogramError, StatValue, Stats, histogram, statistics};
