@@ -178,6 +178,60 @@ typedef uint32_t oxvdb_status;
 #endif // __cplusplus
 
 /**
+ * The result of a level-set check: OK, or the first check that failed (the numbering
+ * of OpenVDB's `checkLevelSet`).
+ */
+enum oxvdb_level_set_issue
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Every check asked for passed.
+   */
+  OXVDB_LEVEL_SET_OK = 0,
+  /**
+   * Check 2: the grid class (metadata "class") is not "level set".
+   */
+  OXVDB_LEVEL_SET_NOT_LEVEL_SET_CLASS = 2,
+  /**
+   * Check 3: the voxels are not cubes.
+   */
+  OXVDB_LEVEL_SET_NON_UNIFORM_VOXELS = 3,
+  /**
+   * Check 4: the background is under 3 voxels.
+   */
+  OXVDB_LEVEL_SET_NARROW_BACKGROUND = 4,
+  /**
+   * Check 5: the tree has active tiles.
+   */
+  OXVDB_LEVEL_SET_ACTIVE_TILES = 5,
+  /**
+   * Check 6: some values are NaN or infinite.
+   */
+  OXVDB_LEVEL_SET_NON_FINITE = 6,
+  /**
+   * Check 7: some active voxels are outside [-background, background].
+   */
+  OXVDB_LEVEL_SET_OUT_OF_BAND = 7,
+  /**
+   * Check 8: some inactive values do not have the magnitude of the background.
+   */
+  OXVDB_LEVEL_SET_INACTIVE_NOT_BACKGROUND = 8,
+  /**
+   * Check 9: some zero-crossing voxels have |grad|^2 outside [0.5, 1.5].
+   */
+  OXVDB_LEVEL_SET_EIKONAL = 9,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_level_set_issue oxvdb_level_set_issue;
+#else
+typedef uint32_t oxvdb_level_set_issue;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * Which values an iterator visits. Passed as `uint32_t`; other values fail with
  * OXVDB_STATUS_INVALID_ENUM.
  */
@@ -976,6 +1030,32 @@ typedef struct {
    */
   bool active;
 } oxvdb_value_item_mask;
+
+/**
+ * Statistics of a grid's active values (OpenVDB's `math::Stats`).
+ */
+typedef struct {
+  /**
+   * Number of active values, each active tile counted by its voxels.
+   */
+  uint64_t count;
+  /**
+   * Smallest value (vector grids: length); DBL_MAX when count is 0.
+   */
+  double min;
+  /**
+   * Largest value; -DBL_MAX when count is 0.
+   */
+  double max;
+  /**
+   * Mean.
+   */
+  double mean;
+  /**
+   * Population variance (0 under two values).
+   */
+  double variance;
+} oxvdb_stats;
 
 #ifdef __cplusplus
 extern "C" {
@@ -4512,6 +4592,468 @@ oxvdb_status oxvdb_leaf_cursor_mask_next(oxvdb_leaf_cursor_mask *cursor,
 oxvdb_status oxvdb_leaf_cursor_mask_at(const oxvdb_leaf_cursor_mask *cursor,
                                        size_t index,
                                        oxvdb_leaf_mask *leaf_out);
+
+/**
+ * Makes a `f32` narrow-band level set of the sphere of `radius` around
+ * `center` (world units): active signed distances (world units) where
+ * |distance| < `half_width` voxels, inactive -/+`half_width * voxel_size`
+ * inside/outside (the background), transform a scale of `voxel_size`, class
+ * "level set" (OpenVDB's `createLevelSetSphere`). A radius under 1.5 voxels
+ * gives an empty grid. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless radius
+ * and voxel size are positive, half width above 1 and all finite.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: may run on any thread; runs on the library's thread pool.
+ */
+oxvdb_status oxvdb_level_set_sphere_f32(float radius,
+                                        oxvdb_vec3f center,
+                                        float voxel_size,
+                                        float half_width,
+                                        oxvdb_grid_f32 **grid_out);
+
+/**
+ * Makes a `f32` narrow-band level set of the axis-aligned box `min..max`
+ * (world units), as `_sphere` otherwise (OpenVDB's `createLevelSetBox` with a
+ * linear transform). Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `min < max`
+ * on every axis, voxel size positive, half width above 1, all finite.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: may run on any thread; runs on the library's thread pool.
+ */
+oxvdb_status oxvdb_level_set_box_f32(oxvdb_vec3d min,
+                                     oxvdb_vec3d max,
+                                     double voxel_size,
+                                     double half_width,
+                                     oxvdb_grid_f32 **grid_out);
+
+/**
+ * Makes a `f32` narrow-band level set of the platonic solid with `faces`
+ * faces (4 tetrahedron, 6 cube, 8 octahedron, 12 dodecahedron, 20 icosahedron):
+ * OpenVDB's unit solid scaled by `scale` and centred at `center` (world units),
+ * as `_sphere` otherwise (OpenVDB's `createLevelSetPlatonic`). Other face counts
+ * fail with OXVDB_STATUS_INVALID_ENUM; a bad scale, voxel size or half width
+ * with OXVDB_STATUS_INVALID_ARGUMENT.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: may run on any thread; runs on the library's thread pool.
+ */
+oxvdb_status oxvdb_level_set_platonic_f32(uint32_t faces,
+                                          float scale,
+                                          oxvdb_vec3f center,
+                                          float voxel_size,
+                                          float half_width,
+                                          oxvdb_grid_f32 **grid_out);
+
+/**
+ * Propagates the signs of the active values into every inactive voxel and tile:
+ * -|background| inside, +|background| outside; the background becomes
+ * |background| (OpenVDB's `tools::signedFloodFill`). For closed narrow bands.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_signed_flood_fill(oxvdb_grid_f32 *grid);
+
+/**
+ * As `_signed_flood_fill`, writing -|inside| inside and +|outside| outside; the
+ * background becomes +|outside| (OpenVDB's `signedFloodFillWithValues`).
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_signed_flood_fill_with_values(oxvdb_grid_f32 *grid,
+                                                          float outside,
+                                                          float inside);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive tile of
+ * -background if its first value is negative, +background otherwise, and drops
+ * background root tiles (OpenVDB's `tools::pruneLevelSet`). Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT if the background is negative. Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_prune_level_set(oxvdb_grid_f32 *grid);
+
+/**
+ * Runs the first `checks` (1 to 9; more counts as 9) of OpenVDB's nine level-set
+ * checks in order (`tools::checkLevelSet`): 1 floating point, 2 class "level
+ * set", 3 uniform voxels, 4 background at least 3 voxels, 5 no active tiles,
+ * 6 finite values, 7 active values within +-background, 8 inactive values of
+ * magnitude background, 9 |grad|^2 in [0.5, 1.5] at zero crossings. Writes the
+ * first failure (OXVDB_LEVEL_SET_OK if none) and, for checks 6 to 9, how many
+ * values failed it (else 0).
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_check_level_set(const oxvdb_grid_f32 *grid,
+                                            uint32_t checks,
+                                            oxvdb_level_set_issue *issue_out,
+                                            uint64_t *count_out);
+
+/**
+ * Makes a `f64` narrow-band level set of the sphere of `radius` around
+ * `center` (world units): active signed distances (world units) where
+ * |distance| < `half_width` voxels, inactive -/+`half_width * voxel_size`
+ * inside/outside (the background), transform a scale of `voxel_size`, class
+ * "level set" (OpenVDB's `createLevelSetSphere`). A radius under 1.5 voxels
+ * gives an empty grid. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless radius
+ * and voxel size are positive, half width above 1 and all finite.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: may run on any thread; runs on the library's thread pool.
+ */
+oxvdb_status oxvdb_level_set_sphere_f64(float radius,
+                                        oxvdb_vec3f center,
+                                        float voxel_size,
+                                        float half_width,
+                                        oxvdb_grid_f64 **grid_out);
+
+/**
+ * Makes a `f64` narrow-band level set of the axis-aligned box `min..max`
+ * (world units), as `_sphere` otherwise (OpenVDB's `createLevelSetBox` with a
+ * linear transform). Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `min < max`
+ * on every axis, voxel size positive, half width above 1, all finite.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: may run on any thread; runs on the library's thread pool.
+ */
+oxvdb_status oxvdb_level_set_box_f64(oxvdb_vec3d min,
+                                     oxvdb_vec3d max,
+                                     double voxel_size,
+                                     double half_width,
+                                     oxvdb_grid_f64 **grid_out);
+
+/**
+ * Makes a `f64` narrow-band level set of the platonic solid with `faces`
+ * faces (4 tetrahedron, 6 cube, 8 octahedron, 12 dodecahedron, 20 icosahedron):
+ * OpenVDB's unit solid scaled by `scale` and centred at `center` (world units),
+ * as `_sphere` otherwise (OpenVDB's `createLevelSetPlatonic`). Other face counts
+ * fail with OXVDB_STATUS_INVALID_ENUM; a bad scale, voxel size or half width
+ * with OXVDB_STATUS_INVALID_ARGUMENT.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: may run on any thread; runs on the library's thread pool.
+ */
+oxvdb_status oxvdb_level_set_platonic_f64(uint32_t faces,
+                                          float scale,
+                                          oxvdb_vec3f center,
+                                          float voxel_size,
+                                          float half_width,
+                                          oxvdb_grid_f64 **grid_out);
+
+/**
+ * Propagates the signs of the active values into every inactive voxel and tile:
+ * -|background| inside, +|background| outside; the background becomes
+ * |background| (OpenVDB's `tools::signedFloodFill`). For closed narrow bands.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_signed_flood_fill(oxvdb_grid_f64 *grid);
+
+/**
+ * As `_signed_flood_fill`, writing -|inside| inside and +|outside| outside; the
+ * background becomes +|outside| (OpenVDB's `signedFloodFillWithValues`).
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_signed_flood_fill_with_values(oxvdb_grid_f64 *grid,
+                                                          double outside,
+                                                          double inside);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive tile of
+ * -background if its first value is negative, +background otherwise, and drops
+ * background root tiles (OpenVDB's `tools::pruneLevelSet`). Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT if the background is negative. Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_prune_level_set(oxvdb_grid_f64 *grid);
+
+/**
+ * Runs the first `checks` (1 to 9; more counts as 9) of OpenVDB's nine level-set
+ * checks in order (`tools::checkLevelSet`): 1 floating point, 2 class "level
+ * set", 3 uniform voxels, 4 background at least 3 voxels, 5 no active tiles,
+ * 6 finite values, 7 active values within +-background, 8 inactive values of
+ * magnitude background, 9 |grad|^2 in [0.5, 1.5] at zero crossings. Writes the
+ * first failure (OXVDB_LEVEL_SET_OK if none) and, for checks 6 to 9, how many
+ * values failed it (else 0).
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_check_level_set(const oxvdb_grid_f64 *grid,
+                                            uint32_t checks,
+                                            oxvdb_level_set_issue *issue_out,
+                                            uint64_t *count_out);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive background
+ * tile and drops background root tiles (OpenVDB's `tools::pruneInactive`).
+ * Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_prune_inactive(oxvdb_grid_f32 *grid);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive tile of
+ * `value` (OpenVDB's `tools::pruneInactiveWithValue`; mask grids ignore
+ * `value`). Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_prune_inactive_with_value(oxvdb_grid_f32 *grid, float value);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive background
+ * tile and drops background root tiles (OpenVDB's `tools::pruneInactive`).
+ * Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_prune_inactive(oxvdb_grid_f64 *grid);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive tile of
+ * `value` (OpenVDB's `tools::pruneInactiveWithValue`; mask grids ignore
+ * `value`). Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_prune_inactive_with_value(oxvdb_grid_f64 *grid, double value);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive background
+ * tile and drops background root tiles (OpenVDB's `tools::pruneInactive`).
+ * Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_i32_prune_inactive(oxvdb_grid_i32 *grid);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive tile of
+ * `value` (OpenVDB's `tools::pruneInactiveWithValue`; mask grids ignore
+ * `value`). Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_i32_prune_inactive_with_value(oxvdb_grid_i32 *grid, int32_t value);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive background
+ * tile and drops background root tiles (OpenVDB's `tools::pruneInactive`).
+ * Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_i64_prune_inactive(oxvdb_grid_i64 *grid);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive tile of
+ * `value` (OpenVDB's `tools::pruneInactiveWithValue`; mask grids ignore
+ * `value`). Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_i64_prune_inactive_with_value(oxvdb_grid_i64 *grid, int64_t value);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive background
+ * tile and drops background root tiles (OpenVDB's `tools::pruneInactive`).
+ * Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_bool_prune_inactive(oxvdb_grid_bool *grid);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive tile of
+ * `value` (OpenVDB's `tools::pruneInactiveWithValue`; mask grids ignore
+ * `value`). Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_bool_prune_inactive_with_value(oxvdb_grid_bool *grid, bool value);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive background
+ * tile and drops background root tiles (OpenVDB's `tools::pruneInactive`).
+ * Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_vec3f_prune_inactive(oxvdb_grid_vec3f *grid);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive tile of
+ * `value` (OpenVDB's `tools::pruneInactiveWithValue`; mask grids ignore
+ * `value`). Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_vec3f_prune_inactive_with_value(oxvdb_grid_vec3f *grid, oxvdb_vec3f value);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive background
+ * tile and drops background root tiles (OpenVDB's `tools::pruneInactive`).
+ * Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_mask_prune_inactive(oxvdb_grid_mask *grid);
+
+/**
+ * Replaces every node whose values are all inactive by an inactive tile of
+ * `value` (OpenVDB's `tools::pruneInactiveWithValue`; mask grids ignore
+ * `value`). Frees nodes.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_mask_prune_inactive_with_value(oxvdb_grid_mask *grid, bool value);
+
+/**
+ * Count, min, max, mean and variance of the active values (vector grids: of
+ * their lengths; active tiles count once per voxel) (OpenVDB's
+ * `tools::statistics` over `beginValueOn()`). The same result at any thread
+ * count.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_statistics(const oxvdb_grid_f32 *grid, oxvdb_stats *stats_out);
+
+/**
+ * Counts the active values (as `_statistics`) into `bins` equal bins over
+ * `[min, max]`: `counts_out[floor(bins * (v - min) / (max - min))]`, values
+ * outside left out (OpenVDB's `tools::histogram`). Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT unless `min < max` (finite) and `bins > 0`.
+ *
+ * Ownership: borrows `counts_out[0..bins]` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_histogram(const oxvdb_grid_f32 *grid,
+                                      double min,
+                                      double max,
+                                      size_t bins,
+                                      uint64_t *counts_out);
+
+/**
+ * Count, min, max, mean and variance of the active values (vector grids: of
+ * their lengths; active tiles count once per voxel) (OpenVDB's
+ * `tools::statistics` over `beginValueOn()`). The same result at any thread
+ * count.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_statistics(const oxvdb_grid_f64 *grid, oxvdb_stats *stats_out);
+
+/**
+ * Counts the active values (as `_statistics`) into `bins` equal bins over
+ * `[min, max]`: `counts_out[floor(bins * (v - min) / (max - min))]`, values
+ * outside left out (OpenVDB's `tools::histogram`). Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT unless `min < max` (finite) and `bins > 0`.
+ *
+ * Ownership: borrows `counts_out[0..bins]` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_histogram(const oxvdb_grid_f64 *grid,
+                                      double min,
+                                      double max,
+                                      size_t bins,
+                                      uint64_t *counts_out);
+
+/**
+ * Count, min, max, mean and variance of the active values (vector grids: of
+ * their lengths; active tiles count once per voxel) (OpenVDB's
+ * `tools::statistics` over `beginValueOn()`). The same result at any thread
+ * count.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i32_statistics(const oxvdb_grid_i32 *grid, oxvdb_stats *stats_out);
+
+/**
+ * Counts the active values (as `_statistics`) into `bins` equal bins over
+ * `[min, max]`: `counts_out[floor(bins * (v - min) / (max - min))]`, values
+ * outside left out (OpenVDB's `tools::histogram`). Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT unless `min < max` (finite) and `bins > 0`.
+ *
+ * Ownership: borrows `counts_out[0..bins]` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i32_histogram(const oxvdb_grid_i32 *grid,
+                                      double min,
+                                      double max,
+                                      size_t bins,
+                                      uint64_t *counts_out);
+
+/**
+ * Count, min, max, mean and variance of the active values (vector grids: of
+ * their lengths; active tiles count once per voxel) (OpenVDB's
+ * `tools::statistics` over `beginValueOn()`). The same result at any thread
+ * count.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i64_statistics(const oxvdb_grid_i64 *grid, oxvdb_stats *stats_out);
+
+/**
+ * Counts the active values (as `_statistics`) into `bins` equal bins over
+ * `[min, max]`: `counts_out[floor(bins * (v - min) / (max - min))]`, values
+ * outside left out (OpenVDB's `tools::histogram`). Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT unless `min < max` (finite) and `bins > 0`.
+ *
+ * Ownership: borrows `counts_out[0..bins]` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_i64_histogram(const oxvdb_grid_i64 *grid,
+                                      double min,
+                                      double max,
+                                      size_t bins,
+                                      uint64_t *counts_out);
+
+/**
+ * Count, min, max, mean and variance of the active values (vector grids: of
+ * their lengths; active tiles count once per voxel) (OpenVDB's
+ * `tools::statistics` over `beginValueOn()`). The same result at any thread
+ * count.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_bool_statistics(const oxvdb_grid_bool *grid, oxvdb_stats *stats_out);
+
+/**
+ * Counts the active values (as `_statistics`) into `bins` equal bins over
+ * `[min, max]`: `counts_out[floor(bins * (v - min) / (max - min))]`, values
+ * outside left out (OpenVDB's `tools::histogram`). Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT unless `min < max` (finite) and `bins > 0`.
+ *
+ * Ownership: borrows `counts_out[0..bins]` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_bool_histogram(const oxvdb_grid_bool *grid,
+                                       double min,
+                                       double max,
+                                       size_t bins,
+                                       uint64_t *counts_out);
+
+/**
+ * Count, min, max, mean and variance of the active values (vector grids: of
+ * their lengths; active tiles count once per voxel) (OpenVDB's
+ * `tools::statistics` over `beginValueOn()`). The same result at any thread
+ * count.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_vec3f_statistics(const oxvdb_grid_vec3f *grid, oxvdb_stats *stats_out);
+
+/**
+ * Counts the active values (as `_statistics`) into `bins` equal bins over
+ * `[min, max]`: `counts_out[floor(bins * (v - min) / (max - min))]`, values
+ * outside left out (OpenVDB's `tools::histogram`). Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT unless `min < max` (finite) and `bins > 0`.
+ *
+ * Ownership: borrows `counts_out[0..bins]` for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_vec3f_histogram(const oxvdb_grid_vec3f *grid,
+                                        double min,
+                                        double max,
+                                        size_t bins,
+                                        uint64_t *counts_out);
 
 /**
  * Sets metadata `key` (UTF-8) to a int64 value, replacing any value there.

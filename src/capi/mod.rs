@@ -24,6 +24,7 @@ mod grid;
 mod handle;
 mod iter;
 mod leaf_cursor;
+mod level_set;
 mod metadata;
 mod types;
 

@@ -5,8 +5,12 @@
 
 mod copy;
 mod dump;
+mod flood_fill;
+mod platonic;
 mod print;
 mod progress;
+mod prune;
+mod sphere;
 
 use std::ffi::OsString;
 use std::process::ExitCode;
@@ -43,6 +47,18 @@ pub enum Command {
     /// Print every tile and voxel (hashed per node) in a canonical text form, for
     /// comparing files and implementations.
     Dump(dump::DumpArgs),
+    /// Write a narrow-band level set of a sphere (OpenVDB's createLevelSetSphere):
+    /// radius and centre in world units, half width in voxels.
+    Sphere(sphere::SphereArgs),
+    /// Write a narrow-band level set of a platonic solid with 4, 6, 8, 12 or 20 faces
+    /// (OpenVDB's createLevelSetPlatonic).
+    Platonic(platonic::PlatonicArgs),
+    /// Signed flood fill of the first grid (float or double level set): inactive values
+    /// become -background inside, +background outside.
+    FloodFill(flood_fill::FloodFillArgs),
+    /// Prune the first grid: constant nodes become tiles (within --tolerance); level
+    /// sets also have their inactive nodes pruned to +-background tiles.
+    Prune(prune::PruneArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -64,6 +80,10 @@ where
         Command::Print(a) => print::run(&a),
         Command::Copy(a) => copy::run(&a),
         Command::Dump(a) => dump::run(&a),
+        Command::Sphere(a) => sphere::run_sphere(&a),
+        Command::Platonic(a) => platonic::run_platonic(&a),
+        Command::FloodFill(a) => flood_fill::run(&a),
+        Command::Prune(a) => prune::run(&a),
     }
 }
 
