@@ -30,7 +30,7 @@ fn parse_xyz(s: &str) -> Result<[f32; 3], String> {
 #[derive(Args, Debug)]
 pub struct BandArgs {
     /// The centre, in world units.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_xyz, default_value = "0,0,0")]
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_xyz, default_value = "0,0,0", allow_hyphen_values = true)]
     pub center: [f32; 3],
     /// The voxel size, in world units.
     #[arg(long, value_name = "V", default_value_t = 1.0)]
@@ -47,7 +47,7 @@ pub struct SphereArgs {
     #[arg(value_name = "OUT")]
     pub output: PathBuf,
     /// The radius, in world units.
-    #[arg(long, value_name = "R")]
+    #[arg(long, value_name = "R", allow_hyphen_values = true)]
     pub radius: f32,
     /// Centre, voxel size, half width.
     #[command(flatten)]
