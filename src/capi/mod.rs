@@ -26,6 +26,7 @@ mod grid;
 mod handle;
 mod iter;
 mod leaf_cursor;
+mod level_set;
 mod metadata;
 mod operators;
 mod sampler;

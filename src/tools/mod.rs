@@ -1,7 +1,24 @@
 //! Algorithms built on the tree, one file per family.
 
-mod sphere;
+mod flood_fill;
+mod level_set;
+mod level_set_check;
+mod prune;
+mod statistics;
 
-pub use sphere::narrow_band_sphere;
 pub mod operators;
 pub mod sampler;
+
+pub use flood_fill::{
+    FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,
+};
+pub use level_set::{
+    LevelSetError, LevelSetValue, level_set_box, level_set_platonic, level_set_sphere,
+    narrow_band_sphere,
+};
+pub use level_set_check::{LEVEL_SET_HALF_WIDTH, LevelSetIssue, check_level_set};
+pub use prune::{
+    PruneError, PruneNode, prune_inactive, prune_inactive_with_value, prune_level_set,
+    prune_level_set_with_values,
+};
+pub use statistics::{Histogram, HistogramError, StatValue, Stats, histogram, statistics};
