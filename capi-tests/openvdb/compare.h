@@ -178,6 +178,7 @@ inline bool cless(const oxvdb_coord& a, const oxvdb_coord& b)
     static constexpr auto acc_is_on = &oxvdb_accessor_##S##_is_on;                     \
     static constexpr auto acc_set = &oxvdb_accessor_##S##_set;                         \
     static constexpr auto acc_set_off = &oxvdb_accessor_##S##_set_off;                 \
+    static constexpr auto acc_set_active = &oxvdb_accessor_##S##_set_active;           \
     static constexpr auto acc_probe_leaf = &oxvdb_accessor_##S##_probe_leaf;           \
     static constexpr auto acc_get_batch = &oxvdb_accessor_##S##_get_batch;             \
     static constexpr auto acc_set_batch = &oxvdb_accessor_##S##_set_batch;             \

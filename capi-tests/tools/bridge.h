@@ -90,7 +90,8 @@ inline bool near(typename T::CV a, typename T::CV b, double tol)
 
 // A new oxvdb grid equal to `v`: background, voxel size and translation (linear
 // uniform-or-not scale transforms), every root, upper and lower tile (value, state) and
-// every leaf voxel (value, state; inactive ones too). The caller frees it.
+// every leaf voxel (value, state; inactive ones too, so every leaf of `v`, even one
+// holding only inactive background values). The caller frees it.
 template <class T>
 typename T::Grid* toOxvdb(const typename T::VGrid& v)
 {
@@ -112,8 +113,10 @@ typename T::Grid* toOxvdb(const typename T::VGrid& v)
         } else if (it.isValueOn()) {
             okStatus(T::acc_set(acc, oc(c), val), "toOxvdb set");
         } else {
-            // set_only keeps the (inactive) state of a new leaf's voxel.
-            okStatus(T::set_only(g, oc(c), val), "toOxvdb set_only");
+            // Set, then switch off: also makes the leaf where it holds nothing but
+            // inactive background values (set_only of the background adds no leaf).
+            okStatus(T::acc_set(acc, oc(c), val), "toOxvdb set");
+            okStatus(T::acc_set_active(acc, oc(c), false), "toOxvdb set_active");
         }
     }
     T::acc_free(acc);

@@ -59,6 +59,12 @@ TOOLS_TEST("bridge/types")
     TI32::Grid* gi = toOxvdb<TI32>(i);
     compareGrids<TI32>("bridge: int32", gi, i, 0.0);
     TI32::grid_free(gi);
+    // A leaf holding only inactive background values is copied too.
+    openvdb::FloatGrid f(2.f);
+    f.tree().setValueOff(Coord(-40, 40, 4000), 2.f);
+    TF32::Grid* gf = toOxvdb<TF32>(f);
+    compareGrids<TF32>("bridge: background-only leaf", gf, f, 0.0);
+    TF32::grid_free(gf);
     openvdb::Vec3SGrid w(openvdb::Vec3s(0, 0, 1));
     w.tree().setValue(Coord(5, -6, 7), openvdb::Vec3s(1, 2, 3));
     TVec3::Grid* gw = toOxvdb<TVec3>(w);
