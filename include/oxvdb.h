@@ -5504,6 +5504,258 @@ oxvdb_status oxvdb_grid_mask_meta_key_at(const oxvdb_grid_mask *grid,
                                          size_t capacity,
                                          size_t *len_out);
 
+/**
+ * Dilates the active voxels (and, by `tile_policy`, tiles) of `grid` by
+ * `iterations` steps: each step activates every voxel within one `neighbors`
+ * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
+ * change: new active voxels keep their inactive value (a new leaf takes the
+ * value of the tile or background it replaces). 0 iterations change nothing.
+ * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
+ * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
+ * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_f32_dilate(oxvdb_grid_f32 *grid,
+                                   uint32_t iterations,
+                                   uint32_t neighbors,
+                                   uint32_t tile_policy);
+
+/**
+ * Erodes the active voxels of `grid` by `iterations` steps: each step keeps a
+ * voxel active only if all its `neighbors` neighbours (an `oxvdb_neighbors`: 6,
+ * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
+ * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
+ * are eroded only where the erosion reaches them, nodes left inactive becoming
+ * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
+ * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_f32_erode(oxvdb_grid_f32 *grid,
+                                  uint32_t iterations,
+                                  uint32_t neighbors,
+                                  uint32_t tile_policy);
+
+/**
+ * Dilates the active voxels (and, by `tile_policy`, tiles) of `grid` by
+ * `iterations` steps: each step activates every voxel within one `neighbors`
+ * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
+ * change: new active voxels keep their inactive value (a new leaf takes the
+ * value of the tile or background it replaces). 0 iterations change nothing.
+ * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
+ * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
+ * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_f64_dilate(oxvdb_grid_f64 *grid,
+                                   uint32_t iterations,
+                                   uint32_t neighbors,
+                                   uint32_t tile_policy);
+
+/**
+ * Erodes the active voxels of `grid` by `iterations` steps: each step keeps a
+ * voxel active only if all its `neighbors` neighbours (an `oxvdb_neighbors`: 6,
+ * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
+ * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
+ * are eroded only where the erosion reaches them, nodes left inactive becoming
+ * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
+ * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_f64_erode(oxvdb_grid_f64 *grid,
+                                  uint32_t iterations,
+                                  uint32_t neighbors,
+                                  uint32_t tile_policy);
+
+/**
+ * Dilates the active voxels (and, by `tile_policy`, tiles) of `grid` by
+ * `iterations` steps: each step activates every voxel within one `neighbors`
+ * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
+ * change: new active voxels keep their inactive value (a new leaf takes the
+ * value of the tile or background it replaces). 0 iterations change nothing.
+ * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
+ * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
+ * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_i32_dilate(oxvdb_grid_i32 *grid,
+                                   uint32_t iterations,
+                                   uint32_t neighbors,
+                                   uint32_t tile_policy);
+
+/**
+ * Erodes the active voxels of `grid` by `iterations` steps: each step keeps a
+ * voxel active only if all its `neighbors` neighbours (an `oxvdb_neighbors`: 6,
+ * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
+ * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
+ * are eroded only where the erosion reaches them, nodes left inactive becoming
+ * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
+ * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_i32_erode(oxvdb_grid_i32 *grid,
+                                  uint32_t iterations,
+                                  uint32_t neighbors,
+                                  uint32_t tile_policy);
+
+/**
+ * Dilates the active voxels (and, by `tile_policy`, tiles) of `grid` by
+ * `iterations` steps: each step activates every voxel within one `neighbors`
+ * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
+ * change: new active voxels keep their inactive value (a new leaf takes the
+ * value of the tile or background it replaces). 0 iterations change nothing.
+ * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
+ * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
+ * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_i64_dilate(oxvdb_grid_i64 *grid,
+                                   uint32_t iterations,
+                                   uint32_t neighbors,
+                                   uint32_t tile_policy);
+
+/**
+ * Erodes the active voxels of `grid` by `iterations` steps: each step keeps a
+ * voxel active only if all its `neighbors` neighbours (an `oxvdb_neighbors`: 6,
+ * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
+ * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
+ * are eroded only where the erosion reaches them, nodes left inactive becoming
+ * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
+ * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_i64_erode(oxvdb_grid_i64 *grid,
+                                  uint32_t iterations,
+                                  uint32_t neighbors,
+                                  uint32_t tile_policy);
+
+/**
+ * Dilates the active voxels (and, by `tile_policy`, tiles) of `grid` by
+ * `iterations` steps: each step activates every voxel within one `neighbors`
+ * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
+ * change: new active voxels keep their inactive value (a new leaf takes the
+ * value of the tile or background it replaces). 0 iterations change nothing.
+ * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
+ * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
+ * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_bool_dilate(oxvdb_grid_bool *grid,
+                                    uint32_t iterations,
+                                    uint32_t neighbors,
+                                    uint32_t tile_policy);
+
+/**
+ * Erodes the active voxels of `grid` by `iterations` steps: each step keeps a
+ * voxel active only if all its `neighbors` neighbours (an `oxvdb_neighbors`: 6,
+ * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
+ * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
+ * are eroded only where the erosion reaches them, nodes left inactive becoming
+ * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
+ * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_bool_erode(oxvdb_grid_bool *grid,
+                                   uint32_t iterations,
+                                   uint32_t neighbors,
+                                   uint32_t tile_policy);
+
+/**
+ * Dilates the active voxels (and, by `tile_policy`, tiles) of `grid` by
+ * `iterations` steps: each step activates every voxel within one `neighbors`
+ * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
+ * change: new active voxels keep their inactive value (a new leaf takes the
+ * value of the tile or background it replaces). 0 iterations change nothing.
+ * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
+ * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
+ * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_vec3f_dilate(oxvdb_grid_vec3f *grid,
+                                     uint32_t iterations,
+                                     uint32_t neighbors,
+                                     uint32_t tile_policy);
+
+/**
+ * Erodes the active voxels of `grid` by `iterations` steps: each step keeps a
+ * voxel active only if all its `neighbors` neighbours (an `oxvdb_neighbors`: 6,
+ * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
+ * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
+ * are eroded only where the erosion reaches them, nodes left inactive becoming
+ * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
+ * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_vec3f_erode(oxvdb_grid_vec3f *grid,
+                                    uint32_t iterations,
+                                    uint32_t neighbors,
+                                    uint32_t tile_policy);
+
+/**
+ * Dilates the active voxels (and, by `tile_policy`, tiles) of `grid` by
+ * `iterations` steps: each step activates every voxel within one `neighbors`
+ * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
+ * change: new active voxels keep their inactive value (a new leaf takes the
+ * value of the tile or background it replaces). 0 iterations change nothing.
+ * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
+ * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
+ * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_mask_dilate(oxvdb_grid_mask *grid,
+                                    uint32_t iterations,
+                                    uint32_t neighbors,
+                                    uint32_t tile_policy);
+
+/**
+ * Erodes the active voxels of `grid` by `iterations` steps: each step keeps a
+ * voxel active only if all its `neighbors` neighbours (an `oxvdb_neighbors`: 6,
+ * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
+ * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
+ * are eroded only where the erosion reaches them, nodes left inactive becoming
+ * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
+ * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's worker threads.
+ */
+oxvdb_status oxvdb_grid_mask_erode(oxvdb_grid_mask *grid,
+                                   uint32_t iterations,
+                                   uint32_t neighbors,
+                                   uint32_t tile_policy);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -25,6 +25,7 @@ mod handle;
 mod iter;
 mod leaf_cursor;
 mod metadata;
+mod morphology;
 mod types;
 
 #[cfg(test)]
