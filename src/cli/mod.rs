@@ -5,6 +5,7 @@
 
 mod copy;
 mod dump;
+mod morphology;
 mod print;
 mod progress;
 
@@ -43,6 +44,12 @@ pub enum Command {
     /// Print every tile and voxel (hashed per node) in a canonical text form, for
     /// comparing files and implementations.
     Dump(dump::DumpArgs),
+    /// Dilate the active voxels of the first grid of IN by N steps of 6, 18 or 26
+    /// neighbours (OpenVDB's dilateActiveValues, tiles preserved) and write it to OUT.
+    Dilate(morphology::MorphologyArgs),
+    /// Erode the active voxels of the first grid of IN by N steps of 6, 18 or 26
+    /// neighbours (OpenVDB's erodeActiveValues, tiles preserved) and write it to OUT.
+    Erode(morphology::MorphologyArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -64,6 +71,8 @@ where
         Command::Print(a) => print::run(&a),
         Command::Copy(a) => copy::run(&a),
         Command::Dump(a) => dump::run(&a),
+        Command::Dilate(a) => morphology::run(&a, true),
+        Command::Erode(a) => morphology::run(&a, false),
     }
 }
 
