@@ -249,3 +249,88 @@ fn same_result_with_one_and_two_threads() {
         }
     }
 }
+
+#[test]
+fn cli_dilate_and_erode() {
+    use oxvdb::io::{AnyGrid, VdbReader, WriteOptions, write_grids};
+    use oxvdb::math::Transform;
+    use oxvdb::tree::Grid;
+
+    let dir = std::env::temp_dir().join(format!("oxvdb-morph-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (input, dilated, eroded) = (dir.join("in.vdb"), dir.join("d.vdb"), dir.join("e.vdb"));
+    let mut grid = Grid::<f32>::new(3.0);
+    grid.tree = narrow_band_sphere(12.5, 3.0);
+    grid.name = "ball".into();
+    grid.transform = Transform::from_voxel_size(0.25).unwrap();
+    write_grids(&input, [(&grid).into()], WriteOptions::default()).unwrap();
+
+    let oxvdb = env!("CARGO_BIN_EXE_oxvdb");
+    let run = |args: &[&std::path::Path], extra: &[&str]| {
+        std::process::Command::new(oxvdb)
+            .args(args)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let sub = std::path::Path::new;
+    let out = run(
+        &[sub("dilate"), &input, &dilated],
+        &["--iterations", "2", "--neighbors", "18"],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = run(
+        &[sub("erode"), &dilated, &eroded],
+        &["--iterations", "2", "--neighbors", "18"],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+
+    let read = |p: &std::path::Path| -> Grid<f32> {
+        let g = VdbReader::open(p).unwrap().read_grid(0).unwrap();
+        match g {
+            AnyGrid::Float(g) => g,
+            other => panic!("not a float grid: {other:?}"),
+        }
+    };
+    let mut want = grid.tree.clone();
+    dilate_active_values(
+        &mut want,
+        2,
+        NearestNeighbors::FaceEdge,
+        TilePolicy::PreserveTiles,
+    );
+    let d = read(&dilated);
+    assert!(d.tree == want, "the file holds the engine's dilation");
+    assert_eq!((d.name.as_str(), d.transform), ("ball", grid.transform));
+    let count = d.metadata.get("file_voxel_count").cloned();
+    assert_eq!(
+        count,
+        Some(oxvdb::tree::MetaValue::Int64(
+            want.active_voxel_count() as i64
+        )),
+        "statistics rewritten"
+    );
+    erode_active_values(
+        &mut want,
+        2,
+        NearestNeighbors::FaceEdge,
+        TilePolicy::PreserveTiles,
+    );
+    assert!(read(&eroded).tree == want);
+
+    // Bad input: a missing file, a bad neighbour count.
+    let out = run(&[sub("erode"), &dir.join("missing.vdb"), &eroded], &[]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing.vdb"));
+    let out = run(&[sub("dilate"), &input, &dilated], &["--neighbors", "8"]);
+    assert!(!out.status.success());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

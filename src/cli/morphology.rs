@@ -1,13 +1,13 @@
 //! `oxvdb dilate` and `oxvdb erode`: the active set of the first grid of a file, dilated
 //! or eroded (OpenVDB's `dilateActiveValues` / `erodeActiveValues` with its default tile
-//! policy, PRESERVE_TILES), written with the grid's name, transform, metadata and
-//! compression.
+//! policy, PRESERVE_TILES), written with the grid's name, transform, metadata (statistics
+//! recomputed) and compression.
 
 use std::path::PathBuf;
 
 use clap::Args;
 
-use oxvdb::io::{AnyGrid, FileWriter, VdbReader, WriteOptions};
+use oxvdb::io::{AnyGrid, FileWriter, STATS_METADATA, VdbReader, WriteOptions};
 use oxvdb::tools::{NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values};
 
 use super::CliResult;
@@ -62,11 +62,13 @@ pub(crate) fn run(args: &MorphologyArgs, dilate: bool) -> CliResult {
     }
     apply!(Float, Double, Int32, Int64, Bool, Vec3s, Mask);
 
+    // Statistics metadata the input had (bbox, voxel count, ...) is written afresh.
+    let stats = STATS_METADATA.iter().any(|k| grid.metadata().contains(k));
     let mut writer = FileWriter::new(WriteOptions {
         compression: Default::default(),
         active_mask: true,
         half: false,
-        grid_stats: false,
+        grid_stats: stats,
     });
     writer.set_metadata(reader.metadata().clone());
     let index = writer.add(&grid);
