@@ -5509,7 +5509,8 @@ oxvdb_status oxvdb_grid_mask_meta_key_at(const oxvdb_grid_mask *grid,
  * `iterations` steps: each step activates every voxel within one `neighbors`
  * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
  * change: new active voxels keep their inactive value (a new leaf takes the
- * value of the tile or background it replaces). 0 iterations change nothing.
+ * value of the tile or background it replaces). `iterations` <= 0 changes nothing
+ * (as in OpenVDB, which takes an `int`).
  * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
  * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
  * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
@@ -5518,7 +5519,7 @@ oxvdb_status oxvdb_grid_mask_meta_key_at(const oxvdb_grid_mask *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_f32_dilate(oxvdb_grid_f32 *grid,
-                                   uint32_t iterations,
+                                   int32_t iterations,
                                    uint32_t neighbors,
                                    uint32_t tile_policy);
 
@@ -5528,7 +5529,7 @@ oxvdb_status oxvdb_grid_f32_dilate(oxvdb_grid_f32 *grid,
  * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
  * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
  * are eroded only where the erosion reaches them, nodes left inactive becoming
- * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * background tiles (PRESERVE, frees nodes). `iterations` <= 0 changes nothing. Results
  * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
  * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
  *
@@ -5536,7 +5537,7 @@ oxvdb_status oxvdb_grid_f32_dilate(oxvdb_grid_f32 *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_f32_erode(oxvdb_grid_f32 *grid,
-                                  uint32_t iterations,
+                                  int32_t iterations,
                                   uint32_t neighbors,
                                   uint32_t tile_policy);
 
@@ -5545,7 +5546,8 @@ oxvdb_status oxvdb_grid_f32_erode(oxvdb_grid_f32 *grid,
  * `iterations` steps: each step activates every voxel within one `neighbors`
  * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
  * change: new active voxels keep their inactive value (a new leaf takes the
- * value of the tile or background it replaces). 0 iterations change nothing.
+ * value of the tile or background it replaces). `iterations` <= 0 changes nothing
+ * (as in OpenVDB, which takes an `int`).
  * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
  * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
  * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
@@ -5554,7 +5556,7 @@ oxvdb_status oxvdb_grid_f32_erode(oxvdb_grid_f32 *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_f64_dilate(oxvdb_grid_f64 *grid,
-                                   uint32_t iterations,
+                                   int32_t iterations,
                                    uint32_t neighbors,
                                    uint32_t tile_policy);
 
@@ -5564,7 +5566,7 @@ oxvdb_status oxvdb_grid_f64_dilate(oxvdb_grid_f64 *grid,
  * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
  * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
  * are eroded only where the erosion reaches them, nodes left inactive becoming
- * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * background tiles (PRESERVE, frees nodes). `iterations` <= 0 changes nothing. Results
  * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
  * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
  *
@@ -5572,7 +5574,7 @@ oxvdb_status oxvdb_grid_f64_dilate(oxvdb_grid_f64 *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_f64_erode(oxvdb_grid_f64 *grid,
-                                  uint32_t iterations,
+                                  int32_t iterations,
                                   uint32_t neighbors,
                                   uint32_t tile_policy);
 
@@ -5581,7 +5583,8 @@ oxvdb_status oxvdb_grid_f64_erode(oxvdb_grid_f64 *grid,
  * `iterations` steps: each step activates every voxel within one `neighbors`
  * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
  * change: new active voxels keep their inactive value (a new leaf takes the
- * value of the tile or background it replaces). 0 iterations change nothing.
+ * value of the tile or background it replaces). `iterations` <= 0 changes nothing
+ * (as in OpenVDB, which takes an `int`).
  * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
  * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
  * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
@@ -5590,7 +5593,7 @@ oxvdb_status oxvdb_grid_f64_erode(oxvdb_grid_f64 *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_i32_dilate(oxvdb_grid_i32 *grid,
-                                   uint32_t iterations,
+                                   int32_t iterations,
                                    uint32_t neighbors,
                                    uint32_t tile_policy);
 
@@ -5600,7 +5603,7 @@ oxvdb_status oxvdb_grid_i32_dilate(oxvdb_grid_i32 *grid,
  * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
  * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
  * are eroded only where the erosion reaches them, nodes left inactive becoming
- * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * background tiles (PRESERVE, frees nodes). `iterations` <= 0 changes nothing. Results
  * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
  * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
  *
@@ -5608,7 +5611,7 @@ oxvdb_status oxvdb_grid_i32_dilate(oxvdb_grid_i32 *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_i32_erode(oxvdb_grid_i32 *grid,
-                                  uint32_t iterations,
+                                  int32_t iterations,
                                   uint32_t neighbors,
                                   uint32_t tile_policy);
 
@@ -5617,7 +5620,8 @@ oxvdb_status oxvdb_grid_i32_erode(oxvdb_grid_i32 *grid,
  * `iterations` steps: each step activates every voxel within one `neighbors`
  * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
  * change: new active voxels keep their inactive value (a new leaf takes the
- * value of the tile or background it replaces). 0 iterations change nothing.
+ * value of the tile or background it replaces). `iterations` <= 0 changes nothing
+ * (as in OpenVDB, which takes an `int`).
  * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
  * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
  * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
@@ -5626,7 +5630,7 @@ oxvdb_status oxvdb_grid_i32_erode(oxvdb_grid_i32 *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_i64_dilate(oxvdb_grid_i64 *grid,
-                                   uint32_t iterations,
+                                   int32_t iterations,
                                    uint32_t neighbors,
                                    uint32_t tile_policy);
 
@@ -5636,7 +5640,7 @@ oxvdb_status oxvdb_grid_i64_dilate(oxvdb_grid_i64 *grid,
  * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
  * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
  * are eroded only where the erosion reaches them, nodes left inactive becoming
- * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * background tiles (PRESERVE, frees nodes). `iterations` <= 0 changes nothing. Results
  * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
  * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
  *
@@ -5644,7 +5648,7 @@ oxvdb_status oxvdb_grid_i64_dilate(oxvdb_grid_i64 *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_i64_erode(oxvdb_grid_i64 *grid,
-                                  uint32_t iterations,
+                                  int32_t iterations,
                                   uint32_t neighbors,
                                   uint32_t tile_policy);
 
@@ -5653,7 +5657,8 @@ oxvdb_status oxvdb_grid_i64_erode(oxvdb_grid_i64 *grid,
  * `iterations` steps: each step activates every voxel within one `neighbors`
  * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
  * change: new active voxels keep their inactive value (a new leaf takes the
- * value of the tile or background it replaces). 0 iterations change nothing.
+ * value of the tile or background it replaces). `iterations` <= 0 changes nothing
+ * (as in OpenVDB, which takes an `int`).
  * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
  * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
  * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
@@ -5662,7 +5667,7 @@ oxvdb_status oxvdb_grid_i64_erode(oxvdb_grid_i64 *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_bool_dilate(oxvdb_grid_bool *grid,
-                                    uint32_t iterations,
+                                    int32_t iterations,
                                     uint32_t neighbors,
                                     uint32_t tile_policy);
 
@@ -5672,7 +5677,7 @@ oxvdb_status oxvdb_grid_bool_dilate(oxvdb_grid_bool *grid,
  * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
  * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
  * are eroded only where the erosion reaches them, nodes left inactive becoming
- * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * background tiles (PRESERVE, frees nodes). `iterations` <= 0 changes nothing. Results
  * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
  * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
  *
@@ -5680,7 +5685,7 @@ oxvdb_status oxvdb_grid_bool_dilate(oxvdb_grid_bool *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_bool_erode(oxvdb_grid_bool *grid,
-                                   uint32_t iterations,
+                                   int32_t iterations,
                                    uint32_t neighbors,
                                    uint32_t tile_policy);
 
@@ -5689,7 +5694,8 @@ oxvdb_status oxvdb_grid_bool_erode(oxvdb_grid_bool *grid,
  * `iterations` steps: each step activates every voxel within one `neighbors`
  * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
  * change: new active voxels keep their inactive value (a new leaf takes the
- * value of the tile or background it replaces). 0 iterations change nothing.
+ * value of the tile or background it replaces). `iterations` <= 0 changes nothing
+ * (as in OpenVDB, which takes an `int`).
  * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
  * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
  * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
@@ -5698,7 +5704,7 @@ oxvdb_status oxvdb_grid_bool_erode(oxvdb_grid_bool *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_vec3f_dilate(oxvdb_grid_vec3f *grid,
-                                     uint32_t iterations,
+                                     int32_t iterations,
                                      uint32_t neighbors,
                                      uint32_t tile_policy);
 
@@ -5708,7 +5714,7 @@ oxvdb_status oxvdb_grid_vec3f_dilate(oxvdb_grid_vec3f *grid,
  * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
  * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
  * are eroded only where the erosion reaches them, nodes left inactive becoming
- * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * background tiles (PRESERVE, frees nodes). `iterations` <= 0 changes nothing. Results
  * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
  * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
  *
@@ -5716,7 +5722,7 @@ oxvdb_status oxvdb_grid_vec3f_dilate(oxvdb_grid_vec3f *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_vec3f_erode(oxvdb_grid_vec3f *grid,
-                                    uint32_t iterations,
+                                    int32_t iterations,
                                     uint32_t neighbors,
                                     uint32_t tile_policy);
 
@@ -5725,7 +5731,8 @@ oxvdb_status oxvdb_grid_vec3f_erode(oxvdb_grid_vec3f *grid,
  * `iterations` steps: each step activates every voxel within one `neighbors`
  * neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
  * change: new active voxels keep their inactive value (a new leaf takes the
- * value of the tile or background it replaces). 0 iterations change nothing.
+ * value of the tile or background it replaces). `iterations` <= 0 changes nothing
+ * (as in OpenVDB, which takes an `int`).
  * Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
  * With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
  * Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
@@ -5734,7 +5741,7 @@ oxvdb_status oxvdb_grid_vec3f_erode(oxvdb_grid_vec3f *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_mask_dilate(oxvdb_grid_mask *grid,
-                                    uint32_t iterations,
+                                    int32_t iterations,
                                     uint32_t neighbors,
                                     uint32_t tile_policy);
 
@@ -5744,7 +5751,7 @@ oxvdb_status oxvdb_grid_mask_dilate(oxvdb_grid_mask *grid,
  * 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
  * count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
  * are eroded only where the erosion reaches them, nodes left inactive becoming
- * background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+ * background tiles (PRESERVE, frees nodes). `iterations` <= 0 changes nothing. Results
  * equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
  * fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
  *
@@ -5752,7 +5759,7 @@ oxvdb_status oxvdb_grid_mask_dilate(oxvdb_grid_mask *grid,
  * library's worker threads.
  */
 oxvdb_status oxvdb_grid_mask_erode(oxvdb_grid_mask *grid,
-                                   uint32_t iterations,
+                                   int32_t iterations,
                                    uint32_t neighbors,
                                    uint32_t tile_policy);
 

@@ -71,7 +71,7 @@ void compareOne(const std::string& what, const typename T::VGrid& input, bool di
     const auto fn = dilate ? Morph<T>::dilate : Morph<T>::erode;
     const std::string name = fmt("%s %s n=%d nn=%d %s %s", what.c_str(), dilate ? "dilate" : "erode",
                                  n, int(nn), policyName(policy), T::name);
-    if (okStatus(fn(o, uint32_t(n), uint32_t(nn), uint32_t(policy)), name)) {
+    if (okStatus(fn(o, n, uint32_t(nn), uint32_t(policy)), name)) {
         if (exact) {
             compareGrids<T>(name, o, *v, 0.0);
         } else {
@@ -234,10 +234,11 @@ TOOLS_TEST("morphology/vec3s")
 // pruned one, so there only the active sets are compared; everything else is exact.
 TOOLS_TEST("morphology/mask") { randomCases<TMask>("mask", false, 1, true, false); }
 
-TOOLS_TEST("morphology/zero iterations")
+TOOLS_TEST("morphology/no iterations")
 {
     auto g = withTiles<TF32>(3, 1.5f, true);
     for (bool dilate : {true, false})
         for (TilePolicy p : kPolicies)
-            compareOne<TF32>("zero", *g, dilate, 0, openvdb::tools::NN_FACE, p);
+            for (int n : {0, -2})
+                compareOne<TF32>("zero", *g, dilate, n, openvdb::tools::NN_FACE, p);
 }

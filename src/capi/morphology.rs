@@ -82,7 +82,8 @@ macro_rules! morphology_api {
         /// `iterations` steps: each step activates every voxel within one `neighbors`
         /// neighbour (an `oxvdb_neighbors`: 6, 18 or 26) of an active one. Values do not
         /// change: new active voxels keep their inactive value (a new leaf takes the
-        /// value of the tile or background it replaces). 0 iterations change nothing.
+        /// value of the tile or background it replaces). `iterations` <= 0 changes nothing
+        /// (as in OpenVDB, which takes an `int`).
         /// Results equal OpenVDB's `tools::dilateActiveValues`, at any thread count.
         /// With OXVDB_TILE_POLICY_PRESERVE the grid is pruned afterwards (frees nodes).
         /// Bad enums fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
@@ -92,7 +93,7 @@ macro_rules! morphology_api {
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn [<oxvdb_grid_ $s _dilate>](
             grid: *mut super::grid::[<oxvdb_grid_ $s>],
-            iterations: u32,
+            iterations: i32,
             neighbors: u32,
             tile_policy: u32,
         ) -> oxvdb_status {
@@ -100,7 +101,9 @@ macro_rules! morphology_api {
                 let (nn, policy) = (self::neighbors(neighbors)?, self::tile_policy(tile_policy)?);
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut g = unsafe { body_mut(grid, "grid")? };
-                dilate_active_values(g.tree_mut_freeing(), iterations, nn, policy);
+                if iterations > 0 {
+                    dilate_active_values(g.tree_mut_freeing(), iterations as u32, nn, policy);
+                }
                 Ok(())
             })
         }
@@ -110,7 +113,7 @@ macro_rules! morphology_api {
         /// 18 or 26) are active. Values do not change. By `tile_policy`: active tiles
         /// count as active neighbours and stay (IGNORE), are voxelized first (EXPAND), or
         /// are eroded only where the erosion reaches them, nodes left inactive becoming
-        /// background tiles (PRESERVE, frees nodes). 0 iterations change nothing. Results
+        /// background tiles (PRESERVE, frees nodes). `iterations` <= 0 changes nothing. Results
         /// equal OpenVDB's `tools::erodeActiveValues`, at any thread count. Bad enums
         /// fail with OXVDB_STATUS_INVALID_ENUM and change nothing.
         ///
@@ -119,7 +122,7 @@ macro_rules! morphology_api {
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn [<oxvdb_grid_ $s _erode>](
             grid: *mut super::grid::[<oxvdb_grid_ $s>],
-            iterations: u32,
+            iterations: i32,
             neighbors: u32,
             tile_policy: u32,
         ) -> oxvdb_status {
@@ -127,7 +130,9 @@ macro_rules! morphology_api {
                 let (nn, policy) = (self::neighbors(neighbors)?, self::tile_policy(tile_policy)?);
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut g = unsafe { body_mut(grid, "grid")? };
-                erode_active_values(g.tree_mut_freeing(), iterations, nn, policy);
+                if iterations > 0 {
+                    erode_active_values(g.tree_mut_freeing(), iterations as u32, nn, policy);
+                }
                 Ok(())
             })
         }
@@ -183,6 +188,12 @@ mod tests {
                 OXVDB_STATUS_OK
             );
             assert_eq!(n, 1);
+            assert_eq!(oxvdb_grid_f32_dilate(g, -3, 26, 0), OXVDB_STATUS_OK);
+            assert_eq!(
+                oxvdb_grid_f32_active_voxel_count(g, &mut n),
+                OXVDB_STATUS_OK
+            );
+            assert_eq!(n, 1, "negative iterations change nothing");
             assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
             assert_eq!(oxvdb_grid_f32_erode(g, 1, 6, 0), OXVDB_STATUS_FREED_HANDLE);
         }
