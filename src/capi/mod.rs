@@ -28,6 +28,7 @@ mod iter;
 mod leaf_cursor;
 mod level_set;
 mod metadata;
+mod morphology;
 mod operators;
 mod sampler;
 mod types;

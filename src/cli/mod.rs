@@ -6,6 +6,7 @@
 mod copy;
 mod dump;
 mod flood_fill;
+mod morphology;
 mod platonic;
 mod print;
 mod progress;
@@ -59,6 +60,12 @@ pub enum Command {
     /// Prune the first grid: constant nodes become tiles (within --tolerance); level
     /// sets also have their inactive nodes pruned to +-background tiles.
     Prune(prune::PruneArgs),
+    /// Dilate the active voxels of the first grid of IN by N steps of 6, 18 or 26
+    /// neighbours (OpenVDB's dilateActiveValues, tiles preserved) and write it to OUT.
+    Dilate(morphology::MorphologyArgs),
+    /// Erode the active voxels of the first grid of IN by N steps of 6, 18 or 26
+    /// neighbours (OpenVDB's erodeActiveValues, tiles preserved) and write it to OUT.
+    Erode(morphology::MorphologyArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -84,6 +91,8 @@ where
         Command::Platonic(a) => platonic::run_platonic(&a),
         Command::FloodFill(a) => flood_fill::run(&a),
         Command::Prune(a) => prune::run(&a),
+        Command::Dilate(a) => morphology::run(&a, true),
+        Command::Erode(a) => morphology::run(&a, false),
     }
 }
 

@@ -3,6 +3,7 @@
 mod flood_fill;
 mod level_set;
 mod level_set_check;
+mod morphology;
 mod prune;
 mod statistics;
 
@@ -17,6 +18,9 @@ pub use level_set::{
     narrow_band_sphere,
 };
 pub use level_set_check::{LEVEL_SET_HALF_WIDTH, LevelSetIssue, check_level_set};
+pub use morphology::{
+    MorphNode, NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values,
+};
 pub use prune::{
     PruneError, PruneNode, prune_inactive, prune_inactive_with_value, prune_level_set,
     prune_level_set_with_values,
