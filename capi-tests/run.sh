@@ -29,8 +29,11 @@ symbols() {
   # Everything the header defines carries the prefix.
   grep -E '^(#define|typedef|\}|enum) ' "$HEADER" | grep -vE '^(#define|typedef [a-z0-9_ ]+|typedef struct [a-z0-9_]+|\}|enum) (oxvdb_|OXVDB_)|^typedef struct \{$|^\}  //' \
     && { echo "^ header names without the prefix"; return 1; }
-  # The tests call every export (preprocessed with the header hidden by its guard).
-  used=$({ $CC -E -DOXVDB_H $OXVDB_CFLAGS test_api.c test_threads.c test_file.c smoke.c; $CXX -E -DOXVDB_H $OXVDB_CFLAGS test_cpp.cpp; } \
+  # The tests call every export (preprocessed with the header hidden by its guard): these
+  # programs, or the OpenVDB comparisons of the tools (tools/, run by make tools-test).
+  used=$({ $CC -E -DOXVDB_H $OXVDB_CFLAGS test_api.c test_threads.c test_file.c test_tools.c smoke.c
+           $CXX -E -DOXVDB_H $OXVDB_CFLAGS test_cpp.cpp
+           for t in tools/*.cpp; do $CXX -std=c++17 -E -DOXVDB_H $OXVDB_CFLAGS "$t"; done; } \
     | grep -oE '\boxvdb_[a-z0-9_]+' | sort -u)
   missing=$(comm -23 <(echo "$exported") <(echo "$used"))
   [ -z "$missing" ] || { echo "exports no test calls:"; echo "$missing"; return 1; }
@@ -49,10 +52,12 @@ step header_c99_cpp17 test -f "$B/header_c99.o" -a -f "$B/header_cpp17.o"
 step test_api_asan asan "$B/test_api_asan"
 step test_threads_asan asan "$B/test_threads_asan"
 step test_file_asan asan "$B/test_file_asan" "$B"
+step test_tools_asan asan "$B/test_tools_asan"
 step test_cpp_asan asan "$B/test_cpp_asan"
 step test_api_valgrind memcheck "$B/test_api"
 step test_threads_valgrind memcheck "$B/test_threads"
 step test_file_valgrind memcheck "$B/test_file" "$B"
+step test_tools_valgrind memcheck "$B/test_tools"
 step test_cpp_valgrind memcheck "$B/test_cpp"
 step smoke_static "$B/smoke_static"
 step smoke_cmake_shared "$B/cmake/smoke_cmake_shared"

@@ -480,6 +480,69 @@ typedef uint32_t oxvdb_space;
 #endif // __cplusplus
 
 /**
+ * Which neighbours a voxel reaches in one morphology step (OpenVDB's
+ * `NearestNeighbors`, same values). Passed as `uint32_t`; other values fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ */
+enum oxvdb_neighbors
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * The 6 face neighbours (`NN_FACE`).
+   */
+  OXVDB_NEIGHBORS_FACE = 6,
+  /**
+   * The 18 face and edge neighbours (`NN_FACE_EDGE`).
+   */
+  OXVDB_NEIGHBORS_FACE_EDGE = 18,
+  /**
+   * The 26 face, edge and vertex neighbours (`NN_FACE_EDGE_VERTEX`).
+   */
+  OXVDB_NEIGHBORS_FACE_EDGE_VERTEX = 26,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_neighbors oxvdb_neighbors;
+#else
+typedef uint32_t oxvdb_neighbors;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * What morphology does with active tiles (OpenVDB's `TilePolicy`, same values). Passed
+ * as `uint32_t`; other values fail with OXVDB_STATUS_INVALID_ENUM.
+ */
+enum oxvdb_tile_policy
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Active tiles are left alone (`IGNORE_TILES`): dilation spreads voxels only,
+   * erosion counts tiles as active neighbours without eroding them.
+   */
+  OXVDB_TILE_POLICY_IGNORE = 0,
+  /**
+   * Active tiles are voxelized first and stay voxelized (`EXPAND_TILES`).
+   */
+  OXVDB_TILE_POLICY_EXPAND = 1,
+  /**
+   * Active tiles take part as voxels but stay tiles where whole; the result is
+   * pruned (`PRESERVE_TILES`, OpenVDB's default).
+   */
+  OXVDB_TILE_POLICY_PRESERVE = 2,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_tile_policy oxvdb_tile_policy;
+#else
+typedef uint32_t oxvdb_tile_policy;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A cached accessor of an `oxvdb_grid_bool`: remembers the nodes
  * of its last lookup so that nearby lookups skip the root (OpenVDB's
  * ValueAccessor).
