@@ -1,7 +1,8 @@
 /* The tool entry points the OpenVDB comparisons (capi-tests/tools) leave out, checked
  * against exact expectations on tiny grids: statistics and histograms of every value
  * type, prune_inactive (with a value), flood fill with values, dilate/erode of int64
- * grids and the WENO5 gradient of a double grid. Run under ASan+UBSan and valgrind. */
+ * grids and the WENO5 gradient of a double grid. (prune_inactive_with_value makes an
+ * all-inactive leaf a tile of the given value; leaves with active voxels stay.) Run under ASan+UBSan and valgrind. */
 #include <math.h>
 
 #include "check.h"
@@ -96,6 +97,13 @@ static void prune_mask(void)
         OK(oxvdb_grid_##S##_get(g, at(3, 3, -5), &v));                                 \
         CHECK(v == (CT)-7);                                                            \
         OK(oxvdb_grid_##S##_background(g, &v));                                        \
+        CHECK(v == (CT)5);                                                             \
+        OK(oxvdb_grid_##S##_set(g, at(64, 64, 64), (CT)1));                            \
+        OK(oxvdb_grid_##S##_set_active(g, at(64, 64, 64), false));                     \
+        OK(oxvdb_grid_##S##_prune_inactive_with_value(g, (CT)-2));                     \
+        OK(oxvdb_grid_##S##_get(g, at(65, 65, 65), &v));                               \
+        CHECK(v == (CT)-2);                                                            \
+        OK(oxvdb_grid_##S##_get(g, at(3, 3, 2), &v));                                  \
         CHECK(v == (CT)5);                                                             \
         OK(oxvdb_grid_##S##_free(g));                                                  \
     }
