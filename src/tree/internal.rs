@@ -12,19 +12,26 @@ use super::value::Value;
 /// An internal node over children `C`, `LOG2` slots per axis (`WORDS = 8^LOG2 / 64`).
 /// Slots are x-major: `offset = (ix << 2*LOG2) | (iy << LOG2) | iz`, as in OpenVDB.
 ///
-/// Children are stored densely per 64-slot word of `child_mask`, in slot order: the child
-/// of slot `i` is `children[i / 64][k]`, `k` the number of children below it in its word
-/// (one popcount). A new child moves at most 63 pointers, whatever the node holds. Every
-/// slot has a tile value, meaningful only while the slot holds no child, so a node costs
-/// `size_of::<T>()` per slot, 24 bytes per word and 8 bytes per actual child;
-/// `value_mask` is kept off for child slots.
+/// Children hang off one 64-pointer table per word of `child_mask`, allocated with the
+/// word's first child and freed with its last: the child of slot `i` is
+/// `children[i / 64][i % 64]`. A new child is one pointer write (nothing moves), a lookup
+/// two loads, and a node costs `size_of::<T>()` per slot for tiles, 8 bytes per word and
+/// 512 bytes per word that holds children. Every slot has a tile value, meaningful only
+/// while the slot holds no child; `value_mask` is kept off for child slots.
 #[derive(Clone)]
 pub struct InternalNode<C: Node, const LOG2: u32, const WORDS: usize> {
     origin: Coord,
     child_mask: Mask<WORDS>,
     value_mask: Mask<WORDS>,
-    children: [Vec<Box<C>>; WORDS],
+    children: [Option<Box<ChildWord<C>>>; WORDS],
     tiles: Box<[C::Value]>,
+}
+
+/// The child pointers of the 64 slots of one `child_mask` word.
+type ChildWord<C> = [Option<Box<C>>; 64];
+
+fn empty_word<C>() -> Box<ChildWord<C>> {
+    Box::new(std::array::from_fn(|_| None))
 }
 
 impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> {
@@ -67,24 +74,22 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         &self.value_mask
     }
 
-    /// Where slot `i`'s child is in `children`, if the slot holds one.
-    #[inline(always)]
-    fn child_pos(&self, i: usize) -> Option<(usize, usize)> {
-        let (w, b) = (i >> 6, i & 63);
-        let word = self.child_mask.words()[w];
-        (word >> b & 1 != 0).then(|| (w, (word & ((1u64 << b) - 1)).count_ones() as usize))
-    }
-
     /// The child at slot `i`, if any.
     #[inline(always)]
     pub fn child(&self, i: usize) -> Option<&C> {
-        self.child_pos(i).map(|(w, k)| &*self.children[w][k])
+        if !self.child_mask.is_on(i) {
+            return None;
+        }
+        self.children[i >> 6].as_ref()?[i & 63].as_deref()
     }
 
     /// The child at slot `i`, if any, mutable.
     #[inline(always)]
     pub(crate) fn child_mut(&mut self, i: usize) -> Option<&mut C> {
-        self.child_pos(i).map(|(w, k)| &mut *self.children[w][k])
+        if !self.child_mask.is_on(i) {
+            return None;
+        }
+        self.children[i >> 6].as_mut()?[i & 63].as_deref_mut()
     }
 
     /// The tile value and state at slot `i` (meaningless while the slot holds a child).
@@ -94,61 +99,62 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
 
     /// The children in slot order.
     pub fn children(&self) -> impl Iterator<Item = &C> {
-        self.children.iter().flatten().map(|c| &**c)
+        self.children
+            .iter()
+            .flatten()
+            .flat_map(|word| word.iter().flatten().map(|c| &**c))
     }
 
     /// The children in slot order, mutable (tools recurse into them in parallel).
     pub(crate) fn children_mut(&mut self) -> impl Iterator<Item = &mut C> {
-        self.children.iter_mut().flatten().map(|c| &mut **c)
+        self.children
+            .iter_mut()
+            .flatten()
+            .flat_map(|word| word.iter_mut().flatten().map(|c| &mut **c))
     }
 
     /// Puts `child` (whose origin must be slot `i`'s) into slot `i`, returning the child
     /// it replaces, if any.
     pub(crate) fn set_child(&mut self, i: usize, child: Box<C>) -> Option<Box<C>> {
         debug_assert_eq!(child.origin(), self.offset_to_origin(i));
-        match self.child_pos(i) {
-            Some((w, k)) => Some(std::mem::replace(&mut self.children[w][k], child)),
-            None => {
-                self.insert_child(i, child);
-                None
-            }
-        }
+        self.child_mask.set_on(i);
+        self.value_mask.set_off(i);
+        self.children[i >> 6].get_or_insert_with(empty_word)[i & 63].replace(child)
     }
 
     /// The child at slot `i`, created from the tile there if the slot holds none.
     pub(crate) fn child_or_split(&mut self, i: usize) -> &mut C {
-        let (w, k) = match self.child_pos(i) {
-            Some(pos) => pos,
-            None => {
-                let child = C::new_filled(
-                    self.offset_to_origin(i),
-                    self.tiles[i],
-                    self.value_mask.is_on(i),
-                );
-                self.insert_child(i, Box::new(child))
-            }
-        };
-        &mut self.children[w][k]
-    }
-
-    /// Puts `child` into slot `i`, which holds none; returns where it went in `children`.
-    fn insert_child(&mut self, i: usize, child: Box<C>) -> (usize, usize) {
-        let (w, b) = (i >> 6, i & 63);
-        let k = (self.child_mask.words()[w] & ((1u64 << b) - 1)).count_ones() as usize;
-        self.children[w].insert(k, child);
-        self.child_mask.set_on(i);
-        self.value_mask.set_off(i);
-        (w, k)
+        let origin = self.offset_to_origin(i);
+        let (tiles, child_mask, value_mask) =
+            (&self.tiles, &mut self.child_mask, &mut self.value_mask);
+        let word = self.children[i >> 6].get_or_insert_with(empty_word);
+        word[i & 63].get_or_insert_with(|| {
+            let child = C::new_filled(origin, tiles[i], value_mask.is_on(i));
+            child_mask.set_on(i);
+            value_mask.set_off(i);
+            Box::new(child)
+        })
     }
 
     /// Makes slot `i` a tile, dropping any child there.
     pub(crate) fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
-        if let Some((w, k)) = self.child_pos(i) {
-            self.children[w].remove(k);
-            self.child_mask.set_off(i);
+        if self.child_mask.is_on(i) {
+            self.take_child(i);
         }
         self.tiles[i] = value;
         self.value_mask.set(i, active);
+    }
+
+    /// Removes the child of slot `i` (which must hold one), freeing its word's table
+    /// with the word's last child. The slot's tile value is left as it was.
+    fn take_child(&mut self, i: usize) -> Option<Box<C>> {
+        let w = i >> 6;
+        self.child_mask.set_off(i);
+        let child = self.children[w].as_mut()?[i & 63].take();
+        if self.child_mask.words()[w] == 0 {
+            self.children[w] = None;
+        }
+        child
     }
 
     /// A node from its parts, as a file stores them: `tiles` holds a value for every slot
@@ -170,10 +176,14 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         }
         let mut children = children.into_iter();
         let children = std::array::from_fn(|w| {
-            children
-                .by_ref()
-                .take(child_mask.words()[w].count_ones() as usize)
-                .collect()
+            let bits = child_mask.words()[w];
+            (bits != 0).then(|| {
+                let mut word = empty_word();
+                for b in BitIter::new(1, move |_| bits) {
+                    word[b] = children.next();
+                }
+                word
+            })
         });
         InternalNode {
             origin: origin.aligned(Self::TOTAL_LOG2),
@@ -205,7 +215,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             origin: xyz.aligned(Self::TOTAL_LOG2),
             child_mask: Mask::OFF,
             value_mask: Mask::filled(active),
-            children: std::array::from_fn(|_| Vec::new()),
+            children: std::array::from_fn(|_| None),
             tiles: vec![value; Self::SIZE].into_boxed_slice(),
         }
     }
@@ -300,22 +310,16 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
 
     fn prune(&mut self, tolerance: C::Value) {
         for w in 0..WORDS {
-            let word = self.child_mask.words()[w];
-            let mut slots = BitIter::new(1, move |_| word).map(|b| w * 64 + b);
-            let mut kept = Vec::new();
-            for mut child in std::mem::take(&mut self.children[w]) {
-                let i = slots.next().expect("one child per set bit");
+            let bits = self.child_mask.words()[w];
+            for i in BitIter::new(1, move |_| bits).map(|b| w * 64 + b) {
+                let Some(child) = self.child_mut(i) else {
+                    continue;
+                };
                 child.prune(tolerance);
-                match child.constant(tolerance) {
-                    Some((value, active)) => {
-                        self.child_mask.set_off(i);
-                        self.tiles[i] = value;
-                        self.value_mask.set(i, active);
-                    }
-                    None => kept.push(child),
+                if let Some((value, active)) = child.constant(tolerance) {
+                    self.set_tile(i, value, active);
                 }
             }
-            self.children[w] = kept;
         }
     }
 
@@ -382,7 +386,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
 
     fn mem_usage(&self) -> usize {
         std::mem::size_of::<Self>()
-            + self.children.iter().map(Vec::capacity).sum::<usize>() * std::mem::size_of::<Box<C>>()
+            + self.children.iter().flatten().count() * std::mem::size_of::<ChildWord<C>>()
             + std::mem::size_of_val(&*self.tiles)
             + self.children().map(|c| c.mem_usage()).sum::<usize>()
     }
