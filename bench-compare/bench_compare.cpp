@@ -299,6 +299,8 @@ static double stencil_sum(oxvdb_grid_f32* g, const int (*off)[3], bool batched, 
     oxvdb_leaf_f32 leaf;
     bool found;
     float v[K];
+    oxvdb_coord offs[K];
+    for (int k = 0; k < K; ++k) offs[k] = {off[k][0], off[k][1], off[k][2]};
     for (;;) {
         CK(oxvdb_leaf_cursor_f32_next(cur, &leaf, &found));
         if (!found) break;
@@ -313,10 +315,8 @@ static double stencil_sum(oxvdb_grid_f32* g, const int (*off)[3], bool batched, 
                 } else {
                     const oxvdb_coord c = {leaf.origin.x + (i >> 6), leaf.origin.y + ((i >> 3) & 7),
                                            leaf.origin.z + (i & 7)};
-                    for (int k = 0; k < K; ++k) {
-                        const oxvdb_coord p = {c.x + off[k][0], c.y + off[k][1], c.z + off[k][2]};
-                        if (oxvdb_accessor_f32_get(acc, p, &v[k])) ck(OXVDB_STATUS_PANIC, "get");
-                    }
+                    if (oxvdb_accessor_f32_get_stencil(acc, c, offs, K, v))
+                        ck(OXVDB_STATUS_PANIC, "get_stencil");
                 }
                 s += f(v);
             }
@@ -783,7 +783,7 @@ int main(int argc, char** argv) {
 
     // --------------------------------------------------------- stencils --
     // Every active voxel, leaves in order. OpenVDB: GradStencil / WenoStencil moveTo the
-    // ValueOnCIter; oxvdb per_call: an accessor get per point; batched: leaf views
+    // ValueOnCIter; oxvdb per_call: one accessor _get_stencil call per voxel; batched: leaf views
     // (stencil_sum); native: the engine's Stencil (src/math/stencil.rs).
     init_k19();
     auto ov_grad = [&](auto f) {

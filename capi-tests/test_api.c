@@ -76,6 +76,7 @@ static const int32_t PTS[NPTS][3] = {
     {0, 0, 0}, {1, 2, 3}, {-1, -1, -1}, {1000000, -2000000, 3}, {2147483647, -2147483647 - 1, 5}};
 #define PT(i) xyz(PTS[i][0], PTS[i][1], PTS[i][2])
 #define NBATCH 100
+static const oxvdb_coord stencil_offsets[5] = {{0, 0, 0}, {1, 0, 1}, {-1, 0, -1}, {2, 0, 2}, {0, 0, 1}};
 
 /* One suite per value type S with C value type V. */
 #define DEFINE_SUITE(S, V)                                                              \
@@ -438,6 +439,17 @@ static const int32_t PTS[NPTS][3] = {
     for (i = 0; i < NBATCH; i++) CHECK(eq_##S(got[i], make_##S(i)));                    \
     OK(oxvdb_accessor_##S##_get_batch(acc, NULL, 0, NULL));                             \
     EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_accessor_##S##_set_batch(acc, coords, NULL, 2)); \
+    /* stencil gather around coords[4]: three set diagonal neighbours and one unset */  \
+    OK(oxvdb_accessor_##S##_get_stencil(acc, coords[4], stencil_offsets, 5, got));      \
+    CHECK(eq_##S(got[0], make_##S(4)) && eq_##S(got[1], make_##S(5)));                  \
+    CHECK(eq_##S(got[2], make_##S(3)) && eq_##S(got[3], make_##S(6)));                  \
+    CHECK(eq_##S(got[4], expect_##S(false, bg)));                                       \
+    OK(oxvdb_accessor_##S##_get_stencil(acc, xyz(2147483647, 0, 0), stencil_offsets + 1, 1, got)); \
+    CHECK(eq_##S(got[0], expect_##S(false, bg))); /* wraps to x = INT32_MIN */         \
+    OK(oxvdb_accessor_##S##_get_stencil(acc, coords[4], NULL, 0, NULL));                \
+    EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER,                                            \
+                  oxvdb_accessor_##S##_get_stencil(acc, coords[4], NULL, 2, got));      \
+    CHECK_ERROR_MENTIONS("offsets");                                                    \
     OK(oxvdb_accessor_##S##_clear(acc));                                                \
     OK(oxvdb_accessor_##S##_get(acc, coords[5], &v));                                   \
     CHECK(eq_##S(v, make_##S(5)));                                                      \

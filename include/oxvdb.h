@@ -1422,6 +1422,22 @@ oxvdb_status oxvdb_accessor_f32_get_batch(oxvdb_accessor_f32 *accessor,
                                           float *values_out);
 
 /**
+ * The values at `center + offsets[k]` into `values_out[k]`, k < n: one call per
+ * stencil, the role of OpenVDB's `moveTo` on its stencils (a 7-point Laplacian
+ * passes its 7 offsets and calls this once per voxel). Points wrap at the i32
+ * limits, as the engine's stencils and OpenVDB's `Coord::offsetBy` do. `n == 0`
+ * allows NULL arrays.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads the grid; the
+ * accessor's thread only.
+ */
+oxvdb_status oxvdb_accessor_f32_get_stencil(oxvdb_accessor_f32 *accessor,
+                                            oxvdb_coord center,
+                                            const oxvdb_coord *offsets,
+                                            size_t n,
+                                            float *values_out);
+
+/**
  * Sets `values[i]` at `coords[i]` (active), in order, through the accessor's
  * cache. `n == 0` allows NULL arrays.
  *
@@ -1555,6 +1571,22 @@ oxvdb_status oxvdb_accessor_f64_get_batch(oxvdb_accessor_f64 *accessor,
                                           const oxvdb_coord *coords,
                                           size_t n,
                                           double *values_out);
+
+/**
+ * The values at `center + offsets[k]` into `values_out[k]`, k < n: one call per
+ * stencil, the role of OpenVDB's `moveTo` on its stencils (a 7-point Laplacian
+ * passes its 7 offsets and calls this once per voxel). Points wrap at the i32
+ * limits, as the engine's stencils and OpenVDB's `Coord::offsetBy` do. `n == 0`
+ * allows NULL arrays.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads the grid; the
+ * accessor's thread only.
+ */
+oxvdb_status oxvdb_accessor_f64_get_stencil(oxvdb_accessor_f64 *accessor,
+                                            oxvdb_coord center,
+                                            const oxvdb_coord *offsets,
+                                            size_t n,
+                                            double *values_out);
 
 /**
  * Sets `values[i]` at `coords[i]` (active), in order, through the accessor's
@@ -1692,6 +1724,22 @@ oxvdb_status oxvdb_accessor_i32_get_batch(oxvdb_accessor_i32 *accessor,
                                           int32_t *values_out);
 
 /**
+ * The values at `center + offsets[k]` into `values_out[k]`, k < n: one call per
+ * stencil, the role of OpenVDB's `moveTo` on its stencils (a 7-point Laplacian
+ * passes its 7 offsets and calls this once per voxel). Points wrap at the i32
+ * limits, as the engine's stencils and OpenVDB's `Coord::offsetBy` do. `n == 0`
+ * allows NULL arrays.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads the grid; the
+ * accessor's thread only.
+ */
+oxvdb_status oxvdb_accessor_i32_get_stencil(oxvdb_accessor_i32 *accessor,
+                                            oxvdb_coord center,
+                                            const oxvdb_coord *offsets,
+                                            size_t n,
+                                            int32_t *values_out);
+
+/**
  * Sets `values[i]` at `coords[i]` (active), in order, through the accessor's
  * cache. `n == 0` allows NULL arrays.
  *
@@ -1827,6 +1875,22 @@ oxvdb_status oxvdb_accessor_i64_get_batch(oxvdb_accessor_i64 *accessor,
                                           int64_t *values_out);
 
 /**
+ * The values at `center + offsets[k]` into `values_out[k]`, k < n: one call per
+ * stencil, the role of OpenVDB's `moveTo` on its stencils (a 7-point Laplacian
+ * passes its 7 offsets and calls this once per voxel). Points wrap at the i32
+ * limits, as the engine's stencils and OpenVDB's `Coord::offsetBy` do. `n == 0`
+ * allows NULL arrays.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads the grid; the
+ * accessor's thread only.
+ */
+oxvdb_status oxvdb_accessor_i64_get_stencil(oxvdb_accessor_i64 *accessor,
+                                            oxvdb_coord center,
+                                            const oxvdb_coord *offsets,
+                                            size_t n,
+                                            int64_t *values_out);
+
+/**
  * Sets `values[i]` at `coords[i]` (active), in order, through the accessor's
  * cache. `n == 0` allows NULL arrays.
  *
@@ -1960,6 +2024,22 @@ oxvdb_status oxvdb_accessor_bool_get_batch(oxvdb_accessor_bool *accessor,
                                            const oxvdb_coord *coords,
                                            size_t n,
                                            bool *values_out);
+
+/**
+ * The values at `center + offsets[k]` into `values_out[k]`, k < n: one call per
+ * stencil, the role of OpenVDB's `moveTo` on its stencils (a 7-point Laplacian
+ * passes its 7 offsets and calls this once per voxel). Points wrap at the i32
+ * limits, as the engine's stencils and OpenVDB's `Coord::offsetBy` do. `n == 0`
+ * allows NULL arrays.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads the grid; the
+ * accessor's thread only.
+ */
+oxvdb_status oxvdb_accessor_bool_get_stencil(oxvdb_accessor_bool *accessor,
+                                             oxvdb_coord center,
+                                             const oxvdb_coord *offsets,
+                                             size_t n,
+                                             bool *values_out);
 
 /**
  * Sets `values[i]` at `coords[i]` (active), in order, through the accessor's
@@ -2099,6 +2179,22 @@ oxvdb_status oxvdb_accessor_vec3f_get_batch(oxvdb_accessor_vec3f *accessor,
                                             oxvdb_vec3f *values_out);
 
 /**
+ * The values at `center + offsets[k]` into `values_out[k]`, k < n: one call per
+ * stencil, the role of OpenVDB's `moveTo` on its stencils (a 7-point Laplacian
+ * passes its 7 offsets and calls this once per voxel). Points wrap at the i32
+ * limits, as the engine's stencils and OpenVDB's `Coord::offsetBy` do. `n == 0`
+ * allows NULL arrays.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads the grid; the
+ * accessor's thread only.
+ */
+oxvdb_status oxvdb_accessor_vec3f_get_stencil(oxvdb_accessor_vec3f *accessor,
+                                              oxvdb_coord center,
+                                              const oxvdb_coord *offsets,
+                                              size_t n,
+                                              oxvdb_vec3f *values_out);
+
+/**
  * Sets `values[i]` at `coords[i]` (active), in order, through the accessor's
  * cache. `n == 0` allows NULL arrays.
  *
@@ -2232,6 +2328,22 @@ oxvdb_status oxvdb_accessor_mask_get_batch(oxvdb_accessor_mask *accessor,
                                            const oxvdb_coord *coords,
                                            size_t n,
                                            bool *values_out);
+
+/**
+ * The values at `center + offsets[k]` into `values_out[k]`, k < n: one call per
+ * stencil, the role of OpenVDB's `moveTo` on its stencils (a 7-point Laplacian
+ * passes its 7 offsets and calls this once per voxel). Points wrap at the i32
+ * limits, as the engine's stencils and OpenVDB's `Coord::offsetBy` do. `n == 0`
+ * allows NULL arrays.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads the grid; the
+ * accessor's thread only.
+ */
+oxvdb_status oxvdb_accessor_mask_get_stencil(oxvdb_accessor_mask *accessor,
+                                             oxvdb_coord center,
+                                             const oxvdb_coord *offsets,
+                                             size_t n,
+                                             bool *values_out);
 
 /**
  * Sets `values[i]` at `coords[i]` (active), in order, through the accessor's

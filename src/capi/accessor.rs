@@ -133,6 +133,21 @@ impl<T: CValue> Cached<T> {
         }
     }
 
+    /// `out[k]` = the C value at `center + offsets[k]` (wrapping at the i32 limits, as
+    /// the engine's stencils and OpenVDB's `Coord::offsetBy` do).
+    pub(crate) fn get_stencil(
+        &mut self,
+        root: &RootNode<Upper<T>>,
+        center: crate::math::Coord,
+        offsets: &[oxvdb_coord],
+        out: &mut [MaybeUninit<T::C>],
+    ) {
+        for (o, out) in offsets.iter().zip(out) {
+            let (v, on) = self.probe(root, center + crate::math::Coord::from(*o));
+            out.write(v.to_c(on));
+        }
+    }
+
     /// Sets `values[i]` at `coords[i]`, active, in order.
     pub(crate) fn set_batch(
         &mut self,
@@ -434,6 +449,34 @@ macro_rules! accessor_api {
                 // SAFETY: header rule 2: the grid is only read meanwhile.
                 let (g, c) = unsafe { a.read()? };
                 c.get_batch(g.grid.tree.root(), coords, out);
+                Ok(())
+            })
+        }
+
+        /// The values at `center + offsets[k]` into `values_out[k]`, k < n: one call per
+        /// stencil, the role of OpenVDB's `moveTo` on its stencils (a 7-point Laplacian
+        /// passes its 7 offsets and calls this once per voxel). Points wrap at the i32
+        /// limits, as the engine's stencils and OpenVDB's `Coord::offsetBy` do. `n == 0`
+        /// allows NULL arrays.
+        ///
+        /// Ownership: borrows the arrays for the call. Threads: reads the grid; the
+        /// accessor's thread only.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _get_stencil>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            center: oxvdb_coord,
+            offsets: *const oxvdb_coord,
+            n: usize,
+            values_out: *mut $v,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut a, offsets, out) = unsafe {
+                    (body_mut(accessor, "accessor")?, slice(offsets, n, "offsets")?, slice_out(values_out, n, "values_out")?)
+                };
+                // SAFETY: header rule 2: the grid is only read meanwhile.
+                let (g, c) = unsafe { a.read()? };
+                c.get_stencil(g.grid.tree.root(), center.into(), offsets, out);
                 Ok(())
             })
         }
