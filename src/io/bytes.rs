@@ -160,13 +160,6 @@ pub(crate) fn put_mask<const W: usize>(out: &mut Vec<u8>, m: &Mask<W>) {
     }
 }
 
-/// Appends mask words given as a slice.
-pub(crate) fn put_words(out: &mut Vec<u8>, words: &[u64]) {
-    for w in words {
-        out.extend_from_slice(&w.to_le_bytes());
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,7 +5,6 @@
 //! zlib stream or a Blosc frame), or, if the size is zero or negative, minus that many
 //! raw bytes (data that did not compress).
 
-use std::borrow::Cow;
 use std::fmt;
 use std::io::Write;
 
@@ -145,14 +144,16 @@ pub(crate) fn zlib_compress(data: &[u8]) -> Vec<u8> {
     z.finish().unwrap_or_default()
 }
 
-/// Reads a chunk of exactly `nbytes` uncompressed bytes written with `flags`.
-pub(crate) fn read_chunk<'a>(
+/// Reads a chunk of exactly `nbytes` uncompressed bytes written with `flags`: borrowed
+/// from the input where stored raw, else inflated into `scratch`.
+pub(crate) fn read_chunk<'a: 's, 's>(
     cur: &mut Cursor<'a>,
     flags: u32,
     nbytes: usize,
-) -> Result<Cow<'a, [u8]>> {
+    scratch: &'s mut Vec<u8>,
+) -> Result<&'s [u8]> {
     if flags & (COMPRESS_BLOSC | COMPRESS_ZIP) == 0 {
-        return cur.take(nbytes, "node values").map(Cow::Borrowed);
+        return cur.take(nbytes, "node values");
     }
     let at = cur.offset();
     let size = cur.i64("compressed chunk size")?;
@@ -164,7 +165,7 @@ pub(crate) fn read_chunk<'a>(
                 at,
             ));
         }
-        return cur.take(nbytes, "uncompressed chunk").map(Cow::Borrowed);
+        return cur.take(nbytes, "uncompressed chunk");
     }
     if size as u64 > cur.remaining() as u64 {
         return Err(FileError::Truncated {
@@ -173,14 +174,15 @@ pub(crate) fn read_chunk<'a>(
         });
     }
     let src = cur.take(size as usize, "compressed chunk")?;
-    let mut out = vec![0u8; nbytes];
+    // Every byte is overwritten on success: only growth needs filling.
+    scratch.resize(nbytes, 0);
     if flags & COMPRESS_BLOSC != 0 {
-        blosc::decompress_into(src, &mut out, at + 8)?;
+        blosc::decompress_into(src, scratch, at + 8)?;
     } else {
-        zlib_decompress_into(src, &mut out)
+        zlib_decompress_into(src, scratch)
             .map_err(|e| FileError::corrupt(format!("zip chunk: {e}"), at + 8))?;
     }
-    Ok(Cow::Owned(out))
+    Ok(scratch)
 }
 
 /// Moves past a chunk of `nbytes` uncompressed bytes without decoding it.
@@ -248,14 +250,17 @@ mod tests {
                 let mut out = Vec::new();
                 write_chunk(&mut out, flags, &data[..len]);
                 let mut c = Cursor::new(&out, 0);
-                assert_eq!(&*read_chunk(&mut c, flags, len).unwrap(), &data[..len]);
+                assert_eq!(
+                    read_chunk(&mut c, flags, len, &mut Vec::new()).unwrap(),
+                    &data[..len]
+                );
                 assert_eq!(c.remaining(), 0);
                 let mut c = Cursor::new(&out, 0);
                 skip_chunk(&mut c, flags, len).unwrap();
                 assert_eq!(c.remaining(), 0);
                 if len > 0 {
                     let mut c = Cursor::new(&out, 0);
-                    assert!(read_chunk(&mut c, flags, len + 1).is_err());
+                    assert!(read_chunk(&mut c, flags, len + 1, &mut Vec::new()).is_err());
                 }
             }
         }

@@ -45,10 +45,15 @@ pub(crate) trait NodeIo: Node<Value: FileValue, Leaf: LeafIo> {
 pub(crate) trait LeafIo: Leaf<Value: FileValue> {
     /// Moves past this leaf's buffer.
     fn skip_buffer(&self, cur: &mut Cursor<'_>, codec: &Codec<Self::Value>) -> Result<()>;
-    /// Reads this leaf's buffer.
-    fn read_buffer(&mut self, cur: &mut Cursor<'_>, codec: &Codec<Self::Value>) -> Result<()>;
-    /// Appends this leaf's buffer.
-    fn write_buffer(&self, out: &mut Vec<u8>, codec: &Codec<Self::Value>);
+    /// Reads this leaf's buffer; `scratch` is reused from leaf to leaf.
+    fn read_buffer(
+        &mut self,
+        cur: &mut Cursor<'_>,
+        codec: &Codec<Self::Value>,
+        scratch: &mut Vec<u8>,
+    ) -> Result<()>;
+    /// Appends this leaf's buffer; `scratch` is reused from leaf to leaf.
+    fn write_buffer(&self, out: &mut Vec<u8>, codec: &Codec<Self::Value>, scratch: &mut Vec<u8>);
 }
 
 impl<T: FileValue, const LOG2: u32, const SIZE: usize, const WORDS: usize> NodeIo
@@ -101,20 +106,22 @@ impl<T: FileValue, const LOG2: u32, const SIZE: usize, const WORDS: usize> LeafI
         }
     }
 
-    fn read_buffer(&mut self, cur: &mut Cursor<'_>, codec: &Codec<T>) -> Result<()> {
+    fn read_buffer(
+        &mut self,
+        cur: &mut Cursor<'_>,
+        codec: &Codec<T>,
+        scratch: &mut Vec<u8>,
+    ) -> Result<()> {
         match T::LEAF {
             LeafFormat::Dense => {
                 // Files keep the topology's copy of the mask; OpenVDB skips this one.
                 cur.skip(WORDS * 8, "leaf value mask")?;
-                let mut stored = [<T::Stored>::default(); SIZE];
-                read_values(cur, &mut stored, self.value_mask().words(), codec)?;
-                match self.values_slice_mut() {
-                    Some(values) => {
-                        for (v, s) in values.iter_mut().zip(stored) {
-                            *v = T::from_stored(s);
-                        }
-                    }
+                let mask = *self.value_mask();
+                match self.values_slice_mut().and_then(T::as_stored_mut) {
+                    Some(values) => read_values(cur, values, mask.words(), codec, scratch)?,
                     None => {
+                        let mut stored = [<T::Stored>::default(); SIZE];
+                        read_values(cur, &mut stored, mask.words(), codec, scratch)?;
                         for (i, s) in stored.into_iter().enumerate() {
                             self.set_value_at(i, T::from_stored(s));
                         }
@@ -137,23 +144,24 @@ impl<T: FileValue, const LOG2: u32, const SIZE: usize, const WORDS: usize> LeafI
         Ok(())
     }
 
-    fn write_buffer(&self, out: &mut Vec<u8>, codec: &Codec<T>) {
+    fn write_buffer(&self, out: &mut Vec<u8>, codec: &Codec<T>, scratch: &mut Vec<u8>) {
         put_mask(out, self.value_mask());
+        let mask = self.value_mask().words();
         match T::LEAF {
-            LeafFormat::Dense => {
-                let stored: Vec<T::Stored> = (0..SIZE)
-                    .map(|i| self.value_at(i).to_stored(false))
-                    .collect();
-                write_values(out, &stored, self.value_mask().words(), None, codec);
-            }
+            LeafFormat::Dense => match self.values_slice().and_then(T::as_stored) {
+                Some(values) => write_values(out, values, mask, None, codec, scratch),
+                None => {
+                    let stored: [T::Stored; SIZE] =
+                        std::array::from_fn(|i| self.value_at(i).to_stored(false));
+                    write_values(out, &stored, mask, None, codec, scratch);
+                }
+            },
             LeafFormat::Bits => {
                 put_coord(out, self.origin());
                 let mut bits = Mask::<WORDS>::OFF;
-                let mut byte = Vec::with_capacity(1);
                 for i in 0..SIZE {
-                    byte.clear();
-                    self.value_at(i).to_stored(false).put(&mut byte);
-                    bits.set(i, byte.first().is_some_and(|b| *b != 0));
+                    let off = <T::Stored>::default();
+                    bits.set(i, !self.value_at(i).to_stored(false).same_bits(off));
                 }
                 put_mask(out, &bits);
             }
@@ -177,7 +185,7 @@ impl<C: NodeIo, const LOG2: u32, const WORDS: usize> NodeIo for InternalNode<C, 
         let value_mask = cur.mask::<WORDS>("value mask")?;
         let size = WORDS * 64;
         let mut stored = vec![<<C::Value as FileValue>::Stored>::default(); size];
-        read_values(cur, &mut stored, value_mask.words(), codec)?;
+        read_values(cur, &mut stored, value_mask.words(), codec, &mut Vec::new())?;
         let tiles: Box<[C::Value]> = stored.into_iter().map(C::Value::from_stored).collect();
         let mut children = Vec::with_capacity(child_mask.count_on() as usize);
         let m = (1usize << LOG2) - 1;
@@ -209,7 +217,14 @@ impl<C: NodeIo, const LOG2: u32, const WORDS: usize> NodeIo for InternalNode<C, 
                 }
             })
             .collect();
-        write_values(out, &stored, vm.words(), Some(cm.words()), codec);
+        write_values(
+            out,
+            &stored,
+            vm.words(),
+            Some(cm.words()),
+            codec,
+            &mut Vec::new(),
+        );
         for child in self.children() {
             child.write_topology(out, codec);
         }
@@ -308,8 +323,9 @@ pub(crate) fn read_tree_buffers<C: NodeIo>(
     progress(0, total);
     let done = AtomicU64::new(0);
     jobs.par_chunks_mut(LEAF_BATCH).try_for_each(|batch| {
+        let mut scratch = Vec::new();
         for (leaf, part) in batch.iter_mut() {
-            leaf.read_buffer(part, codec)?;
+            leaf.read_buffer(part, codec, &mut scratch)?;
         }
         let n = batch.len() as u64;
         progress(done.fetch_add(n, Ordering::Relaxed) + n, total);
@@ -368,9 +384,9 @@ pub(crate) fn write_tree_buffers<
         let parts: Vec<Vec<u8>> = leaves
             .par_chunks(LEAF_BATCH)
             .map(|batch| {
-                let mut buf = Vec::new();
+                let (mut buf, mut scratch) = (Vec::new(), Vec::new());
                 for leaf in batch {
-                    leaf.write_buffer(&mut buf, codec);
+                    leaf.write_buffer(&mut buf, codec, &mut scratch);
                 }
                 buf
             })

@@ -16,19 +16,35 @@ pub trait RawValue: Copy + Default + Send + Sync + 'static {
     /// True for floating-point types, which `_HalfFloat` grids store as 16-bit floats.
     const REAL: bool;
 
-    /// Appends the value's bytes.
-    fn put(self, out: &mut Vec<u8>);
+    /// Writes the value's bytes into `b`, exactly `BYTES` long.
+    fn write(self, b: &mut [u8]);
     /// The value from exactly `BYTES` bytes.
     fn get(b: &[u8]) -> Self;
-    /// Appends the value's 16-bit form (its full form for non-real types).
-    fn put_half(self, out: &mut Vec<u8>) {
-        self.put(out)
+    /// Writes the value's 16-bit form (its full form for non-real types) into `b`,
+    /// exactly `HALF_BYTES` long.
+    #[inline]
+    fn write_half(self, b: &mut [u8]) {
+        self.write(b)
     }
     /// The value from exactly `HALF_BYTES` bytes.
+    #[inline]
     fn get_half(b: &[u8]) -> Self {
         Self::get(b)
     }
+    /// Appends the value's bytes.
+    fn put(self, out: &mut Vec<u8>) {
+        let at = out.len();
+        out.resize(at + Self::BYTES, 0);
+        self.write(&mut out[at..]);
+    }
+    /// Appends the value's 16-bit form (its full form for non-real types).
+    fn put_half(self, out: &mut Vec<u8>) {
+        let at = out.len();
+        out.resize(at + Self::HALF_BYTES, 0);
+        self.write_half(&mut out[at..]);
+    }
     /// The value rounded to 16-bit precision and back (OpenVDB's `truncateRealToHalf`).
+    #[inline]
     fn truncate_half(self) -> Self {
         self
     }
@@ -39,14 +55,17 @@ pub trait RawValue: Copy + Default + Send + Sync + 'static {
     fn negated(self) -> Self;
 }
 
-fn f16_bytes(v: f32, out: &mut Vec<u8>) {
-    out.extend_from_slice(&f16::from_f32(v).to_le_bytes());
+#[inline]
+fn f16_write(v: f32, b: &mut [u8]) {
+    b.copy_from_slice(&f16::from_f32(v).to_le_bytes());
 }
 
+#[inline]
 fn f16_get(b: &[u8]) -> f32 {
     f16::from_le_bytes([b[0], b[1]]).to_f32()
 }
 
+#[inline]
 fn le<const N: usize>(b: &[u8]) -> [u8; N] {
     let mut a = [0u8; N];
     a.copy_from_slice(&b[..N]);
@@ -57,24 +76,31 @@ impl RawValue for f32 {
     const BYTES: usize = 4;
     const HALF_BYTES: usize = 2;
     const REAL: bool = true;
-    fn put(self, out: &mut Vec<u8>) {
-        out.extend_from_slice(&self.to_le_bytes());
+    #[inline]
+    fn write(self, b: &mut [u8]) {
+        b.copy_from_slice(&self.to_le_bytes());
     }
+    #[inline]
     fn get(b: &[u8]) -> Self {
         f32::from_le_bytes(le(b))
     }
-    fn put_half(self, out: &mut Vec<u8>) {
-        f16_bytes(self, out);
+    #[inline]
+    fn write_half(self, b: &mut [u8]) {
+        f16_write(self, b);
     }
+    #[inline]
     fn get_half(b: &[u8]) -> Self {
         f16_get(b)
     }
+    #[inline]
     fn truncate_half(self) -> Self {
         f16::from_f32(self).to_f32()
     }
+    #[inline]
     fn same_bits(self, other: Self) -> bool {
         self.to_bits() == other.to_bits()
     }
+    #[inline]
     fn negated(self) -> Self {
         -self
     }
@@ -84,25 +110,32 @@ impl RawValue for f64 {
     const BYTES: usize = 8;
     const HALF_BYTES: usize = 2;
     const REAL: bool = true;
-    fn put(self, out: &mut Vec<u8>) {
-        out.extend_from_slice(&self.to_le_bytes());
+    #[inline]
+    fn write(self, b: &mut [u8]) {
+        b.copy_from_slice(&self.to_le_bytes());
     }
+    #[inline]
     fn get(b: &[u8]) -> Self {
         f64::from_le_bytes(le(b))
     }
     // OpenVDB converts a double to half through float.
-    fn put_half(self, out: &mut Vec<u8>) {
-        f16_bytes(self as f32, out);
+    #[inline]
+    fn write_half(self, b: &mut [u8]) {
+        f16_write(self as f32, b);
     }
+    #[inline]
     fn get_half(b: &[u8]) -> Self {
         f16_get(b) as f64
     }
+    #[inline]
     fn truncate_half(self) -> Self {
         f16::from_f32(self as f32).to_f32() as f64
     }
+    #[inline]
     fn same_bits(self, other: Self) -> bool {
         self.to_bits() == other.to_bits()
     }
+    #[inline]
     fn negated(self) -> Self {
         -self
     }
@@ -114,15 +147,19 @@ macro_rules! int_raw {
             const BYTES: usize = $n;
             const HALF_BYTES: usize = $n;
             const REAL: bool = false;
-            fn put(self, out: &mut Vec<u8>) {
-                out.extend_from_slice(&self.to_le_bytes());
+            #[inline]
+            fn write(self, b: &mut [u8]) {
+                b.copy_from_slice(&self.to_le_bytes());
             }
+            #[inline]
             fn get(b: &[u8]) -> Self {
                 <$t>::from_le_bytes(le(b))
             }
+            #[inline]
             fn same_bits(self, other: Self) -> bool {
                 self == other
             }
+            #[inline]
             fn negated(self) -> Self {
                 self.wrapping_neg()
             }
@@ -137,15 +174,19 @@ impl RawValue for bool {
     const BYTES: usize = 1;
     const HALF_BYTES: usize = 1;
     const REAL: bool = false;
-    fn put(self, out: &mut Vec<u8>) {
-        out.push(self as u8);
+    #[inline]
+    fn write(self, b: &mut [u8]) {
+        b[0] = self as u8;
     }
+    #[inline]
     fn get(b: &[u8]) -> Self {
         b[0] != 0
     }
+    #[inline]
     fn same_bits(self, other: Self) -> bool {
         self == other
     }
+    #[inline]
     fn negated(self) -> Self {
         !self
     }
@@ -155,22 +196,27 @@ impl RawValue for Vec3 {
     const BYTES: usize = 12;
     const HALF_BYTES: usize = 6;
     const REAL: bool = true;
-    fn put(self, out: &mut Vec<u8>) {
-        for c in self.to_array() {
-            out.extend_from_slice(&c.to_le_bytes());
+    #[inline]
+    fn write(self, b: &mut [u8]) {
+        for (c, b) in self.to_array().into_iter().zip(b.chunks_exact_mut(4)) {
+            c.write(b);
         }
     }
+    #[inline]
     fn get(b: &[u8]) -> Self {
         Vec3::new(f32::get(&b[0..4]), f32::get(&b[4..8]), f32::get(&b[8..12]))
     }
-    fn put_half(self, out: &mut Vec<u8>) {
-        for c in self.to_array() {
-            f16_bytes(c, out);
+    #[inline]
+    fn write_half(self, b: &mut [u8]) {
+        for (c, b) in self.to_array().into_iter().zip(b.chunks_exact_mut(2)) {
+            f16_write(c, b);
         }
     }
+    #[inline]
     fn get_half(b: &[u8]) -> Self {
         Vec3::new(f16_get(&b[0..2]), f16_get(&b[2..4]), f16_get(&b[4..6]))
     }
+    #[inline]
     fn truncate_half(self) -> Self {
         Vec3::new(
             self.x.truncate_half(),
@@ -178,9 +224,11 @@ impl RawValue for Vec3 {
             self.z.truncate_half(),
         )
     }
+    #[inline]
     fn same_bits(self, other: Self) -> bool {
         self.x.same_bits(other.x) && self.y.same_bits(other.y) && self.z.same_bits(other.z)
     }
+    #[inline]
     fn negated(self) -> Self {
         -self
     }
@@ -209,6 +257,11 @@ pub trait FileValue: Value {
     fn to_stored(self, active: bool) -> Self::Stored;
     /// The value from its stored form.
     fn from_stored(s: Self::Stored) -> Self;
+    /// `values` as their stored forms, where the type is its own stored form (every
+    /// [`LeafFormat::Dense`] type): leaf buffers are encoded straight from it.
+    fn as_stored(values: &[Self]) -> Option<&[Self::Stored]>;
+    /// `values` as their stored forms, mutable: leaf buffers are decoded straight into it.
+    fn as_stored_mut(values: &mut [Self]) -> Option<&mut [Self::Stored]>;
 }
 
 macro_rules! plain_file_value {
@@ -223,6 +276,12 @@ macro_rules! plain_file_value {
             #[inline(always)]
             fn from_stored(s: $t) -> Self {
                 s
+            }
+            fn as_stored(values: &[$t]) -> Option<&[$t]> {
+                Some(values)
+            }
+            fn as_stored_mut(values: &mut [$t]) -> Option<&mut [$t]> {
+                Some(values)
             }
         }
     };
@@ -246,6 +305,12 @@ impl FileValue for ValueMask {
     }
     fn from_stored(_s: bool) -> Self {
         ValueMask
+    }
+    fn as_stored(_values: &[Self]) -> Option<&[bool]> {
+        None
+    }
+    fn as_stored_mut(_values: &mut [Self]) -> Option<&mut [bool]> {
+        None
     }
 }
 

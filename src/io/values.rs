@@ -18,8 +18,10 @@
 //! else all of them, in one chunk ([`super::compression`]). Half-float grids store
 //! floating-point values as 16-bit floats, and an empty half-float array as nothing.
 
-use super::bytes::{Cursor, put_words};
-use super::compression::{COMPRESS_ACTIVE_MASK, read_chunk, skip_chunk, write_chunk};
+use super::bytes::Cursor;
+use super::compression::{
+    COMPRESS_ACTIVE_MASK, COMPRESS_BLOSC, COMPRESS_ZIP, read_chunk, skip_chunk, write_chunk,
+};
 use super::error::Result;
 use super::value::RawValue;
 
@@ -58,22 +60,53 @@ fn count_on(words: &[u64]) -> usize {
     words.iter().map(|w| w.count_ones() as usize).sum()
 }
 
-fn is_on(words: &[u64], i: usize) -> bool {
-    words[i >> 6] >> (i & 63) & 1 != 0
+/// The indices of the on bits of `words`, in increasing order.
+struct Ones<'a> {
+    words: &'a [u64],
+    next: usize,
+    word: u64,
+    base: usize,
 }
 
-/// What follows the code byte, as read: the inactive values and selection mask.
-struct Header<T> {
+impl<'a> Ones<'a> {
+    fn new(words: &'a [u64]) -> Self {
+        Ones {
+            words,
+            next: 0,
+            word: 0,
+            base: 0,
+        }
+    }
+}
+
+impl Iterator for Ones<'_> {
+    type Item = usize;
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        while self.word == 0 {
+            self.word = *self.words.get(self.next)?;
+            self.base = self.next * 64;
+            self.next += 1;
+        }
+        let bit = self.word.trailing_zeros() as usize;
+        self.word &= self.word - 1;
+        Some(self.base + bit)
+    }
+}
+
+/// What follows the code byte, as read: the inactive values and selection mask (its
+/// little-endian words, as stored).
+struct Header<'a, T> {
     code: u8,
     inactive: [T; 2],
-    selection: Option<Vec<u64>>,
+    selection: Option<&'a [u8]>,
 }
 
-fn read_header<T: RawValue>(
-    cur: &mut Cursor<'_>,
+fn read_header<'a, T: RawValue>(
+    cur: &mut Cursor<'a>,
     n: usize,
     codec: &ValueCodec<T>,
-) -> Result<Header<T>> {
+) -> Result<Header<'a, T>> {
     let at = cur.offset();
     let code = cur.u8("value array code")?;
     if code > NO_MASK_AND_ALL_VALS {
@@ -104,12 +137,7 @@ fn read_header<T: RawValue>(
         code,
         MASK_AND_NO_INACTIVE_VALS | MASK_AND_ONE_INACTIVE_VAL | MASK_AND_TWO_INACTIVE_VALS
     ) {
-        let b = cur.take(n / 8, "selection mask")?;
-        Some(
-            b.chunks_exact(8)
-                .map(|c| u64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
-                .collect(),
-        )
+        Some(cur.take(n / 8, "selection mask")?)
     } else {
         None
     };
@@ -133,52 +161,78 @@ fn stored_count<T>(codec: &ValueCodec<T>, code: u8, n: usize, value_mask: &[u64]
     }
 }
 
+/// Decodes `bytes`, `dest.len()` values of `size` bytes each, with `get`.
+#[inline(always)]
+fn decode_all<T>(bytes: &[u8], size: usize, dest: &mut [T], get: impl Fn(&[u8]) -> T) {
+    for (d, b) in dest.iter_mut().zip(bytes.chunks_exact(size)) {
+        *d = get(b);
+    }
+}
+
+/// Decodes `bytes`, values of `size` bytes each, into the slots of `dest` that
+/// `value_mask` marks, in slot order.
+#[inline(always)]
+fn decode_active<T>(
+    bytes: &[u8],
+    size: usize,
+    dest: &mut [T],
+    value_mask: &[u64],
+    get: impl Fn(&[u8]) -> T,
+) {
+    for (i, b) in Ones::new(value_mask).zip(bytes.chunks_exact(size)) {
+        dest[i] = get(b);
+    }
+}
+
 /// Reads a value array of `dest.len()` slots (a multiple of 64) whose active slots are
-/// the bits of `value_mask`.
+/// the bits of `value_mask` (`dest.len() / 64` words). A compressed chunk is inflated
+/// into `scratch`. Sizes are checked once per array: the chunk must hold exactly the
+/// values the header and mask call for.
 pub(crate) fn read_values<T: RawValue>(
     cur: &mut Cursor<'_>,
     dest: &mut [T],
     value_mask: &[u64],
     codec: &ValueCodec<T>,
+    scratch: &mut Vec<u8>,
 ) -> Result<()> {
     let n = dest.len();
+    debug_assert_eq!(value_mask.len() * 64, n);
     let h = read_header(cur, n, codec)?;
     let count = stored_count(codec, h.code, n, value_mask);
     if codec.no_chunk(count) {
-        fill_inactive(dest, value_mask, &h, &[]);
+        fill_inactive(dest, &h);
         return Ok(());
     }
-    let eb = codec.elem_bytes();
-    let bytes = read_chunk(cur, codec.flags, count * eb)?;
-    let decode = |b: &[u8]| {
-        if codec.half {
-            T::get_half(b)
-        } else {
-            T::get(b)
+    let bytes = read_chunk(cur, codec.flags, count * codec.elem_bytes(), scratch)?;
+    match (count == n, codec.half) {
+        (true, false) => decode_all(bytes, T::BYTES, dest, T::get),
+        (true, true) => decode_all(bytes, T::HALF_BYTES, dest, T::get_half),
+        (false, half) => {
+            fill_inactive(dest, &h);
+            if half {
+                decode_active(bytes, T::HALF_BYTES, dest, value_mask, T::get_half);
+            } else {
+                decode_active(bytes, T::BYTES, dest, value_mask, T::get);
+            }
         }
-    };
-    if count == n {
-        for (d, b) in dest.iter_mut().zip(bytes.chunks_exact(eb)) {
-            *d = decode(b);
-        }
-    } else {
-        let active: Vec<T> = bytes.chunks_exact(eb).map(decode).collect();
-        fill_inactive(dest, value_mask, &h, &active);
     }
     Ok(())
 }
 
-/// Writes active values from `active` in slot order and rebuilt inactive ones elsewhere.
-fn fill_inactive<T: RawValue>(dest: &mut [T], value_mask: &[u64], h: &Header<T>, active: &[T]) {
-    let mut next = active.iter();
-    for (i, d) in dest.iter_mut().enumerate() {
-        *d = if is_on(value_mask, i) {
-            next.next().copied().unwrap_or_default()
-        } else if h.selection.as_deref().is_some_and(|s| is_on(s, i)) {
-            h.inactive[1]
-        } else {
-            h.inactive[0]
-        };
+/// Fills every slot with its inactive value (active slots are overwritten after).
+fn fill_inactive<T: RawValue>(dest: &mut [T], h: &Header<'_, T>) {
+    let [a, b] = h.inactive;
+    match h.selection {
+        None => dest.fill(a),
+        Some(sel) => {
+            for (slots, word) in dest.chunks_exact_mut(64).zip(sel.chunks_exact(8)) {
+                let mut w = u64::from_le_bytes(word.try_into().unwrap_or([0; 8]));
+                for d in slots {
+                    *d = if w & 1 != 0 { b } else { a };
+                    w >>= 1;
+                }
+            }
+        }
     }
 }
 
@@ -197,24 +251,47 @@ pub(crate) fn skip_values<T: RawValue>(
     skip_chunk(cur, codec.flags, count * codec.elem_bytes())
 }
 
+/// Appends `src`'s values, `size` bytes each, written by `put`: all of them, or only
+/// the slots `value_mask` marks.
+#[inline(always)]
+fn encode<T: Copy>(
+    out: &mut Vec<u8>,
+    size: usize,
+    src: &[T],
+    value_mask: Option<&[u64]>,
+    put: impl Fn(T, &mut [u8]),
+) {
+    let at = out.len();
+    match value_mask {
+        None => {
+            out.resize(at + src.len() * size, 0);
+            for (b, &v) in out[at..].chunks_exact_mut(size).zip(src) {
+                put(v, b);
+            }
+        }
+        Some(mask) => {
+            out.resize(at + count_on(mask) * size, 0);
+            for (b, i) in out[at..].chunks_exact_mut(size).zip(Ones::new(mask)) {
+                put(src[i], b);
+            }
+        }
+    }
+}
+
 /// Appends the value array `src` (a multiple of 64 slots; `value_mask` marks active
 /// slots, `child_mask` slots that hold children, whose values are ignored). Inactive
-/// values are compared bit for bit, so every value reads back exactly.
+/// values are compared bit for bit, so every value reads back exactly. `scratch` holds
+/// the values to be compressed (reused from array to array).
 pub(crate) fn write_values<T: RawValue>(
     out: &mut Vec<u8>,
     src: &[T],
     value_mask: &[u64],
     child_mask: Option<&[u64]>,
     codec: &ValueCodec<T>,
+    scratch: &mut Vec<u8>,
 ) {
     let n = src.len();
-    let put = |v: T, out: &mut Vec<u8>| {
-        if codec.half {
-            v.put_half(out)
-        } else {
-            v.put(out)
-        }
-    };
+    debug_assert_eq!(value_mask.len() * 64, n);
     let (code, inactive) = if codec.flags & COMPRESS_ACTIVE_MASK != 0 {
         choose_code(src, value_mask, child_mask, codec.background)
     } else {
@@ -231,30 +308,32 @@ pub(crate) fn write_values<T: RawValue>(
             t(inactive[1]).put(out);
         }
     }
-    let mut data = Vec::with_capacity(n * codec.elem_bytes());
-    if code == NO_MASK_AND_ALL_VALS {
-        for &v in src {
-            put(v, &mut data);
-        }
-    } else {
-        if code >= MASK_AND_NO_INACTIVE_VALS {
-            let mut selection = vec![0u64; n / 64];
-            for (i, &v) in src.iter().enumerate() {
-                if !is_on(value_mask, i) && v.same_bits(inactive[1]) {
-                    selection[i >> 6] |= 1 << (i & 63);
-                }
+    if code >= MASK_AND_NO_INACTIVE_VALS && code != NO_MASK_AND_ALL_VALS {
+        for (slots, &on) in src.chunks_exact(64).zip(value_mask) {
+            let mut word = 0u64;
+            for (j, v) in slots.iter().enumerate() {
+                word |= (v.same_bits(inactive[1]) as u64) << j;
             }
-            put_words(out, &selection);
-        }
-        for (i, &v) in src.iter().enumerate() {
-            if is_on(value_mask, i) {
-                put(v, &mut data);
-            }
+            out.extend_from_slice(&(word & !on).to_le_bytes());
         }
     }
-    let count = data.len() / codec.elem_bytes();
-    if !codec.no_chunk(count) {
-        write_chunk(out, codec.flags, &data);
+    let active = (code != NO_MASK_AND_ALL_VALS).then_some(value_mask);
+    let count = active.map_or(n, count_on);
+    if codec.no_chunk(count) {
+        return;
+    }
+    let raw = codec.flags & (COMPRESS_BLOSC | COMPRESS_ZIP) == 0;
+    let data = if raw { &mut *out } else { &mut *scratch };
+    if !raw {
+        data.clear();
+    }
+    if codec.half {
+        encode(data, T::HALF_BYTES, src, active, T::write_half);
+    } else {
+        encode(data, T::BYTES, src, active, T::write);
+    }
+    if !raw {
+        write_chunk(out, codec.flags, scratch);
     }
 }
 
@@ -268,18 +347,20 @@ fn choose_code<T: RawValue>(
 ) -> (u8, [T; 2]) {
     let mut vals = [bg; 2];
     let mut unique = 0;
-    for (i, &v) in src.iter().enumerate() {
-        if is_on(value_mask, i) || child_mask.is_some_and(|c| is_on(c, i)) {
-            continue;
-        }
-        let seen = (unique > 0 && v.same_bits(vals[0])) || (unique > 1 && v.same_bits(vals[1]));
-        if !seen {
-            if unique < 2 {
-                vals[unique] = v;
-            }
-            unique += 1;
-            if unique > 2 {
-                return (NO_MASK_AND_ALL_VALS, vals);
+    for (k, (slots, &on)) in src.chunks_exact(64).zip(value_mask).enumerate() {
+        let mut inactive = !(on | child_mask.map_or(0, |c| c[k]));
+        while inactive != 0 {
+            let v = slots[inactive.trailing_zeros() as usize];
+            inactive &= inactive - 1;
+            let seen = (unique > 0 && v.same_bits(vals[0])) || (unique > 1 && v.same_bits(vals[1]));
+            if !seen {
+                if unique < 2 {
+                    vals[unique] = v;
+                }
+                unique += 1;
+                if unique > 2 {
+                    return (NO_MASK_AND_ALL_VALS, vals);
+                }
             }
         }
     }
@@ -317,6 +398,10 @@ mod tests {
     use super::*;
     use crate::io::compression::{COMPRESS_BLOSC, COMPRESS_ZIP};
 
+    fn is_on(words: &[u64], i: usize) -> bool {
+        words[i >> 6] >> (i & 63) & 1 != 0
+    }
+
     fn round_trip(src: &[f32], mask: &[u64], flags: u32, half: bool) -> (Vec<f32>, u8) {
         let codec = ValueCodec {
             flags,
@@ -324,10 +409,10 @@ mod tests {
             background: 3.0f32,
         };
         let mut out = Vec::new();
-        write_values(&mut out, src, mask, None, &codec);
+        write_values(&mut out, src, mask, None, &codec, &mut Vec::new());
         let mut dest = vec![0f32; src.len()];
         let mut c = Cursor::new(&out, 0);
-        read_values(&mut c, &mut dest, mask, &codec).unwrap();
+        read_values(&mut c, &mut dest, mask, &codec, &mut Vec::new()).unwrap();
         assert_eq!(c.remaining(), 0);
         let mut c = Cursor::new(&out, 0);
         skip_values(&mut c, src.len(), mask, &codec).unwrap();
@@ -380,7 +465,7 @@ mod tests {
             background: 3.0f32,
         };
         let mut out = Vec::new();
-        write_values(&mut out, &src, &mask, None, &codec);
+        write_values(&mut out, &src, &mask, None, &codec, &mut Vec::new());
         assert_eq!(out, [0], "an empty half array is only its code");
         let (got, _) = round_trip(&[0.1f32; 64], &[!0], COMPRESS_ZIP, true);
         assert_eq!(got[0], half::f16::from_f32(0.1).to_f32());
@@ -394,8 +479,35 @@ mod tests {
             background: 0i32,
         };
         let mut dest = [0i32; 64];
-        assert!(read_values(&mut Cursor::new(&[9], 0), &mut dest, &[0], &codec).is_err());
-        assert!(read_values(&mut Cursor::new(&[5, 1], 0), &mut dest, &[0], &codec).is_err());
-        assert!(read_values(&mut Cursor::new(&[6, 0, 0], 0), &mut dest, &[0], &codec).is_err());
+        assert!(
+            read_values(
+                &mut Cursor::new(&[9], 0),
+                &mut dest,
+                &[0],
+                &codec,
+                &mut Vec::new()
+            )
+            .is_err()
+        );
+        assert!(
+            read_values(
+                &mut Cursor::new(&[5, 1], 0),
+                &mut dest,
+                &[0],
+                &codec,
+                &mut Vec::new()
+            )
+            .is_err()
+        );
+        assert!(
+            read_values(
+                &mut Cursor::new(&[6, 0, 0], 0),
+                &mut dest,
+                &[0],
+                &codec,
+                &mut Vec::new()
+            )
+            .is_err()
+        );
     }
 }
