@@ -63,10 +63,12 @@ static oxvdb_coord pt(int i) { return xyz(i * 37 - 700, (i % 5) * 1000, i * i - 
 /* One suite per value type S (C value type V, OpenVDB type name TN, enum value T): a
  * grid with active and inactive voxels, a tile, a name, metadata and a transform goes
  * through a writer with each codec and comes back equal. The grid is also added under
- * a second name to test find and by-name reads. */
+ * a second name to test find and by-name reads, and as an instance: a grid with its
+ * own name, transform and metadata and no voxels that reads back with the tree of the
+ * first. */
 #define DEFINE_SUITE(S, V, TN, T)                                                         \
   static void suite_##S(void) {                                                          \
-    oxvdb_grid_##S *g = NULL, *twin = NULL, *back = NULL;                                 \
+    oxvdb_grid_##S *g = NULL, *twin = NULL, *back = NULL, *inst = NULL, *iback = NULL;    \
     oxvdb_file_writer *w = NULL;                                                          \
     oxvdb_file *f = NULL;                                                                 \
     V v, v2;                                                                              \
@@ -92,19 +94,30 @@ static oxvdb_coord pt(int i) { return xyz(i * 37 - 700, (i % 5) * 1000, i * i - 
     OK(oxvdb_grid_##S##_set_scale_translation(g, vec3d(0.5, 0.25, 2.0), vec3d(1, -2, 3))); \
     OK(oxvdb_grid_##S##_clone(g, &twin));                                                 \
     OK(oxvdb_grid_##S##_set_name(twin, "twin"));                                          \
+    OK(oxvdb_grid_##S##_new(make_##S(0), &inst));                                         \
+    OK(oxvdb_grid_##S##_set_name(inst, "inst"));                                          \
+    OK(oxvdb_grid_##S##_meta_set_string(inst, "note", "instance of " #S));                \
+    OK(oxvdb_grid_##S##_set_scale_translation(inst, vec3d(2, 2, 2), vec3d(0, 0, 0)));     \
                                                                                           \
     for (codec = OXVDB_COMPRESSION_NONE; codec <= OXVDB_COMPRESSION_BLOSC; codec++) {     \
       const char *path = path_in(#S ".vdb");                                              \
       OK(oxvdb_file_writer_new(&w));                                                      \
       OK(oxvdb_file_writer_add_grid_##S(w, g));                                           \
       OK(oxvdb_file_writer_add_grid_##S(w, twin));                                        \
+      EXPECT_STATUS(OXVDB_STATUS_OUT_OF_RANGE, oxvdb_file_writer_add_instance_##S(w, inst, 2)); \
+      CHECK_ERROR_MENTIONS("parent 2: the writer holds 2 grids");                         \
+      OK(oxvdb_file_writer_add_instance_##S(w, inst, 0));                                 \
+      EXPECT_STATUS(OXVDB_STATUS_INVALID_ARGUMENT,                                        \
+                    oxvdb_file_writer_add_instance_##S(w, inst, 2));                      \
+      CHECK_ERROR_MENTIONS("parent 2 is itself an instance");                             \
+      EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_file_writer_add_instance_##S(w, NULL, 0)); \
       OK(oxvdb_file_writer_meta_set_string(w, "type", TN));                               \
       OK(oxvdb_file_writer_write(w, path, codec, false));                                 \
       OK(oxvdb_file_writer_free(w));                                                      \
                                                                                           \
       OK(oxvdb_file_open(path, &f));                                                      \
       OK(oxvdb_file_grid_count(f, &count));                                               \
-      CHECK(count == 2);                                                                  \
+      CHECK(count == 3);                                                                  \
       OK(oxvdb_file_grid_name(f, 1, buf, sizeof buf, &len));                              \
       CHECK(strcmp(buf, "twin") == 0 && len == 4);                                        \
       OK(oxvdb_file_grid_type(f, 0, &type));                                              \
@@ -129,7 +142,15 @@ static oxvdb_coord pt(int i) { return xyz(i * 37 - 700, (i % 5) * 1000, i * i - 
         OK(oxvdb_file_read_grid_##S##_by_name(f, #S, &back));                             \
       else                                                                                \
         OK(oxvdb_file_read_grid_##S(f, 0, &back));                                        \
+      OK(oxvdb_file_read_grid_##S(f, 2, &iback));                                         \
       OK(oxvdb_file_free(f));                                                             \
+      OK(oxvdb_grid_##S##_name(iback, buf, sizeof buf, &len));                            \
+      CHECK(strcmp(buf, "inst") == 0);                                                    \
+      OK(oxvdb_grid_##S##_meta_get_string(iback, "note", buf, sizeof buf, &len));         \
+      CHECK(strcmp(buf, "instance of " #S) == 0);                                         \
+      OK(oxvdb_grid_##S##_affine(inst, &m));                                              \
+      OK(oxvdb_grid_##S##_affine(iback, &m2));                                            \
+      CHECK(memcmp(&m, &m2, sizeof m) == 0);                                              \
       OK(oxvdb_grid_##S##_name(back, buf, sizeof buf, &len));                             \
       CHECK(strcmp(buf, #S) == 0);                                                        \
       OK(oxvdb_grid_##S##_active_voxel_count(back, &n2));                                 \
@@ -145,6 +166,8 @@ static oxvdb_coord pt(int i) { return xyz(i * 37 - 700, (i % 5) * 1000, i * i - 
         OK(oxvdb_grid_##S##_probe(g, c, &v, &on));                                        \
         OK(oxvdb_grid_##S##_probe(back, c, &v2, &on2));                                   \
         CHECK(eq_##S(v, v2) && on == on2);                                                \
+        OK(oxvdb_grid_##S##_probe(iback, c, &v2, &on2));                                  \
+        CHECK(eq_##S(v, v2) && on == on2);                                                \
         c.x += 1;                                                                         \
         OK(oxvdb_grid_##S##_probe(g, c, &v, &on));                                        \
         OK(oxvdb_grid_##S##_probe(back, c, &v2, &on2));                                   \
@@ -155,8 +178,12 @@ static oxvdb_coord pt(int i) { return xyz(i * 37 - 700, (i % 5) * 1000, i * i - 
       CHECK(memcmp(&m, &m2, sizeof m) == 0);                                              \
       OK(oxvdb_grid_##S##_meta_get_int64(back, "k", &i64v));                              \
       CHECK(i64v == -42);                                                                 \
+      OK(oxvdb_grid_##S##_active_voxel_count(iback, &n2));                                \
+      OK(oxvdb_grid_##S##_active_voxel_count(g, &n));                                     \
+      CHECK(n == n2);                                                                     \
       OK(oxvdb_grid_##S##_free(back));                                                    \
-      back = NULL;                                                                        \
+      OK(oxvdb_grid_##S##_free(iback));                                                   \
+      back = iback = NULL;                                                                \
     }                                                                                     \
                                                                                           \
     /* The writer reads its grids at _write: a grid freed before fails it. */             \
@@ -170,6 +197,7 @@ static oxvdb_coord pt(int i) { return xyz(i * 37 - 700, (i % 5) * 1000, i * i - 
     OK(oxvdb_file_writer_free(w));                                                        \
     CHECK(fopen(path_in("freed.vdb"), "rb") == NULL);                                     \
     OK(oxvdb_grid_##S##_free(g));                                                         \
+    OK(oxvdb_grid_##S##_free(inst));                                                      \
     /* NULL arguments */                                                                  \
     OK(oxvdb_file_open(path_in(#S ".vdb"), &f));                                          \
     EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_file_read_grid_##S(f, 0, NULL));       \
@@ -433,6 +461,12 @@ static void suite_errors(void) {
   EXPECT_STATUS(OXVDB_STATUS_WRONG_HANDLE_TYPE,
                 oxvdb_file_writer_add_grid_f32(w, (const oxvdb_grid_f32 *)(void *)f));
   OK(oxvdb_file_writer_add_grid_f32(w, g));
+  OK(oxvdb_grid_i32_new(0, &gi));
+  EXPECT_STATUS(OXVDB_STATUS_TYPE_MISMATCH, oxvdb_file_writer_add_instance_i32(w, gi, 0));
+  CHECK_ERROR_MENTIONS("parent 0 holds float values, the instance int32");
+  EXPECT_STATUS(OXVDB_STATUS_WRONG_HANDLE_TYPE,
+                oxvdb_file_writer_add_instance_f32(w, (const oxvdb_grid_f32 *)(void *)gi, 0));
+  OK(oxvdb_grid_i32_free(gi));
   EXPECT_STATUS(OXVDB_STATUS_INVALID_ENUM, oxvdb_file_writer_write(w, bad, 3, false));
   CHECK_ERROR_MENTIONS("not an oxvdb_compression");
   EXPECT_STATUS(OXVDB_STATUS_IO,

@@ -36,7 +36,9 @@
  *   for the life of the process to make this possible.)
  *   Accessors, iterators and cursors refer to their grid: once it is freed their
  *   calls fail with OXVDB_STATUS_FREED_HANDLE; free them with their own *_free.
- *   A file writer refers to the grids added to it in the same way.
+ *   A file writer refers to the grids added to it in the same way (instances
+ *   too: _add_instance_* adds a grid that shares the tree of one added before, as
+ *   OpenVDB's instancing).
  *
  * Rule 3, threads. A function either reads or writes a grid, as its comment says.
  *   - Reads of one grid may run concurrently from many threads.
@@ -47,8 +49,8 @@
  *     reads and may be shared).
  *   - Different grids are independent.
  *   - Every call on a file (oxvdb_file) but _free may run concurrently with
- *     others on it. A file writer is written by _add_grid_* and the setters, and
- *     read by _write, which also reads the grids added to it.
+ *     others on it. A file writer is written by _add_grid_*, _add_instance_* and
+ *     the setters, and read by _write, which also reads the grids added to it.
  *
  * Rule 4, invalidation. Accessors stay valid across every change to their grid:
  *   every change to the grid's tree made other than through the accessor itself
@@ -2853,6 +2855,27 @@ oxvdb_status oxvdb_file_writer_meta_remove(oxvdb_file_writer *writer, const char
 oxvdb_status oxvdb_file_writer_add_grid_f32(oxvdb_file_writer *writer, const oxvdb_grid_f32 *grid);
 
 /**
+ * Adds a grid of `float` values (OpenVDB's FloatGrid) to the writer as an instance of grid
+ * `parent` (its index among the grids added so far, from 0), as the next grid of
+ * the file: OpenVDB's grid instancing. The file stores `grid`'s name, transform
+ * and metadata and, in place of a tree, a reference to `parent`'s, which is
+ * written once: readers (oxvdb's and OpenVDB's) give the instance `parent`'s tree,
+ * and `grid`'s own tree is never read (an empty grid will do). If one of the two
+ * is stored as 16-bit floats and the other is not, the instance is written with a
+ * copy of `parent`'s tree instead, as OpenVDB does. As for
+ * `_add_grid_*`, the writer keeps a reference to `grid`, read at each `_write`.
+ * Fails with OXVDB_STATUS_OUT_OF_RANGE if `parent` is not the index of a grid
+ * added so far, OXVDB_STATUS_INVALID_ARGUMENT if that grid is itself an instance
+ * and OXVDB_STATUS_TYPE_MISMATCH if it holds another value type; nothing is
+ * added then.
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_instance_f32(oxvdb_file_writer *writer,
+                                                const oxvdb_grid_f32 *grid,
+                                                size_t parent);
+
+/**
  * Adds a grid of `double` values (OpenVDB's DoubleGrid) to the writer, as the next grid of the
  * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
  * the grid is never changed): each `_write` writes the grid as it is then. Free
@@ -2862,6 +2885,27 @@ oxvdb_status oxvdb_file_writer_add_grid_f32(oxvdb_file_writer *writer, const oxv
  * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
  */
 oxvdb_status oxvdb_file_writer_add_grid_f64(oxvdb_file_writer *writer, const oxvdb_grid_f64 *grid);
+
+/**
+ * Adds a grid of `double` values (OpenVDB's DoubleGrid) to the writer as an instance of grid
+ * `parent` (its index among the grids added so far, from 0), as the next grid of
+ * the file: OpenVDB's grid instancing. The file stores `grid`'s name, transform
+ * and metadata and, in place of a tree, a reference to `parent`'s, which is
+ * written once: readers (oxvdb's and OpenVDB's) give the instance `parent`'s tree,
+ * and `grid`'s own tree is never read (an empty grid will do). If one of the two
+ * is stored as 16-bit floats and the other is not, the instance is written with a
+ * copy of `parent`'s tree instead, as OpenVDB does. As for
+ * `_add_grid_*`, the writer keeps a reference to `grid`, read at each `_write`.
+ * Fails with OXVDB_STATUS_OUT_OF_RANGE if `parent` is not the index of a grid
+ * added so far, OXVDB_STATUS_INVALID_ARGUMENT if that grid is itself an instance
+ * and OXVDB_STATUS_TYPE_MISMATCH if it holds another value type; nothing is
+ * added then.
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_instance_f64(oxvdb_file_writer *writer,
+                                                const oxvdb_grid_f64 *grid,
+                                                size_t parent);
 
 /**
  * Adds a grid of `int32_t` values (OpenVDB's Int32Grid) to the writer, as the next grid of the
@@ -2875,6 +2919,27 @@ oxvdb_status oxvdb_file_writer_add_grid_f64(oxvdb_file_writer *writer, const oxv
 oxvdb_status oxvdb_file_writer_add_grid_i32(oxvdb_file_writer *writer, const oxvdb_grid_i32 *grid);
 
 /**
+ * Adds a grid of `int32_t` values (OpenVDB's Int32Grid) to the writer as an instance of grid
+ * `parent` (its index among the grids added so far, from 0), as the next grid of
+ * the file: OpenVDB's grid instancing. The file stores `grid`'s name, transform
+ * and metadata and, in place of a tree, a reference to `parent`'s, which is
+ * written once: readers (oxvdb's and OpenVDB's) give the instance `parent`'s tree,
+ * and `grid`'s own tree is never read (an empty grid will do). If one of the two
+ * is stored as 16-bit floats and the other is not, the instance is written with a
+ * copy of `parent`'s tree instead, as OpenVDB does. As for
+ * `_add_grid_*`, the writer keeps a reference to `grid`, read at each `_write`.
+ * Fails with OXVDB_STATUS_OUT_OF_RANGE if `parent` is not the index of a grid
+ * added so far, OXVDB_STATUS_INVALID_ARGUMENT if that grid is itself an instance
+ * and OXVDB_STATUS_TYPE_MISMATCH if it holds another value type; nothing is
+ * added then.
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_instance_i32(oxvdb_file_writer *writer,
+                                                const oxvdb_grid_i32 *grid,
+                                                size_t parent);
+
+/**
  * Adds a grid of `int64_t` values (OpenVDB's Int64Grid) to the writer, as the next grid of the
  * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
  * the grid is never changed): each `_write` writes the grid as it is then. Free
@@ -2884,6 +2949,27 @@ oxvdb_status oxvdb_file_writer_add_grid_i32(oxvdb_file_writer *writer, const oxv
  * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
  */
 oxvdb_status oxvdb_file_writer_add_grid_i64(oxvdb_file_writer *writer, const oxvdb_grid_i64 *grid);
+
+/**
+ * Adds a grid of `int64_t` values (OpenVDB's Int64Grid) to the writer as an instance of grid
+ * `parent` (its index among the grids added so far, from 0), as the next grid of
+ * the file: OpenVDB's grid instancing. The file stores `grid`'s name, transform
+ * and metadata and, in place of a tree, a reference to `parent`'s, which is
+ * written once: readers (oxvdb's and OpenVDB's) give the instance `parent`'s tree,
+ * and `grid`'s own tree is never read (an empty grid will do). If one of the two
+ * is stored as 16-bit floats and the other is not, the instance is written with a
+ * copy of `parent`'s tree instead, as OpenVDB does. As for
+ * `_add_grid_*`, the writer keeps a reference to `grid`, read at each `_write`.
+ * Fails with OXVDB_STATUS_OUT_OF_RANGE if `parent` is not the index of a grid
+ * added so far, OXVDB_STATUS_INVALID_ARGUMENT if that grid is itself an instance
+ * and OXVDB_STATUS_TYPE_MISMATCH if it holds another value type; nothing is
+ * added then.
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_instance_i64(oxvdb_file_writer *writer,
+                                                const oxvdb_grid_i64 *grid,
+                                                size_t parent);
 
 /**
  * Adds a grid of `bool` values (OpenVDB's BoolGrid) to the writer, as the next grid of the
@@ -2898,6 +2984,27 @@ oxvdb_status oxvdb_file_writer_add_grid_bool(oxvdb_file_writer *writer,
                                              const oxvdb_grid_bool *grid);
 
 /**
+ * Adds a grid of `bool` values (OpenVDB's BoolGrid) to the writer as an instance of grid
+ * `parent` (its index among the grids added so far, from 0), as the next grid of
+ * the file: OpenVDB's grid instancing. The file stores `grid`'s name, transform
+ * and metadata and, in place of a tree, a reference to `parent`'s, which is
+ * written once: readers (oxvdb's and OpenVDB's) give the instance `parent`'s tree,
+ * and `grid`'s own tree is never read (an empty grid will do). If one of the two
+ * is stored as 16-bit floats and the other is not, the instance is written with a
+ * copy of `parent`'s tree instead, as OpenVDB does. As for
+ * `_add_grid_*`, the writer keeps a reference to `grid`, read at each `_write`.
+ * Fails with OXVDB_STATUS_OUT_OF_RANGE if `parent` is not the index of a grid
+ * added so far, OXVDB_STATUS_INVALID_ARGUMENT if that grid is itself an instance
+ * and OXVDB_STATUS_TYPE_MISMATCH if it holds another value type; nothing is
+ * added then.
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_instance_bool(oxvdb_file_writer *writer,
+                                                 const oxvdb_grid_bool *grid,
+                                                 size_t parent);
+
+/**
  * Adds a grid of `oxvdb_vec3f` values (OpenVDB's Vec3SGrid) to the writer, as the next grid of the
  * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
  * the grid is never changed): each `_write` writes the grid as it is then. Free
@@ -2910,6 +3017,27 @@ oxvdb_status oxvdb_file_writer_add_grid_vec3f(oxvdb_file_writer *writer,
                                               const oxvdb_grid_vec3f *grid);
 
 /**
+ * Adds a grid of `oxvdb_vec3f` values (OpenVDB's Vec3SGrid) to the writer as an instance of grid
+ * `parent` (its index among the grids added so far, from 0), as the next grid of
+ * the file: OpenVDB's grid instancing. The file stores `grid`'s name, transform
+ * and metadata and, in place of a tree, a reference to `parent`'s, which is
+ * written once: readers (oxvdb's and OpenVDB's) give the instance `parent`'s tree,
+ * and `grid`'s own tree is never read (an empty grid will do). If one of the two
+ * is stored as 16-bit floats and the other is not, the instance is written with a
+ * copy of `parent`'s tree instead, as OpenVDB does. As for
+ * `_add_grid_*`, the writer keeps a reference to `grid`, read at each `_write`.
+ * Fails with OXVDB_STATUS_OUT_OF_RANGE if `parent` is not the index of a grid
+ * added so far, OXVDB_STATUS_INVALID_ARGUMENT if that grid is itself an instance
+ * and OXVDB_STATUS_TYPE_MISMATCH if it holds another value type; nothing is
+ * added then.
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_instance_vec3f(oxvdb_file_writer *writer,
+                                                  const oxvdb_grid_vec3f *grid,
+                                                  size_t parent);
+
+/**
  * Adds a grid of active states only (OpenVDB's MaskGrid) to the writer, as the next grid of the
  * file. The writer keeps a reference to `grid`, not a copy (adding costs nothing;
  * the grid is never changed): each `_write` writes the grid as it is then. Free
@@ -2920,6 +3048,27 @@ oxvdb_status oxvdb_file_writer_add_grid_vec3f(oxvdb_file_writer *writer,
  */
 oxvdb_status oxvdb_file_writer_add_grid_mask(oxvdb_file_writer *writer,
                                              const oxvdb_grid_mask *grid);
+
+/**
+ * Adds a grid of active states only (OpenVDB's MaskGrid) to the writer as an instance of grid
+ * `parent` (its index among the grids added so far, from 0), as the next grid of
+ * the file: OpenVDB's grid instancing. The file stores `grid`'s name, transform
+ * and metadata and, in place of a tree, a reference to `parent`'s, which is
+ * written once: readers (oxvdb's and OpenVDB's) give the instance `parent`'s tree,
+ * and `grid`'s own tree is never read (an empty grid will do). If one of the two
+ * is stored as 16-bit floats and the other is not, the instance is written with a
+ * copy of `parent`'s tree instead, as OpenVDB does. As for
+ * `_add_grid_*`, the writer keeps a reference to `grid`, read at each `_write`.
+ * Fails with OXVDB_STATUS_OUT_OF_RANGE if `parent` is not the index of a grid
+ * added so far, OXVDB_STATUS_INVALID_ARGUMENT if that grid is itself an instance
+ * and OXVDB_STATUS_TYPE_MISMATCH if it holds another value type; nothing is
+ * added then.
+ *
+ * Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+ */
+oxvdb_status oxvdb_file_writer_add_instance_mask(oxvdb_file_writer *writer,
+                                                 const oxvdb_grid_mask *grid,
+                                                 size_t parent);
 
 /**
  * Writes the grids added so far (in order; repeated names get OpenVDB's unique forms)

@@ -10,7 +10,7 @@ use oxvdb::io::{
     FileWriter, GridRef, MapType, RawValue, VdbReader, WriteOptions,
 };
 use oxvdb::math::Coord;
-use oxvdb::tree::{Grid, MetaMap, ValueWrite};
+use oxvdb::tree::{Grid, MetaMap, MetaValue, ValueWrite};
 use proptest::prelude::*;
 
 fn options(compression: Compression, active_mask: bool, half: bool) -> WriteOptions {
@@ -165,6 +165,12 @@ fn instances_share_the_parent_tree() {
         "no instance of an instance"
     );
     assert!(w.add_instance(&b, 9).is_err());
+    // An instance stored as half floats where its parent is not is written whole, with
+    // a copy of the parent's tree (its own, empty here, is never read).
+    let mut e = Grid::<f32>::new(0.0);
+    e.name = "half copy".into();
+    let ih = w.add_instance(&e, pa).unwrap();
+    w.set_half(ih, true).unwrap();
     let mut out = std::io::Cursor::new(Vec::new());
     w.write(&mut out).unwrap();
     let bytes = out.into_inner();
@@ -189,6 +195,20 @@ fn instances_share_the_parent_tree() {
         panic!()
     };
     assert_eq!(t.tree.active_voxel_count(), a.tree.active_voxel_count());
+    assert!(!r.grids()[ih].is_instance() && r.grids()[ih].half_float);
+    let AnyGrid::Float(h) = r.read_grid(ih).unwrap() else {
+        panic!()
+    };
+    assert_eq!(h.name, "half copy");
+    assert_eq!(h.tree.active_voxel_count(), a.tree.active_voxel_count());
+    assert_eq!(
+        h.metadata.get("file_voxel_count"),
+        Some(&MetaValue::Int64(a.tree.active_voxel_count() as i64)),
+        "statistics of the tree written"
+    );
+    for v in a.tree.iter_value_on().filter(|v| v.level == 0) {
+        assert_eq!(h.tree.get_value(v.coord), v.value.truncate_half());
+    }
 }
 
 #[test]

@@ -11,6 +11,10 @@
  *                                 metadata to OUT with CODEC (none, zip or blosc) and
  *                                 no added statistics; `half` marks float and vec3s
  *                                 grids to be stored as 16-bit floats
+ *   io_capi instance OUT          writes OUT (blosc) with a float grid "density", an
+ *                                 int32 grid "labels" and an instance of each
+ *                                 ("density_instance", "labels_instance": own
+ *                                 transforms and metadata, no voxels of their own)
  */
 #include <inttypes.h>
 #include <stdint.h>
@@ -260,10 +264,54 @@ static int copy(const char *in, const char *out, const char *codec_name, bool ha
   return 0;
 }
 
+static int instance(const char *out) {
+  oxvdb_file_writer *w = NULL;
+  oxvdb_grid_f32 *d = NULL, *di = NULL;
+  oxvdb_grid_i32 *l = NULL, *li = NULL;
+  oxvdb_coord c;
+  int i;
+  TRY(oxvdb_grid_f32_new(0.5f, &d));
+  TRY(oxvdb_grid_i32_new(-1, &l));
+  for (i = 0; i < 300; i++) {
+    c.x = i * 7 - 900;
+    c.y = (i % 13) * 11;
+    c.z = i * i % 517 - 200;
+    TRY(oxvdb_grid_f32_set(d, c, (float)i * 0.125f));
+    TRY(oxvdb_grid_i32_set(l, c, i * 3 - 100));
+  }
+  c.x = c.y = c.z = 4096;
+  TRY(oxvdb_grid_f32_add_tile(d, 1, c, 2.0f, true));
+  TRY(oxvdb_grid_f32_set_name(d, "density"));
+  TRY(oxvdb_grid_i32_set_name(l, "labels"));
+  TRY(oxvdb_grid_f32_new(0.0f, &di));
+  TRY(oxvdb_grid_f32_set_name(di, "density_instance"));
+  TRY(oxvdb_grid_f32_meta_set_string(di, "note", "instance"));
+  {
+    oxvdb_vec3d s = {2.0, 2.0, 2.0}, t = {1.0, -2.0, 3.0};
+    TRY(oxvdb_grid_f32_set_scale_translation(di, s, t));
+  }
+  TRY(oxvdb_grid_i32_new(0, &li));
+  TRY(oxvdb_grid_i32_set_name(li, "labels_instance"));
+  TRY(oxvdb_grid_i32_meta_set_int64(li, "which", 3));
+  TRY(oxvdb_file_writer_new(&w));
+  TRY(oxvdb_file_writer_add_grid_f32(w, d));
+  TRY(oxvdb_file_writer_add_grid_i32(w, l));
+  TRY(oxvdb_file_writer_add_instance_f32(w, di, 0));
+  TRY(oxvdb_file_writer_add_instance_i32(w, li, 1));
+  TRY(oxvdb_file_writer_write(w, out, OXVDB_COMPRESSION_BLOSC, false));
+  TRY(oxvdb_file_writer_free(w));
+  TRY(oxvdb_grid_f32_free(d));
+  TRY(oxvdb_grid_f32_free(di));
+  TRY(oxvdb_grid_i32_free(l));
+  TRY(oxvdb_grid_i32_free(li));
+  return 0;
+}
+
 int main(int argc, char **argv) {
   if (argc == 3 && !strcmp(argv[1], "list")) return list(argv[2]);
+  if (argc == 3 && !strcmp(argv[1], "instance")) return instance(argv[2]);
   if ((argc == 5 || (argc == 6 && !strcmp(argv[5], "half"))) && !strcmp(argv[1], "copy"))
     return copy(argv[2], argv[3], argv[4], argc == 6);
-  fprintf(stderr, "usage: io_capi list FILE | copy IN OUT none|zip|blosc [half]\n");
+  fprintf(stderr, "usage: io_capi list FILE | copy IN OUT none|zip|blosc [half] | instance OUT\n");
   return 2;
 }

@@ -7,6 +7,8 @@
 //                              floats and no added metadata: what a --half copy must hold
 //   io_check list FILE         what `io_capi list FILE` must print through the C API
 //                              (grids by name, then in file order)
+//   io_check tree FILE NAME    the tree of grid NAME as `dump` prints it, read alone
+//                              with io::File::readGrid (an instance: its parent's tree)
 #include <openvdb/openvdb.h>
 
 #include <algorithm>
@@ -367,6 +369,20 @@ int halfref(const char* in, const char* out)
 
 }  // namespace
 
+int tree(const char* path, const char* name)
+{
+    io::File f(path);
+    f.open(false);
+    GridBase::Ptr g = f.readGrid(name);
+    if (!(tryDump<FloatGrid>(g) || tryDump<DoubleGrid>(g) || tryDump<Int32Grid>(g)
+        || tryDump<Int64Grid>(g) || tryDump<BoolGrid>(g) || tryDump<Vec3SGrid>(g)
+        || tryDump<MaskGrid>(g))) {
+        std::printf("unsupported %s\n", g->type().c_str());
+        return 1;
+    }
+    return 0;
+}
+
 int main(int argc, char** argv)
 {
     initialize();
@@ -375,10 +391,11 @@ int main(int argc, char** argv)
         if (argc == 3 && !std::strcmp(argv[1], "json")) return json(argv[2]);
         if (argc == 4 && !std::strcmp(argv[1], "halfref")) return halfref(argv[2], argv[3]);
         if (argc == 3 && !std::strcmp(argv[1], "list")) return list(argv[2]);
+        if (argc == 4 && !std::strcmp(argv[1], "tree")) return tree(argv[2], argv[3]);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "io_check: %s: %s\n", argv[2], e.what());
         return 1;
     }
-    std::fprintf(stderr, "usage: io_check dump FILE | json FILE | halfref IN OUT | list FILE\n");
+    std::fprintf(stderr, "usage: io_check dump FILE | json FILE | halfref IN OUT | list FILE | tree FILE NAME\n");
     return 2;
 }

@@ -16,6 +16,9 @@
 #    reads it, and its copies of each file (grids read by index and name, written with
 #    every codec, and with 16-bit floats) must read in OpenVDB as the original (as
 #    OpenVDB's own half-float rewrite): values, states, tiles, metadata, transforms.
+# 5. Instances written through the C API: OpenVDB shares each parent's tree with its
+#    instance (getGrids), reads each instance alone with its parent's tree (readGrid),
+#    reads the file as oxvdb does, and vdb_print accepts it.
 set -u
 B=$1
 : "${OXVDB:?}" "${IO_GEN:?}" "${IO_CHECK:?}" "${IO_CAPI:?}" "${CARGO:=cargo}"
@@ -127,6 +130,22 @@ for f in "$files"/*.vdb; do
     "$IO_CHECK" dump "$o" > "$o.dump" 2>&1
     same "$out/$n.halfref" "$o.dump" "OpenVDB reads the C API's half copy of $n as its own"
 done
+o=$out/capi_instance.vdb
+run "$IO_CAPI" instance "$o"
+"$IO_CHECK" dump "$o" > "$o.dump" 2>&1
+"$OXVDB" dump "$o" > "$o.ox" 2>&1
+same "$o.dump" "$o.ox" "OpenVDB reads the C API's instances as oxvdb does"
+grep '^grid ' "$o.dump" > "$o.grids"
+printf '%s\n' "grid 0 density float half=0 tree=0" "grid 1 density_instance float half=0 tree=0" \
+    "grid 2 labels int32 half=0 tree=2" "grid 3 labels_instance int32 half=0 tree=2" > "$o.expect"
+same "$o.expect" "$o.grids" "OpenVDB shares each parent's tree with its C API instance"
+for g in density labels; do
+    if "$IO_CHECK" tree "$o" "$g" > "$o.$g" 2>&1 &&
+        "$IO_CHECK" tree "$o" "${g}_instance" > "$o.${g}_instance" 2>&1; then
+        same "$o.$g" "$o.${g}_instance" "OpenVDB's readGrid gives ${g}_instance the tree of $g"
+    else fail "OpenVDB's readGrid of $g and ${g}_instance"; fi
+done
+run vdb_print -l "$o"
 printf 'not a vdb' > "$out/bad.vdb"
 if "$IO_CAPI" list "$out/bad.vdb" 2> "$out/bad.err" || ! grep -q "OXVDB_STATUS_CORRUPT_FILE" "$out/bad.err"; then
     fail "the C API rejects a bad file"

@@ -652,6 +652,123 @@ fn failures_have_statuses() {
     std::fs::remove_file(path).unwrap();
 }
 
+/// Instances: a grid added as an instance of another is stored as a reference to its
+/// tree and reads back with that tree and its own name, transform and metadata; bad
+/// parents fail with their statuses; an instance stored at another precision than its
+/// parent gets a copy of the parent's tree.
+#[test]
+fn instances_share_their_parent_tree() {
+    let grids = Grids::new();
+    let w = grids.writer();
+    let (path, cpath) = temp("instance.vdb");
+    // SAFETY: live handles (or handles of the wrong type, as under test), valid pointers.
+    unsafe {
+        let mut inst = ptr::null_mut();
+        ok(oxvdb_grid_f32_new(0.5, &mut inst));
+        ok(oxvdb_grid_f32_set_name(inst, c"density instance".as_ptr()));
+        ok(oxvdb_grid_f32_set_scale_translation(
+            inst,
+            oxvdb_vec3d {
+                x: 2.0,
+                y: 2.0,
+                z: 2.0,
+            },
+            oxvdb_vec3d {
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+            },
+        ));
+        ok(oxvdb_grid_f32_meta_set_string(
+            inst,
+            c"note".as_ptr(),
+            c"instance".as_ptr(),
+        ));
+        ok(oxvdb_file_writer_add_instance_f32(w, inst, 0));
+        ok(oxvdb_file_writer_add_instance_mask(w, grids.mask, 6));
+        let fails = [
+            (
+                8,
+                OXVDB_STATUS_INVALID_ARGUMENT,
+                "parent 8 is itself an instance",
+            ),
+            (
+                9,
+                OXVDB_STATUS_OUT_OF_RANGE,
+                "parent 9: the writer holds 9 grids",
+            ),
+            (
+                1,
+                OXVDB_STATUS_TYPE_MISMATCH,
+                "parent 1 holds double values, the instance float",
+            ),
+        ];
+        for (parent, status, message) in fails {
+            assert_eq!(oxvdb_file_writer_add_instance_f32(w, inst, parent), status);
+            assert!(last_error().contains(message), "{}", last_error());
+        }
+        assert_eq!(
+            oxvdb_file_writer_add_instance_f32(w, ptr::null(), 0),
+            OXVDB_STATUS_NULL_POINTER
+        );
+        assert_eq!(
+            oxvdb_file_writer_add_instance_f64(w, grids.f32.cast(), 1),
+            OXVDB_STATUS_WRONG_HANDLE_TYPE
+        );
+        ok(oxvdb_file_writer_write(w, cpath.as_ptr(), 2, false));
+
+        let r = crate::io::VdbReader::open(&path).unwrap();
+        let d = &r.grids()[7];
+        assert!(d.is_instance() && d.instance_parent == "density" && d.block_pos == 0);
+        assert_eq!(r.grids().len(), 9);
+        let f = open(&cpath);
+        let mut back = ptr::null_mut();
+        ok(oxvdb_file_read_grid_f32(f, 7, &mut back));
+        let (a, i, b) = (
+            body_ref(grids.f32, "a").unwrap(),
+            body_ref(inst, "i").unwrap(),
+            body_ref(back, "b").unwrap(),
+        );
+        assert!(b.grid.tree == a.grid.tree, "the parent's tree");
+        assert!(i.grid.tree != a.grid.tree);
+        assert_eq!(b.grid.name, "density instance");
+        assert_eq!(b.grid.transform, i.grid.transform);
+        assert_eq!(b.grid.metadata.get_str("note"), Some("instance"));
+        ok(oxvdb_grid_f32_free(back));
+        ok(oxvdb_file_free(f));
+
+        // Another precision: the instance holds a copy of the parent's tree.
+        let mut w2 = ptr::null_mut();
+        ok(oxvdb_file_writer_new(&mut w2));
+        ok(oxvdb_file_writer_add_grid_f32(w2, grids.f32));
+        ok(oxvdb_file_writer_add_instance_f32(w2, inst, 0));
+        ok(oxvdb_grid_f32_meta_set_bool(
+            inst,
+            c"is_saved_as_half_float".as_ptr(),
+            true,
+        ));
+        ok(oxvdb_file_writer_write(w2, cpath.as_ptr(), 1, false));
+        let r = crate::io::VdbReader::open(&path).unwrap();
+        assert!(!r.grids()[1].is_instance() && r.grids()[1].half_float);
+        let f = open(&cpath);
+        ok(oxvdb_file_read_grid_f32(f, 1, &mut back));
+        let (a, b) = (
+            body_ref(grids.f32, "a").unwrap(),
+            body_ref(back, "b").unwrap(),
+        );
+        // The density grid's values are exact in 16 bits.
+        assert!(b.grid.tree == a.grid.tree);
+        assert_eq!(b.grid.name, "density instance");
+        ok(oxvdb_grid_f32_free(back));
+        ok(oxvdb_file_free(f));
+        ok(oxvdb_file_writer_free(w2));
+        ok(oxvdb_file_writer_free(w));
+        ok(oxvdb_grid_f32_free(inst));
+    }
+    grids.free();
+    std::fs::remove_file(path).unwrap();
+}
+
 /// Half floats: values come back rounded to 16 bits; full precision stays exact.
 #[test]
 fn half_floats_round() {

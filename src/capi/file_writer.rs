@@ -3,11 +3,14 @@
 
 use std::ffi::c_char;
 
-use crate::io::{Compression, FileWriter, GridRef, WriteOptions};
+use crate::io::{Compression, FileWriter, GridRef, ValueType, WriteOptions};
 use crate::tree::{Grid, MetaMap};
 
 use super::boundary::{Out, boundary, utf8};
-use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, OXVDB_STATUS_NOT_FOUND, oxvdb_status};
+use super::error::{
+    Error, OXVDB_STATUS_INVALID_ARGUMENT, OXVDB_STATUS_INVALID_ENUM, OXVDB_STATUS_NOT_FOUND,
+    OXVDB_STATUS_OUT_OF_RANGE, OXVDB_STATUS_TYPE_MISMATCH, oxvdb_status,
+};
 use super::file::oxvdb_file;
 use super::grid::GridBody;
 use super::handle::{FILE_WRITER, Link, UNTYPED, body_mut, body_ref, free, new_handle, tag};
@@ -79,14 +82,64 @@ where
     }
 }
 
+/// One grid of a writer: a link to its handle, its value type, and for an instance the
+/// index of the grid whose tree it shares.
+struct Entry {
+    grid: Box<dyn Added>,
+    value_type: ValueType,
+    parent: Option<usize>,
+}
+
 /// What a writer handle owns. The grids are held as links to their handles, not copies:
 /// adding a grid costs nothing, `_write` reads each grid as it is at that moment, and a
 /// grid freed in between is detected by its handle's tag (headers are never freed)
 /// instead of being read after its free.
 pub(crate) struct WriterBody {
-    grids: Vec<Box<dyn Added>>,
+    grids: Vec<Entry>,
     metadata: MetaMap,
     grid_stats: bool,
+}
+
+impl WriterBody {
+    /// Adds a grid, as an instance of grid `parent` if given: an earlier grid that is
+    /// not an instance itself and holds the same value type.
+    fn add(
+        &mut self,
+        grid: Box<dyn Added>,
+        value_type: ValueType,
+        parent: Option<usize>,
+    ) -> Result<(), Error> {
+        if let Some(p) = parent {
+            let count = self.grids.len();
+            let target = self.grids.get(p).ok_or_else(|| {
+                Error::new(
+                    OXVDB_STATUS_OUT_OF_RANGE,
+                    format!("parent {p}: the writer holds {count} grids"),
+                )
+            })?;
+            if target.parent.is_some() {
+                return Err(Error::new(
+                    OXVDB_STATUS_INVALID_ARGUMENT,
+                    format!("parent {p} is itself an instance"),
+                ));
+            }
+            if target.value_type != value_type {
+                return Err(Error::new(
+                    OXVDB_STATUS_TYPE_MISMATCH,
+                    format!(
+                        "parent {p} holds {} values, the instance {value_type}",
+                        target.value_type
+                    ),
+                ));
+            }
+        }
+        self.grids.push(Entry {
+            grid,
+            value_type,
+            parent,
+        });
+        Ok(())
+    }
 }
 
 /// Runs `f` on the file metadata of a writer handle, checked, borrowed exclusively.
@@ -197,9 +250,38 @@ macro_rules! writer_add_api {
         ) -> oxvdb_status {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                let (mut w, _) = unsafe { (body_mut(writer, "writer")?, body_ref(grid, "grid")?) };
-                w.grids.push(Box::new(Link::new(grid)));
-                Ok(())
+                let (mut w, g) = unsafe { (body_mut(writer, "writer")?, body_ref(grid, "grid")?) };
+                let value_type = GridRef::from(&g.grid).value_type();
+                w.add(Box::new(Link::new(grid)), value_type, None)
+            })
+        }
+
+        #[doc = concat!(" Adds a grid of ", $what, " to the writer as an instance of grid")]
+        /// `parent` (its index among the grids added so far, from 0), as the next grid of
+        /// the file: OpenVDB's grid instancing. The file stores `grid`'s name, transform
+        /// and metadata and, in place of a tree, a reference to `parent`'s, which is
+        /// written once: readers (oxvdb's and OpenVDB's) give the instance `parent`'s tree,
+        /// and `grid`'s own tree is never read (an empty grid will do). If one of the two
+        /// is stored as 16-bit floats and the other is not, the instance is written with a
+        /// copy of `parent`'s tree instead, as OpenVDB does. As for
+        /// `_add_grid_*`, the writer keeps a reference to `grid`, read at each `_write`.
+        /// Fails with OXVDB_STATUS_OUT_OF_RANGE if `parent` is not the index of a grid
+        /// added so far, OXVDB_STATUS_INVALID_ARGUMENT if that grid is itself an instance
+        /// and OXVDB_STATUS_TYPE_MISMATCH if it holds another value type; nothing is
+        /// added then.
+        ///
+        /// Ownership: `grid` stays the caller's. Threads: writes `writer`, reads `grid`.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_file_writer_add_instance_ $s>](
+            writer: *mut oxvdb_file_writer,
+            grid: *const super::grid::[<oxvdb_grid_ $s>],
+            parent: usize,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut w, g) = unsafe { (body_mut(writer, "writer")?, body_ref(grid, "grid")?) };
+                let value_type = GridRef::from(&g.grid).value_type();
+                w.add(Box::new(Link::new(grid)), value_type, Some(parent))
             })
         }
     }};
@@ -240,15 +322,23 @@ pub unsafe extern "C" fn oxvdb_file_writer_write(
         };
         let mut file = FileWriter::new(options);
         file.set_metadata(w.metadata.clone());
-        for (i, g) in w.grids.iter().enumerate() {
+        for (i, e) in w.grids.iter().enumerate() {
             // SAFETY: header rule 3: nothing writes the added grids during the call.
-            let grid = unsafe { g.grid() }.map_err(|e| {
+            let grid = unsafe { e.grid.grid() }.map_err(|e| {
                 Error::new(
                     e.status,
                     format!("grid {i} added to the writer: {}", e.message),
                 )
             })?;
-            file.add(grid);
+            match e.parent {
+                // Checked when the instance was added.
+                Some(p) => {
+                    file.add_instance(grid, p)?;
+                }
+                None => {
+                    file.add(grid);
+                }
+            }
         }
         file.write_file(path).map_err(|e| {
             let e = Error::from(e);

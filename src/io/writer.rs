@@ -144,7 +144,7 @@ impl<'a> FileWriter<'a> {
     /// its metadata and transform are written, and readers give it the parent's tree
     /// (its own tree is not looked at). The parent must be an earlier, non-instance grid
     /// of the same value type; if the two differ in half-float storage, the grid is
-    /// written whole instead, as OpenVDB does.
+    /// written whole instead, with a copy of the parent's tree, as OpenVDB does.
     pub fn add_instance(&mut self, grid: impl Into<GridRef<'a>>, parent: usize) -> Result<usize> {
         let grid = grid.into();
         let p = self.entries.get(parent).ok_or_else(|| {
@@ -236,10 +236,12 @@ impl<'a> FileWriter<'a> {
         }
     }
 
-    /// The metadata written for grid `e`.
+    /// The metadata written for grid `e`, whose tree is that of `tree` (with statistics
+    /// of that tree unless `instance`).
     fn grid_metadata(
         &self,
         e: &Entry<'_>,
+        tree: GridRef<'_>,
         half: bool,
         flags: u32,
         instance: bool,
@@ -258,14 +260,14 @@ impl<'a> FileWriter<'a> {
             }
         }
         if self.options.grid_stats && !instance {
-            let bbox = g.active_bbox();
+            let bbox = tree.active_bbox();
             let to_v = |c: Coord| IVec3::new(c.x, c.y, c.z);
             meta.insert("file_bbox_min", to_v(bbox.map_or(Coord::MAX, |b| b.min)));
             meta.insert("file_bbox_max", to_v(bbox.map_or(Coord::MIN, |b| b.max)));
-            meta.insert("file_mem_bytes", MetaValue::Int64(g.mem_usage() as i64));
+            meta.insert("file_mem_bytes", MetaValue::Int64(tree.mem_usage() as i64));
             meta.insert(
                 "file_voxel_count",
-                MetaValue::Int64(g.active_voxel_count() as i64),
+                MetaValue::Int64(tree.active_voxel_count() as i64),
             );
             meta.insert("file_compression", flags_to_string(flags));
         }
@@ -294,6 +296,8 @@ impl<'a> FileWriter<'a> {
             let half = halves[i];
             let flags = e.flags.unwrap_or(default_flags);
             let parent = e.parent.filter(|&p| halves[p] == half);
+            // An instance written whole holds its parent's tree.
+            let tree = e.parent.map_or(e.grid, |p| self.entries[p].grid);
             let tree_type = with_grid!(GridRef, e.grid, g => tree_type_of(&g.tree));
             let mut d = GridDescriptor {
                 name: e.grid.name().to_owned(),
@@ -316,7 +320,7 @@ impl<'a> FileWriter<'a> {
             put_u32(&mut body, flags);
             write_meta_map(
                 &mut body,
-                &self.grid_metadata(e, half, flags, parent.is_some())?,
+                &self.grid_metadata(e, tree, half, flags, parent.is_some())?,
             );
             let t = e.grid.transform();
             let map = e
@@ -335,7 +339,7 @@ impl<'a> FileWriter<'a> {
                         });
                     }
                 };
-                d.block_pos = with_grid!(GridRef, e.grid, g => {
+                d.block_pos = with_grid!(GridRef, tree, g => {
                     write_tree(w, &mut body, &g.tree, flags, half, &progress)?
                 });
             } else {
