@@ -369,7 +369,7 @@ int halfref(const char* in, const char* out)
 
 }  // namespace
 
-int tree(const char* path, const char* name)
+int readTree(const char* path, const char* name)
 {
     io::File f(path);
     f.open(false);
@@ -391,7 +391,7 @@ int main(int argc, char** argv)
         if (argc == 3 && !std::strcmp(argv[1], "json")) return json(argv[2]);
         if (argc == 4 && !std::strcmp(argv[1], "halfref")) return halfref(argv[2], argv[3]);
         if (argc == 3 && !std::strcmp(argv[1], "list")) return list(argv[2]);
-        if (argc == 4 && !std::strcmp(argv[1], "tree")) return tree(argv[2], argv[3]);
+        if (argc == 4 && !std::strcmp(argv[1], "tree")) return readTree(argv[2], argv[3]);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "io_check: %s: %s\n", argv[2], e.what());
         return 1;
