@@ -83,6 +83,7 @@ fn panic_message(payload: &(dyn Any + Send)) -> &str {
 }
 
 #[cold]
+#[inline(never)]
 pub(crate) fn null(name: &str) -> Error {
     Error::new(
         OXVDB_STATUS_NULL_POINTER,

@@ -136,15 +136,22 @@ pub(crate) unsafe fn check<'a, B>(
         return Err(tag_error(found, tag, name));
     }
     if !poisoned_ok && header.poisoned.load(Ordering::Relaxed) {
-        return Err(Error::new(
-            OXVDB_STATUS_POISONED,
-            format!(
-                "argument `{name}`: an earlier call panicked while changing this handle; only _free may be called on it"
-            ),
-        ));
+        return Err(poisoned_error(name));
     }
     // SAFETY: the tag says the header belongs to a live `Handle<B>`.
     Ok(unsafe { &*ptr })
+}
+
+/// The error for a poisoned handle (out of line: every call's fast path checks for it).
+#[cold]
+#[inline(never)]
+fn poisoned_error(name: &str) -> Error {
+    Error::new(
+        OXVDB_STATUS_POISONED,
+        format!(
+            "argument `{name}`: an earlier call panicked while changing this handle; only _free may be called on it"
+        ),
+    )
 }
 
 #[cold]
