@@ -267,6 +267,101 @@ typedef uint32_t oxvdb_meta_type;
 #endif // __cplusplus
 
 /**
+ * A CSG operation on two level sets (argument `op` of `oxvdb_grid_f32_csg` ...).
+ */
+enum oxvdb_csg_op
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Inside either grid: `min(a, b)`.
+   */
+  OXVDB_CSG_UNION = 0,
+  /**
+   * Inside both grids: `max(a, b)`.
+   */
+  OXVDB_CSG_INTERSECTION = 1,
+  /**
+   * Inside `a` and outside `b`: `max(a, -b)`.
+   */
+  OXVDB_CSG_DIFFERENCE = 2,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_csg_op oxvdb_csg_op;
+#else
+typedef uint32_t oxvdb_csg_op;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * A composite of two grids (argument `op` of `oxvdb_grid_f32_composite` ...).
+ */
+enum oxvdb_composite_op
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * The larger value (vectors: the longer one), OpenVDB's compMax.
+   */
+  OXVDB_COMPOSITE_MAX = 0,
+  /**
+   * The smaller value (vectors: the shorter one), compMin.
+   */
+  OXVDB_COMPOSITE_MIN = 1,
+  /**
+   * The sum (bool: or; integers wrap), compSum.
+   */
+  OXVDB_COMPOSITE_SUM = 2,
+  /**
+   * The product (vectors per component; bool: and; integers wrap), compMul.
+   */
+  OXVDB_COMPOSITE_MUL = 3,
+  /**
+   * `b`'s active values written over `a`, compReplace.
+   */
+  OXVDB_COMPOSITE_REPLACE = 4,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_composite_op oxvdb_composite_op;
+#else
+typedef uint32_t oxvdb_composite_op;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * A topology boolean (argument `op` of `oxvdb_grid_f32_topology_f32` ...).
+ */
+enum oxvdb_topology_op
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Active where either grid is active.
+   */
+  OXVDB_TOPOLOGY_UNION = 0,
+  /**
+   * Active where both grids are active.
+   */
+  OXVDB_TOPOLOGY_INTERSECTION = 1,
+  /**
+   * Active where `a` is active and `b` is not.
+   */
+  OXVDB_TOPOLOGY_DIFFERENCE = 2,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_topology_op oxvdb_topology_op;
+#else
+typedef uint32_t oxvdb_topology_op;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A cached accessor of an `oxvdb_grid_bool`: remembers the nodes
  * of its last lookup so that nearby lookups skip the root (OpenVDB's
  * ValueAccessor).
@@ -1782,6 +1877,142 @@ oxvdb_status oxvdb_accessor_mask_set_batch(oxvdb_accessor_mask *accessor,
  * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
  */
 oxvdb_status oxvdb_accessor_mask_clear(oxvdb_accessor_mask *accessor);
+
+/**
+ * Combines `b` into `a` in place (`op`, an `oxvdb_composite_op`). Max, min, sum
+ * and product combine every value and tile of `a` with `b`'s at the same place
+ * (OpenVDB's combineExtended, no pruning): the result is active where either
+ * grid is, and the backgrounds combine too. Replace makes the active set the
+ * union of both and writes `b`'s active values (tiles as tiles) over `a`'s.
+ * `b` is left unchanged and may be `a` itself. Frees nodes of `a` (its
+ * accessors forget their caches; iterators and cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f32_composite(oxvdb_grid_f32 *a, const oxvdb_grid_f32 *b, uint32_t op);
+
+/**
+ * Combines `b` into `a` in place (`op`, an `oxvdb_composite_op`). Max, min, sum
+ * and product combine every value and tile of `a` with `b`'s at the same place
+ * (OpenVDB's combineExtended, no pruning): the result is active where either
+ * grid is, and the backgrounds combine too. Replace makes the active set the
+ * union of both and writes `b`'s active values (tiles as tiles) over `a`'s.
+ * `b` is left unchanged and may be `a` itself. Frees nodes of `a` (its
+ * accessors forget their caches; iterators and cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f64_composite(oxvdb_grid_f64 *a, const oxvdb_grid_f64 *b, uint32_t op);
+
+/**
+ * Combines `b` into `a` in place (`op`, an `oxvdb_composite_op`). Max, min, sum
+ * and product combine every value and tile of `a` with `b`'s at the same place
+ * (OpenVDB's combineExtended, no pruning): the result is active where either
+ * grid is, and the backgrounds combine too. Replace makes the active set the
+ * union of both and writes `b`'s active values (tiles as tiles) over `a`'s.
+ * `b` is left unchanged and may be `a` itself. Frees nodes of `a` (its
+ * accessors forget their caches; iterators and cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i32_composite(oxvdb_grid_i32 *a, const oxvdb_grid_i32 *b, uint32_t op);
+
+/**
+ * Combines `b` into `a` in place (`op`, an `oxvdb_composite_op`). Max, min, sum
+ * and product combine every value and tile of `a` with `b`'s at the same place
+ * (OpenVDB's combineExtended, no pruning): the result is active where either
+ * grid is, and the backgrounds combine too. Replace makes the active set the
+ * union of both and writes `b`'s active values (tiles as tiles) over `a`'s.
+ * `b` is left unchanged and may be `a` itself. Frees nodes of `a` (its
+ * accessors forget their caches; iterators and cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i64_composite(oxvdb_grid_i64 *a, const oxvdb_grid_i64 *b, uint32_t op);
+
+/**
+ * Combines `b` into `a` in place (`op`, an `oxvdb_composite_op`). Max, min, sum
+ * and product combine every value and tile of `a` with `b`'s at the same place
+ * (OpenVDB's combineExtended, no pruning): the result is active where either
+ * grid is, and the backgrounds combine too. Replace makes the active set the
+ * union of both and writes `b`'s active values (tiles as tiles) over `a`'s.
+ * `b` is left unchanged and may be `a` itself. Frees nodes of `a` (its
+ * accessors forget their caches; iterators and cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_bool_composite(oxvdb_grid_bool *a, const oxvdb_grid_bool *b, uint32_t op);
+
+/**
+ * Combines `b` into `a` in place (`op`, an `oxvdb_composite_op`). Max, min, sum
+ * and product combine every value and tile of `a` with `b`'s at the same place
+ * (OpenVDB's combineExtended, no pruning): the result is active where either
+ * grid is, and the backgrounds combine too. Replace makes the active set the
+ * union of both and writes `b`'s active values (tiles as tiles) over `a`'s.
+ * `b` is left unchanged and may be `a` itself. Frees nodes of `a` (its
+ * accessors forget their caches; iterators and cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_vec3f_composite(oxvdb_grid_vec3f *a,
+                                        const oxvdb_grid_vec3f *b,
+                                        uint32_t op);
+
+/**
+ * Combines level set `b` into level set `a` in place (`op`, an `oxvdb_csg_op`),
+ * as OpenVDB's csgUnion / csgIntersection / csgDifference with pruning: where
+ * one grid's tile decides a region, the other's nodes there are dropped or
+ * copied whole; voxels are compared only where both grids have leaves; the
+ * result is pruned to inactive +-background tiles. Works in index space (the
+ * transforms are not compared); `b` is left unchanged and may be `a` itself.
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT if a background is not positive (no
+ * level set) and OXVDB_STATUS_INVALID_ENUM for an unknown `op`. Frees nodes of
+ * `a` (its accessors forget their caches; iterators and cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f32_csg(oxvdb_grid_f32 *a, const oxvdb_grid_f32 *b, uint32_t op);
+
+/**
+ * A new grid holding `a op b` (`op`, an `oxvdb_csg_op`) with `a`'s transform,
+ * name and metadata: what `oxvdb_grid_..._csg` would leave in a copy of `a`.
+ * Fails as that function does.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `a` and `b`.
+ */
+oxvdb_status oxvdb_grid_f32_csg_copy(const oxvdb_grid_f32 *a,
+                                     const oxvdb_grid_f32 *b,
+                                     uint32_t op,
+                                     oxvdb_grid_f32 **grid_out);
+
+/**
+ * Combines level set `b` into level set `a` in place (`op`, an `oxvdb_csg_op`),
+ * as OpenVDB's csgUnion / csgIntersection / csgDifference with pruning: where
+ * one grid's tile decides a region, the other's nodes there are dropped or
+ * copied whole; voxels are compared only where both grids have leaves; the
+ * result is pruned to inactive +-background tiles. Works in index space (the
+ * transforms are not compared); `b` is left unchanged and may be `a` itself.
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT if a background is not positive (no
+ * level set) and OXVDB_STATUS_INVALID_ENUM for an unknown `op`. Frees nodes of
+ * `a` (its accessors forget their caches; iterators and cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f64_csg(oxvdb_grid_f64 *a, const oxvdb_grid_f64 *b, uint32_t op);
+
+/**
+ * A new grid holding `a op b` (`op`, an `oxvdb_csg_op`) with `a`'s transform,
+ * name and metadata: what `oxvdb_grid_..._csg` would leave in a copy of `a`.
+ * Fails as that function does.
+ *
+ * Ownership: `*grid_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `a` and `b`.
+ */
+oxvdb_status oxvdb_grid_f64_csg_copy(const oxvdb_grid_f64 *a,
+                                     const oxvdb_grid_f64 *b,
+                                     uint32_t op,
+                                     oxvdb_grid_f64 **grid_out);
 
 /**
  * The message of the most recent failed call on the calling thread ("" if none failed
@@ -5503,6 +5734,692 @@ oxvdb_status oxvdb_grid_mask_meta_key_at(const oxvdb_grid_mask *grid,
                                          char *buf,
                                          size_t capacity,
                                          size_t *len_out);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f32_topology_f32(oxvdb_grid_f32 *a,
+                                         const oxvdb_grid_f32 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f32_topology_f64(oxvdb_grid_f32 *a,
+                                         const oxvdb_grid_f64 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f32_topology_i32(oxvdb_grid_f32 *a,
+                                         const oxvdb_grid_i32 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f32_topology_i64(oxvdb_grid_f32 *a,
+                                         const oxvdb_grid_i64 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a bool grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f32_topology_bool(oxvdb_grid_f32 *a,
+                                          const oxvdb_grid_bool *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a vec3f grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f32_topology_vec3f(oxvdb_grid_f32 *a,
+                                           const oxvdb_grid_vec3f *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a mask grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f32_topology_mask(oxvdb_grid_f32 *a,
+                                          const oxvdb_grid_mask *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f64_topology_f32(oxvdb_grid_f64 *a,
+                                         const oxvdb_grid_f32 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f64_topology_f64(oxvdb_grid_f64 *a,
+                                         const oxvdb_grid_f64 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f64_topology_i32(oxvdb_grid_f64 *a,
+                                         const oxvdb_grid_i32 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f64_topology_i64(oxvdb_grid_f64 *a,
+                                         const oxvdb_grid_i64 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a bool grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f64_topology_bool(oxvdb_grid_f64 *a,
+                                          const oxvdb_grid_bool *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a vec3f grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f64_topology_vec3f(oxvdb_grid_f64 *a,
+                                           const oxvdb_grid_vec3f *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a mask grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_f64_topology_mask(oxvdb_grid_f64 *a,
+                                          const oxvdb_grid_mask *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i32_topology_f32(oxvdb_grid_i32 *a,
+                                         const oxvdb_grid_f32 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i32_topology_f64(oxvdb_grid_i32 *a,
+                                         const oxvdb_grid_f64 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i32_topology_i32(oxvdb_grid_i32 *a,
+                                         const oxvdb_grid_i32 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i32_topology_i64(oxvdb_grid_i32 *a,
+                                         const oxvdb_grid_i64 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a bool grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i32_topology_bool(oxvdb_grid_i32 *a,
+                                          const oxvdb_grid_bool *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a vec3f grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i32_topology_vec3f(oxvdb_grid_i32 *a,
+                                           const oxvdb_grid_vec3f *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a mask grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i32_topology_mask(oxvdb_grid_i32 *a,
+                                          const oxvdb_grid_mask *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i64_topology_f32(oxvdb_grid_i64 *a,
+                                         const oxvdb_grid_f32 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i64_topology_f64(oxvdb_grid_i64 *a,
+                                         const oxvdb_grid_f64 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i64_topology_i32(oxvdb_grid_i64 *a,
+                                         const oxvdb_grid_i32 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i64_topology_i64(oxvdb_grid_i64 *a,
+                                         const oxvdb_grid_i64 *b,
+                                         uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a bool grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i64_topology_bool(oxvdb_grid_i64 *a,
+                                          const oxvdb_grid_bool *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a vec3f grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i64_topology_vec3f(oxvdb_grid_i64 *a,
+                                           const oxvdb_grid_vec3f *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a mask grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_i64_topology_mask(oxvdb_grid_i64 *a,
+                                          const oxvdb_grid_mask *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_bool_topology_f32(oxvdb_grid_bool *a,
+                                          const oxvdb_grid_f32 *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_bool_topology_f64(oxvdb_grid_bool *a,
+                                          const oxvdb_grid_f64 *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_bool_topology_i32(oxvdb_grid_bool *a,
+                                          const oxvdb_grid_i32 *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_bool_topology_i64(oxvdb_grid_bool *a,
+                                          const oxvdb_grid_i64 *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a bool grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_bool_topology_bool(oxvdb_grid_bool *a,
+                                           const oxvdb_grid_bool *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a vec3f grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_bool_topology_vec3f(oxvdb_grid_bool *a,
+                                            const oxvdb_grid_vec3f *b,
+                                            uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a mask grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_bool_topology_mask(oxvdb_grid_bool *a,
+                                           const oxvdb_grid_mask *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_vec3f_topology_f32(oxvdb_grid_vec3f *a,
+                                           const oxvdb_grid_f32 *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_vec3f_topology_f64(oxvdb_grid_vec3f *a,
+                                           const oxvdb_grid_f64 *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_vec3f_topology_i32(oxvdb_grid_vec3f *a,
+                                           const oxvdb_grid_i32 *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_vec3f_topology_i64(oxvdb_grid_vec3f *a,
+                                           const oxvdb_grid_i64 *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a bool grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_vec3f_topology_bool(oxvdb_grid_vec3f *a,
+                                            const oxvdb_grid_bool *b,
+                                            uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a vec3f grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_vec3f_topology_vec3f(oxvdb_grid_vec3f *a,
+                                             const oxvdb_grid_vec3f *b,
+                                             uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a mask grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_vec3f_topology_mask(oxvdb_grid_vec3f *a,
+                                            const oxvdb_grid_mask *b,
+                                            uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_mask_topology_f32(oxvdb_grid_mask *a,
+                                          const oxvdb_grid_f32 *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a f64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_mask_topology_f64(oxvdb_grid_mask *a,
+                                          const oxvdb_grid_f64 *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i32 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_mask_topology_i32(oxvdb_grid_mask *a,
+                                          const oxvdb_grid_i32 *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a i64 grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_mask_topology_i64(oxvdb_grid_mask *a,
+                                          const oxvdb_grid_i64 *b,
+                                          uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a bool grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_mask_topology_bool(oxvdb_grid_mask *a,
+                                           const oxvdb_grid_bool *b,
+                                           uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a vec3f grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_mask_topology_vec3f(oxvdb_grid_mask *a,
+                                            const oxvdb_grid_vec3f *b,
+                                            uint32_t op);
+
+/**
+ * Changes the active set of `a` by that of `b` (`op`, an `oxvdb_topology_op`; `b` a mask grid), as OpenVDB's topologyUnion / 
+ * topologyIntersection / topologyDifference: only active states change; where
+ * a node or tile appears in `a` it takes `a`'s value there (a tile's value or
+ * the background). Nothing is pruned. `b` is left unchanged and may be `a`
+ * itself. Frees nodes of `a` (its accessors forget their caches; iterators and
+ * cursors go stale).
+ *
+ * Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+ */
+oxvdb_status oxvdb_grid_mask_topology_mask(oxvdb_grid_mask *a,
+                                           const oxvdb_grid_mask *b,
+                                           uint32_t op);
 
 #ifdef __cplusplus
 }  // extern "C"

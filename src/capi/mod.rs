@@ -19,12 +19,15 @@
 
 mod accessor;
 mod boundary;
+mod composite;
+mod csg;
 mod error;
 mod grid;
 mod handle;
 mod iter;
 mod leaf_cursor;
 mod metadata;
+mod topology;
 mod types;
 
 #[cfg(test)]

@@ -4,9 +4,11 @@
 //! add a variant to [`Command`] and a module here.
 
 mod copy;
+mod csg;
 mod dump;
 mod print;
 mod progress;
+mod topology;
 
 use std::ffi::OsString;
 use std::process::ExitCode;
@@ -43,6 +45,12 @@ pub enum Command {
     /// Print every tile and voxel (hashed per node) in a canonical text form, for
     /// comparing files and implementations.
     Dump(dump::DumpArgs),
+    /// Level-set CSG of the first grids of A and B (float or double, same voxel size):
+    /// union, intersection or difference, written to OUT with A's name and transform.
+    Csg(csg::CsgArgs),
+    /// Topology boolean of the first grids of A and B (any value types): A's active set
+    /// united with, intersected with or minus B's, written to OUT with A's values.
+    Topology(topology::TopologyArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -64,6 +72,8 @@ where
         Command::Print(a) => print::run(&a),
         Command::Copy(a) => copy::run(&a),
         Command::Dump(a) => dump::run(&a),
+        Command::Csg(a) => csg::run(&a),
+        Command::Topology(a) => topology::run(&a),
     }
 }
 

@@ -98,6 +98,11 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         self.children.iter().map(|c| &**c)
     }
 
+    /// The children in slot order, mutable.
+    pub(crate) fn children_mut(&mut self) -> impl Iterator<Item = &mut C> {
+        self.children.iter_mut().map(|c| &mut **c)
+    }
+
     /// The child at slot `i`, created from the tile there if the slot holds none.
     pub(crate) fn child_or_split(&mut self, i: usize) -> &mut C {
         let k = match self.child_index(i) {
@@ -128,17 +133,38 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         k
     }
 
-    /// Makes slot `i` a tile, dropping any child there.
-    pub(crate) fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
-        if let Some(k) = self.child_index(i) {
-            self.children.remove(k);
+    /// Puts `child` (whose origin must be slot `i`'s) into slot `i`, returning the child
+    /// it replaces, if any.
+    pub(crate) fn set_child(&mut self, i: usize, child: Box<C>) -> Option<Box<C>> {
+        debug_assert_eq!(child.origin(), self.offset_to_origin(i));
+        match self.child_index(i) {
+            Some(k) => Some(std::mem::replace(&mut self.children[k], child)),
+            None => {
+                self.insert_child(i, child);
+                None
+            }
+        }
+    }
+
+    /// Makes slot `i` a tile holding `value` and `active`, returning the child that
+    /// was there, if any.
+    pub(crate) fn take_child(&mut self, i: usize, value: C::Value, active: bool) -> Option<Box<C>> {
+        let child = self.child_index(i).map(|k| {
+            let child = self.children.remove(k);
             self.child_mask.set_off(i);
             for r in &mut self.child_rank[(i >> 6) + 1..] {
                 *r -= 1;
             }
-        }
+            child
+        });
         self.tiles[i] = value;
         self.value_mask.set(i, active);
+        child
+    }
+
+    /// Makes slot `i` a tile, dropping any child there.
+    pub(crate) fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
+        drop(self.take_child(i, value, active));
     }
 
     /// A node from its parts, as a file stores them: `tiles` holds a value for every slot

@@ -120,6 +120,19 @@ impl<C: Node> RootNode<C> {
         self.table.insert(key, slot)
     }
 
+    /// The table entries in ascending key order, mutable (tools rewrite children and
+    /// tiles in place, in parallel over the entries).
+    pub(crate) fn entries_mut(&mut self) -> Vec<(Coord, &mut RootSlot<C>)> {
+        let mut v: Vec<_> = self.table.iter_mut().map(|(k, s)| (*k, s)).collect();
+        v.sort_unstable_by_key(|e| e.0);
+        v
+    }
+
+    /// Removes and returns the table entry at `key`, if any.
+    pub(crate) fn remove_slot(&mut self, key: Coord) -> Option<RootSlot<C>> {
+        self.table.remove(&key)
+    }
+
     #[inline(always)]
     pub(crate) fn probe_cached(&self, xyz: Coord, cache: &mut TreeCache<C>) -> (C::Value, bool) {
         match self.table.get(&Self::key(xyz)) {

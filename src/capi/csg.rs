@@ -1,0 +1,121 @@
+//! Level-set CSG on float and double grids: union, intersection, difference, in place
+//! or into a new grid (`oxvdb_grid_f32_csg`, `oxvdb_grid_f32_csg_copy`).
+
+use crate::tools::{CsgOp, csg_borrowed, csg_copy};
+use crate::tree::Grid;
+
+use super::boundary::{Out, boundary};
+use super::error::{Error, OXVDB_STATUS_INVALID_ARGUMENT, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
+use super::grid::{GridBody, oxvdb_grid_f32, oxvdb_grid_f64};
+use super::handle::{body_mut, body_ref, new_handle};
+
+/// A CSG operation on two level sets (argument `op` of `oxvdb_grid_f32_csg` ...).
+#[repr(u32)]
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum oxvdb_csg_op {
+    /// Inside either grid: `min(a, b)`.
+    OXVDB_CSG_UNION = 0,
+    /// Inside both grids: `max(a, b)`.
+    OXVDB_CSG_INTERSECTION = 1,
+    /// Inside `a` and outside `b`: `max(a, -b)`.
+    OXVDB_CSG_DIFFERENCE = 2,
+}
+
+fn csg_op(raw: u32) -> Result<CsgOp, Error> {
+    use oxvdb_csg_op::*;
+    [
+        (OXVDB_CSG_UNION, CsgOp::Union),
+        (OXVDB_CSG_INTERSECTION, CsgOp::Intersection),
+        (OXVDB_CSG_DIFFERENCE, CsgOp::Difference),
+    ]
+    .into_iter()
+    .find(|(c, _)| *c as u32 == raw)
+    .map(|(_, op)| op)
+    .ok_or_else(|| {
+        Error::new(
+            OXVDB_STATUS_INVALID_ENUM,
+            format!("op {raw} is not an oxvdb_csg_op (0 union, 1 intersection, 2 difference)"),
+        )
+    })
+}
+
+fn csg_error(e: crate::tools::CsgError) -> Error {
+    Error::new(OXVDB_STATUS_INVALID_ARGUMENT, e.to_string())
+}
+
+macro_rules! csg_api {
+    ($s:ident, $t:ty) => {
+        paste::paste! {
+            /// Combines level set `b` into level set `a` in place (`op`, an `oxvdb_csg_op`),
+            /// as OpenVDB's csgUnion / csgIntersection / csgDifference with pruning: where
+            /// one grid's tile decides a region, the other's nodes there are dropped or
+            /// copied whole; voxels are compared only where both grids have leaves; the
+            /// result is pruned to inactive +-background tiles. Works in index space (the
+            /// transforms are not compared); `b` is left unchanged and may be `a` itself.
+            /// Fails with OXVDB_STATUS_INVALID_ARGUMENT if a background is not positive (no
+            /// level set) and OXVDB_STATUS_INVALID_ENUM for an unknown `op`. Frees nodes of
+            /// `a` (its accessors forget their caches; iterators and cursors go stale).
+            ///
+            /// Ownership: borrows both grids for the call. Threads: writes `a`, reads `b`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn [<oxvdb_grid_ $s _csg>](
+                a: *mut [<oxvdb_grid_ $s>],
+                b: *const [<oxvdb_grid_ $s>],
+                op: u32,
+            ) -> oxvdb_status {
+                boundary(|| {
+                    let op = csg_op(op)?;
+                    if std::ptr::eq(a.cast_const(), b) {
+                        // One handle as both operands: check it as `b` (its type may not be
+                        // `b`'s), let that borrow end, then take it as `a` alone.
+                        // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                        unsafe { body_ref(b, "b")? };
+                        // SAFETY: as above; no other borrow of the handle is alive.
+                        let mut g = unsafe { body_mut(a, "a")? };
+                        let out = csg_copy(&g.grid.tree, &g.grid.tree, op).map_err(csg_error)?;
+                        *g.tree_mut_freeing() = out;
+                        return Ok(());
+                    }
+                    // SAFETY: header rules 1 and 2: valid pointers, handles checked; `a` and
+                    // `b` are distinct handles, so the borrows do not alias.
+                    let (other, mut g) = unsafe { (body_ref(b, "b")?, body_mut(a, "a")?) };
+                    csg_borrowed(g.tree_mut_freeing(), &other.grid.tree, op).map_err(csg_error)
+                })
+            }
+
+            /// A new grid holding `a op b` (`op`, an `oxvdb_csg_op`) with `a`'s transform,
+            /// name and metadata: what `oxvdb_grid_..._csg` would leave in a copy of `a`.
+            /// Fails as that function does.
+            ///
+            /// Ownership: `*grid_out` is a new handle owned by the caller; free it with
+            /// `_free`. Threads: reads `a` and `b`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn [<oxvdb_grid_ $s _csg_copy>](
+                a: *const [<oxvdb_grid_ $s>],
+                b: *const [<oxvdb_grid_ $s>],
+                op: u32,
+                grid_out: *mut *mut [<oxvdb_grid_ $s>],
+            ) -> oxvdb_status {
+                boundary(|| {
+                    // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                    let (x, y, out) = unsafe {
+                        (body_ref(a, "a")?, body_ref(b, "b")?, Out::new(grid_out, "grid_out")?)
+                    };
+                    let op = csg_op(op)?;
+                    let tree = csg_copy(&x.grid.tree, &y.grid.tree, op).map_err(csg_error)?;
+                    let grid = Grid::<$t> {
+                        tree,
+                        transform: x.grid.transform,
+                        name: x.grid.name.clone(),
+                        metadata: x.grid.metadata.clone(),
+                    };
+                    out.write(new_handle(GridBody { grid, generation: 0, epoch: 0 }));
+                    Ok(())
+                })
+            }
+        }
+    };
+}
+
+csg_api!(f32, f32);
+csg_api!(f64, f64);
