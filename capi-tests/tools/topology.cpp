@@ -25,6 +25,14 @@ typename T::CV someValue(Rng& r, typename T::CV bg)
     }
 }
 
+// A tile's value; a mask grid's tiles hold their state (it has no other value).
+template <class T>
+typename T::VV tileValue(Rng& r, typename T::CV bg, bool on)
+{
+    if constexpr (T::kMask) return T::toV(on);
+    else return T::toV(someValue<T>(r, bg));
+}
+
 // Random voxels and tiles around `center`; `sphere` adds a level-set sphere's topology
 // (its active band and leaves).
 template <class T>
@@ -37,7 +45,8 @@ typename T::VGrid::Ptr pattern(uint64_t seed, Coord center, bool sphere)
     if (sphere) {
         auto s = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
             float(r.range(10, 40)), openvdb::Vec3f(float(center.x()), float(center.y()),
-                                                   float(center.z())));
+                                                   float(center.z())),
+            1.f);
         tree.topologyUnion(s->tree());
     }
     for (int n = 0; n < 2000; ++n) {
@@ -49,12 +58,19 @@ typename T::VGrid::Ptr pattern(uint64_t seed, Coord center, bool sphere)
     for (int n = 0; n < 12; ++n) {
         const Coord c = center.offsetBy(int(r.range(-200, 200)), int(r.range(-200, 200)),
                                         int(r.range(-200, 200)));
-        tree.addTile(1 + Index(r.below(2)), c, T::toV(someValue<T>(r, bg)), r.chance(0.6));
+        const Index level = 1 + Index(r.below(2));
+        const bool on = r.chance(0.6);
+        tree.addTile(level, c, tileValue<T>(r, bg, on), on);
     }
+    bool on = r.chance(0.6);
     tree.addTile(3, center.offsetBy(4096 * int(r.range(-1, 1)), 4096, 0),
-                 T::toV(someValue<T>(r, bg)), r.chance(0.6));
-    tree.addTile(2, center.offsetBy(0, 0, -128 * int(r.range(1, 40))),
-                 T::toV(someValue<T>(r, bg)), r.chance(0.6));
+                 tileValue<T>(r, bg, on), on);
+    on = r.chance(0.6);
+    tree.addTile(2, center.offsetBy(0, 0, -128 * int(r.range(1, 40))), tileValue<T>(r, bg, on),
+                 on);
+    // A mask grid has no inactive values: drop what only a value could tell apart
+    // (inactive leaves and tiles), which the copy into oxvdb cannot carry either.
+    if constexpr (T::kMask) openvdb::tools::pruneInactive(tree);
     return g;
 }
 
@@ -82,6 +98,12 @@ void topologyCase(Fn fn)
             if (op == OXVDB_TOPOLOGY_UNION) va->tree().topologyUnion(vb0->tree());
             else if (op == OXVDB_TOPOLOGY_INTERSECTION) va->tree().topologyIntersection(vb0->tree());
             else va->tree().topologyDifference(vb0->tree());
+            // OpenVDB leaves deactivated mask tiles holding `true`; a mask grid has no
+            // values (oxvdb's report a voxel's state), so inactive means false.
+            if constexpr (TA::kMask) {
+                for (auto it = va->tree().beginValueOff(); it; ++it)
+                    if (!it.isVoxelValue()) it.setValue(false);
+            }
             typename TA::Grid* a = toOxvdb<TA>(*va0);
             typename TB::Grid* b = toOxvdb<TB>(*vb0);
             if (okStatus(fn(a, b, op), what)) {
