@@ -19,6 +19,8 @@
 
 mod accessor;
 mod boundary;
+mod composite;
+mod csg;
 mod error;
 mod file;
 mod file_writer;
@@ -31,6 +33,7 @@ mod metadata;
 mod morphology;
 mod operators;
 mod sampler;
+mod topology;
 mod types;
 
 #[cfg(test)]

@@ -141,14 +141,21 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         (w, k)
     }
 
-    /// Makes slot `i` a tile, dropping any child there.
-    pub(crate) fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
-        if let Some((w, k)) = self.child_pos(i) {
-            self.children[w].remove(k);
+    /// Makes slot `i` a tile holding `value` and `active`, returning the child that
+    /// was there, if any.
+    pub(crate) fn take_child(&mut self, i: usize, value: C::Value, active: bool) -> Option<Box<C>> {
+        let child = self.child_pos(i).map(|(w, k)| {
             self.child_mask.set_off(i);
-        }
+            self.children[w].remove(k)
+        });
         self.tiles[i] = value;
         self.value_mask.set(i, active);
+        child
+    }
+
+    /// Makes slot `i` a tile, dropping any child there.
+    pub(crate) fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
+        drop(self.take_child(i, value, active));
     }
 
     /// A node from its parts, as a file stores them: `tiles` holds a value for every slot
