@@ -1,8 +1,10 @@
 /* The tool entry points the OpenVDB comparisons (capi-tests/tools) leave out, checked
  * against exact expectations on tiny grids: statistics and histograms of every value
  * type, prune_inactive (with a value), flood fill with values, dilate/erode of int64
- * grids and the WENO5 gradient of a double grid. (prune_inactive_with_value makes an
- * all-inactive leaf a tile of the given value; leaves with active voxels stay.) Run under ASan+UBSan and valgrind. */
+ * grids, the WENO5 gradient of a double grid, the topology booleans of every pair of
+ * value types and the CSG copy of double grids. (prune_inactive_with_value makes an
+ * all-inactive leaf a tile of the given value; leaves with active voxels stay.) Run
+ * under ASan+UBSan and valgrind. */
 #include <math.h>
 
 #include "check.h"
@@ -199,6 +201,178 @@ static void weno_f64(void)
     OK(oxvdb_grid_f64_free(g));
 }
 
+/* Topology booleans of an `A` grid with a `B` grid: `a` is active at (0,0,0) and
+ * (1,0,0), `b` at (1,0,0), (2,0,0) and (100,-3,7) (another leaf). Only a's active
+ * states change; its values stay (the background where `a` held nothing; a mask
+ * grid's value is its active state, MASK_A). */
+#define TOPO_TEST(A, CA, VA, MASK_A, B, CB, VB)                                              \
+    static void topo_##A##_##B(void)                                                   \
+    {                                                                                  \
+        static const oxvdb_coord pts[4] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {100, -3, 7}}; \
+        static const int want[3][4] = {{1, 1, 1, 1}, {0, 1, 0, 0}, {1, 0, 0, 0}};      \
+        oxvdb_grid_##A* a = NULL;                                                      \
+        oxvdb_grid_##B* b = NULL;                                                      \
+        CA zero, va = (VA), got;                                                       \
+        CB zero_b, vb = (VB);                                                          \
+        uint64_t n = 0;                                                                \
+        bool on = false;                                                               \
+        memset(&zero, 0, sizeof zero);                                                 \
+        memset(&zero_b, 0, sizeof zero_b);                                             \
+        OK(oxvdb_grid_##B##_new(zero_b, &b));                                          \
+        for (int i = 1; i < 4; ++i) OK(oxvdb_grid_##B##_set(b, pts[i], vb));           \
+        for (uint32_t op = OXVDB_TOPOLOGY_UNION; op <= OXVDB_TOPOLOGY_DIFFERENCE; ++op) { \
+            OK(oxvdb_grid_##A##_new(zero, &a));                                        \
+            OK(oxvdb_grid_##A##_set(a, pts[0], va));                                   \
+            OK(oxvdb_grid_##A##_set(a, pts[1], va));                                   \
+            OK(oxvdb_grid_##A##_topology_##B(a, b, op));                               \
+            OK(oxvdb_grid_##A##_active_voxel_count(a, &n));                            \
+            CHECK(n == (op == OXVDB_TOPOLOGY_UNION ? 4u : 1u));                        \
+            for (int i = 0; i < 4; ++i) {                                              \
+                OK(oxvdb_grid_##A##_is_on(a, pts[i], &on));                            \
+                CHECK(on == (want[op][i] != 0));                                       \
+                OK(oxvdb_grid_##A##_get(a, pts[i], &got));                             \
+                CHECK(memcmp(&got, ((MASK_A) ? on : i < 2) ? &va : &zero, sizeof got) == 0); \
+            }                                                                          \
+            OK(oxvdb_grid_##A##_free(a));                                              \
+        }                                                                              \
+        OK(oxvdb_grid_##A##_new(zero, &a));                                            \
+        EXPECT_STATUS(OXVDB_STATUS_INVALID_ENUM, oxvdb_grid_##A##_topology_##B(a, b, 3)); \
+        EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_grid_##A##_topology_##B(a, NULL, 0)); \
+        OK(oxvdb_grid_##A##_active_voxel_count(a, &n));                                \
+        CHECK(n == 0);                                                                 \
+        OK(oxvdb_grid_##A##_free(a));                                                  \
+        OK(oxvdb_grid_##B##_free(b));                                                  \
+    }
+
+static const oxvdb_vec3f V7 = {7, -1, 0.5f}, V9 = {9, 9, 9};
+#define TOPO_ROW(A, CA, VA, MASK_A)                     \
+    TOPO_TEST(A, CA, VA, MASK_A, f32, float, 2.5f)      \
+    TOPO_TEST(A, CA, VA, MASK_A, f64, double, -4.0)     \
+    TOPO_TEST(A, CA, VA, MASK_A, i32, int32_t, 3)       \
+    TOPO_TEST(A, CA, VA, MASK_A, i64, int64_t, -8)      \
+    TOPO_TEST(A, CA, VA, MASK_A, bool, bool, true)      \
+    TOPO_TEST(A, CA, VA, MASK_A, vec3f, oxvdb_vec3f, V9) \
+    TOPO_TEST(A, CA, VA, MASK_A, mask, bool, true)
+TOPO_ROW(f32, float, 1.5f, 0)
+TOPO_ROW(f64, double, -2.25, 0)
+TOPO_ROW(i32, int32_t, 11, 0)
+TOPO_ROW(i64, int64_t, -5, 0)
+/* Not TOPO_ROW(bool, ...): TOPO_ROW would expand `bool` (stdbool's macro) to _Bool. */
+TOPO_TEST(bool, bool, true, 0, f32, float, 2.5f)
+TOPO_TEST(bool, bool, true, 0, f64, double, -4.0)
+TOPO_TEST(bool, bool, true, 0, i32, int32_t, 3)
+TOPO_TEST(bool, bool, true, 0, i64, int64_t, -8)
+TOPO_TEST(bool, bool, true, 0, bool, bool, true)
+TOPO_TEST(bool, bool, true, 0, vec3f, oxvdb_vec3f, V9)
+TOPO_TEST(bool, bool, true, 0, mask, bool, true)
+TOPO_ROW(vec3f, oxvdb_vec3f, V7, 0)
+TOPO_ROW(mask, bool, true, 1)
+
+#define TOPO_CALLS(A) \
+    topo_##A##_f32(); topo_##A##_f64(); topo_##A##_i32(); topo_##A##_i64(); \
+    topo_##A##_bool(); topo_##A##_vec3f(); topo_##A##_mask();
+
+/* A handle of another type as `b` fails without touching `a`; one handle as both
+ * operands is allowed (union and intersection keep it, difference empties it). */
+static void topo_status(void)
+{
+    oxvdb_grid_f32* a = NULL;
+    oxvdb_grid_f64* d = NULL;
+    uint64_t n = 0;
+    OK(oxvdb_grid_f32_new(0.0f, &a));
+    OK(oxvdb_grid_f64_new(0.0, &d));
+    OK(oxvdb_grid_f32_set(a, at(3, 4, 5), 1.0f));
+    OK(oxvdb_grid_f32_set(a, at(-30, 4, 5), 1.0f));
+    EXPECT_STATUS(OXVDB_STATUS_WRONG_HANDLE_TYPE,
+                  oxvdb_grid_f32_topology_i32(a, (const oxvdb_grid_i32*)(const void*)d, 0));
+    OK(oxvdb_grid_f32_topology_f32(a, a, OXVDB_TOPOLOGY_UNION));
+    OK(oxvdb_grid_f32_topology_f32(a, a, OXVDB_TOPOLOGY_INTERSECTION));
+    OK(oxvdb_grid_f32_active_voxel_count(a, &n));
+    CHECK(n == 2);
+    OK(oxvdb_grid_f32_topology_f32(a, a, OXVDB_TOPOLOGY_DIFFERENCE));
+    OK(oxvdb_grid_f32_active_voxel_count(a, &n));
+    CHECK(n == 0);
+    OK(oxvdb_grid_f64_free(d));
+    OK(oxvdb_grid_f32_free(a));
+}
+
+/* CSG copies of double level sets: two disjoint spheres (union holds both bands,
+ * intersection nothing, difference the first), overlapping ones equal to the in-place
+ * result voxel for voxel; the copy keeps a's name and transform. */
+static void csg_copy_f64(void)
+{
+    const oxvdb_vec3f c0 = {0, 0, 0}, c1 = {20, 0, 0}, c2 = {1.5f, 0, 0};
+    oxvdb_grid_f64 *a = NULL, *far = NULL, *near = NULL, *out = NULL, *in_place = NULL;
+    uint64_t na = 0, nf = 0, n = 0;
+    double v = 0, w = 0;
+    bool on = false, on2 = false;
+    oxvdb_vec3d vs;
+    char name[16];
+    size_t len = 0;
+    OK(oxvdb_level_set_sphere_f64(3.0f, c0, 0.5f, 3.0f, &a));
+    OK(oxvdb_level_set_sphere_f64(3.0f, c1, 0.5f, 3.0f, &far));
+    OK(oxvdb_level_set_sphere_f64(3.0f, c2, 0.5f, 3.0f, &near));
+    OK(oxvdb_grid_f64_set_name(a, "ball"));
+    OK(oxvdb_grid_f64_active_voxel_count(a, &na));
+    OK(oxvdb_grid_f64_active_voxel_count(far, &nf));
+    CHECK(na > 0 && na == nf);
+
+    OK(oxvdb_grid_f64_csg_copy(a, far, OXVDB_CSG_UNION, &out));
+    OK(oxvdb_grid_f64_active_voxel_count(out, &n));
+    CHECK(n == na + nf);
+    OK(oxvdb_grid_f64_get(out, at(40, 0, 0), &v)); /* far's centre, index space */
+    CHECK(v == -1.5);
+    OK(oxvdb_grid_f64_name(out, name, sizeof name, &len));
+    CHECK(len == 4 && strcmp(name, "ball") == 0);
+    OK(oxvdb_grid_f64_voxel_size(out, &vs));
+    CHECK(vs.x == 0.5 && vs.y == 0.5 && vs.z == 0.5);
+    OK(oxvdb_grid_f64_free(out));
+
+    OK(oxvdb_grid_f64_csg_copy(a, far, OXVDB_CSG_INTERSECTION, &out));
+    OK(oxvdb_grid_f64_active_voxel_count(out, &n));
+    CHECK(n == 0);
+    OK(oxvdb_grid_f64_get(out, at(0, 0, 0), &v));
+    CHECK(v == 1.5);
+    OK(oxvdb_grid_f64_free(out));
+
+    OK(oxvdb_grid_f64_csg_copy(a, far, OXVDB_CSG_DIFFERENCE, &out));
+    OK(oxvdb_grid_f64_active_voxel_count(out, &n));
+    CHECK(n == na);
+    OK(oxvdb_grid_f64_get(out, at(0, 0, 0), &v));
+    CHECK(v == -1.5);
+    OK(oxvdb_grid_f64_free(out));
+
+    for (uint32_t op = OXVDB_CSG_UNION; op <= OXVDB_CSG_DIFFERENCE; ++op) {
+        OK(oxvdb_grid_f64_csg_copy(a, near, op, &out));
+        OK(oxvdb_grid_f64_clone(a, &in_place));
+        OK(oxvdb_grid_f64_csg(in_place, near, op));
+        OK(oxvdb_grid_f64_active_voxel_count(out, &n));
+        OK(oxvdb_grid_f64_active_voxel_count(in_place, &nf));
+        CHECK(n == nf && n > 0);
+        for (int x = -10; x <= 14; ++x)
+            for (int y = -10; y <= 10; y += 2)
+                for (int z = -10; z <= 10; z += 3) {
+                    OK(oxvdb_grid_f64_get(out, at(x, y, z), &v));
+                    OK(oxvdb_grid_f64_get(in_place, at(x, y, z), &w));
+                    OK(oxvdb_grid_f64_is_on(out, at(x, y, z), &on));
+                    OK(oxvdb_grid_f64_is_on(in_place, at(x, y, z), &on2));
+                    CHECK(v == w && on == on2);
+                }
+        OK(oxvdb_grid_f64_free(in_place));
+        OK(oxvdb_grid_f64_free(out));
+    }
+
+    out = NULL;
+    EXPECT_STATUS(OXVDB_STATUS_INVALID_ENUM, oxvdb_grid_f64_csg_copy(a, far, 3, &out));
+    EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_grid_f64_csg_copy(a, far, 0, NULL));
+    OK(oxvdb_grid_f64_set_background(far, -1.5));
+    EXPECT_STATUS(OXVDB_STATUS_INVALID_ARGUMENT, oxvdb_grid_f64_csg_copy(a, far, 0, &out));
+    CHECK(out == NULL);
+    OK(oxvdb_grid_f64_free(near));
+    OK(oxvdb_grid_f64_free(far));
+    OK(oxvdb_grid_f64_free(a));
+}
+
 int main(void)
 {
     stats_i32();
@@ -210,6 +384,15 @@ int main(void)
     flood_f64();
     morph_i64();
     weno_f64();
+    TOPO_CALLS(f32)
+    TOPO_CALLS(f64)
+    TOPO_CALLS(i32)
+    TOPO_CALLS(i64)
+    TOPO_CALLS(bool)
+    TOPO_CALLS(vec3f)
+    TOPO_CALLS(mask)
+    topo_status();
+    csg_copy_f64();
     printf("test_tools: %ld checks passed\n", checks_passed);
     return 0;
 }
