@@ -10,7 +10,7 @@ use super::grid::{
     oxvdb_grid_bool, oxvdb_grid_f32, oxvdb_grid_f64, oxvdb_grid_i32, oxvdb_grid_i64,
     oxvdb_grid_vec3f,
 };
-use super::handle::{body_mut, body_ref};
+use super::topology::{Operands, operands};
 
 /// A composite of two grids (argument `op` of `oxvdb_grid_f32_composite` ...).
 #[repr(u32)]
@@ -73,21 +73,14 @@ macro_rules! composite_api {
                         Some(op) => composite_borrowed(tree, other, op),
                         None => comp_replace(tree, other),
                     };
-                    if std::ptr::eq(a.cast_const(), b) {
-                        // One handle as both operands: check it as `b` (its type may not be
-                        // `b`'s), let that borrow end, then take it as `a` alone.
-                        // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                        unsafe { body_ref(b, "b")? };
-                        // SAFETY: as above; no other borrow of the handle is alive.
-                        let mut g = unsafe { body_mut(a, "a")? };
-                        let other = g.grid.tree.clone();
-                        apply(g.tree_mut(), &other);
-                        return Ok(());
+                    // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                    match unsafe { operands(a, b)? } {
+                        Operands::Same(mut g) => {
+                            let other = g.grid.tree.clone();
+                            apply(g.tree_mut(), &other);
+                        }
+                        Operands::Distinct(mut g, other) => apply(g.tree_mut(), &other.grid.tree),
                     }
-                    // SAFETY: header rules 1 and 2: valid pointers, handles checked; `a` and
-                    // `b` are distinct handles, so the borrows do not alias.
-                    let (other, mut g) = unsafe { (body_ref(b, "b")?, body_mut(a, "a")?) };
-                    apply(g.tree_mut(), &other.grid.tree);
                     Ok(())
                 })
             }

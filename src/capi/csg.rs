@@ -7,7 +7,8 @@ use crate::tree::Grid;
 use super::boundary::{Out, boundary};
 use super::error::{Error, OXVDB_STATUS_INVALID_ARGUMENT, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
 use super::grid::{GridBody, oxvdb_grid_f32, oxvdb_grid_f64};
-use super::handle::{body_mut, body_ref, new_handle};
+use super::handle::{body_ref, new_handle};
+use super::topology::{Operands, operands};
 
 /// A CSG operation on two level sets (argument `op` of `oxvdb_grid_f32_csg` ...).
 #[repr(u32)]
@@ -65,21 +66,18 @@ macro_rules! csg_api {
             ) -> oxvdb_status {
                 boundary(|| {
                     let op = csg_op(op)?;
-                    if std::ptr::eq(a.cast_const(), b) {
-                        // One handle as both operands: check it as `b` (its type may not be
-                        // `b`'s), let that borrow end, then take it as `a` alone.
-                        // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                        unsafe { body_ref(b, "b")? };
-                        // SAFETY: as above; no other borrow of the handle is alive.
-                        let mut g = unsafe { body_mut(a, "a")? };
-                        let out = csg_copy(&g.grid.tree, &g.grid.tree, op).map_err(csg_error)?;
-                        *g.tree_mut() = out;
-                        return Ok(());
+                    // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                    match unsafe { operands(a, b)? } {
+                        Operands::Same(mut g) => {
+                            let out =
+                                csg_copy(&g.grid.tree, &g.grid.tree, op).map_err(csg_error)?;
+                            *g.tree_mut() = out;
+                            Ok(())
+                        }
+                        Operands::Distinct(mut g, other) => {
+                            csg_borrowed(g.tree_mut(), &other.grid.tree, op).map_err(csg_error)
+                        }
                     }
-                    // SAFETY: header rules 1 and 2: valid pointers, handles checked; `a` and
-                    // `b` are distinct handles, so the borrows do not alias.
-                    let (other, mut g) = unsafe { (body_ref(b, "b")?, body_mut(a, "a")?) };
-                    csg_borrowed(g.tree_mut(), &other.grid.tree, op).map_err(csg_error)
                 })
             }
 

@@ -9,7 +9,38 @@ use crate::tree::{Tree543, Value, ValueMask};
 use super::boundary::boundary;
 use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
 use super::grid::*;
-use super::handle::{body_mut, body_ref};
+use super::handle::{Kind, MutGuard, body_mut, body_ref};
+
+/// The checked operands of a two-grid function (topology booleans, CSG, composites):
+/// `a` to write, `b` to read.
+pub(super) enum Operands<'a, A, B> {
+    /// `a` and `b` are one handle: its body, exclusively (read `b` from it).
+    Same(MutGuard<'a, A>),
+    /// Two handles: `a`'s body exclusively, `b`'s shared.
+    Distinct(MutGuard<'a, A>, &'a B),
+}
+
+/// Checks handles `a` and `b` (named so in errors) and borrows their bodies. One handle
+/// as both operands is checked as `b` (its type may not be `b`'s), then taken as `a`
+/// alone, so that no shared borrow aliases the exclusive one.
+///
+/// # Safety
+/// As for [`body_ref`] and [`body_mut`] (header rules 1 and 2); no other borrow of either
+/// body may be alive.
+pub(super) unsafe fn operands<'a, KA: Kind, KB: Kind>(
+    a: *mut KA,
+    b: *const KB,
+) -> Result<Operands<'a, KA::Body, KB::Body>, Error> {
+    if std::ptr::eq(a.cast_const().cast::<u8>(), b.cast::<u8>()) {
+        // SAFETY: forwarded from the caller; the borrow ends at once.
+        unsafe { body_ref(b, "b")? };
+        // SAFETY: forwarded; no other borrow of the handle is alive.
+        return Ok(Operands::Same(unsafe { body_mut(a, "a")? }));
+    }
+    // SAFETY: forwarded; `a` and `b` are distinct handles, so the borrows do not alias.
+    let (other, g) = unsafe { (body_ref(b, "b")?, body_mut(a, "a")?) };
+    Ok(Operands::Distinct(g, other))
+}
 
 /// A topology boolean (argument `op` of `oxvdb_grid_f32_topology_f32` ...).
 #[repr(u32)]
@@ -76,24 +107,19 @@ macro_rules! topology_fn {
         ) -> oxvdb_status {
             boundary(|| {
                 let op = topology_op(op)?;
-                if std::ptr::eq(a.cast_const().cast::<u8>(), b.cast::<u8>()) {
-                    // One handle as both operands: check it as `b` (its type may not be
-                    // `b`'s), let that borrow end, then take it as `a` alone.
-                    // SAFETY: header rules 1 and 2: valid pointers, handles checked.
-                    unsafe { body_ref(b, "b")? };
-                    // SAFETY: as above; no other borrow of the handle is alive.
-                    let mut g = unsafe { body_mut(a, "a")? };
-                    let mask = mask_of(&g.grid.tree);
-                    apply(g.tree_mut(), &mask, op);
-                    return Ok(());
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                match unsafe { operands(a, b)? } {
+                    Operands::Same(mut g) => {
+                        let mask = mask_of(&g.grid.tree);
+                        apply(g.tree_mut(), &mask, op);
+                    }
+                    Operands::Distinct(mut g, other) => {
+                        // Only b's topology matters: as a mask tree, one instance of each
+                        // operation per type of `a` serves every type of `b`.
+                        let mask = mask_of(&other.grid.tree);
+                        apply(g.tree_mut(), &mask, op);
+                    }
                 }
-                // SAFETY: header rules 1 and 2: valid pointers, handles checked; `a` and
-                // `b` are distinct handles, so the borrows do not alias.
-                let (other, mut g) = unsafe { (body_ref(b, "b")?, body_mut(a, "a")?) };
-                // Only b's topology matters: as a mask tree, one instance of each
-                // operation per type of `a` serves every type of `b`.
-                let mask = mask_of(&other.grid.tree);
-                apply(g.tree_mut(), &mask, op);
                 Ok(())
             })
         }

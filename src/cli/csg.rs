@@ -1,14 +1,16 @@
 //! `oxvdb csg union|intersection|difference A B OUT`: level-set CSG of the first grids
-//! of two files, written to OUT with A's name, transform and metadata.
+//! of two files, written to OUT with A's name, transform, metadata, storage options and
+//! file metadata.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use oxvdb::io::{AnyGrid, FileWriter, VdbReader, WriteOptions};
+use oxvdb::io::AnyGrid;
 use oxvdb::tools::{CsgError, CsgOp, csg};
 
 use super::CliResult;
+use super::flood_fill::{read_first_grid, write_grid};
 
 /// The CSG operation.
 #[derive(ValueEnum, Clone, Copy, Debug)]
@@ -38,29 +40,6 @@ pub struct CsgArgs {
     pub output: PathBuf,
 }
 
-/// The first grid of the file at `path`.
-pub(crate) fn first_grid(path: &Path) -> Result<AnyGrid, String> {
-    let shown = path.display();
-    let mut reader = VdbReader::open(path).map_err(|e| format!("{shown}: {e}"))?;
-    if reader.grids().is_empty() {
-        return Err(format!("{shown}: the file holds no grid"));
-    }
-    reader.read_grid(0).map_err(|e| format!("{shown}: {e}"))
-}
-
-/// Writes `grid` alone to `path`, its metadata as it is (no statistics added).
-pub(crate) fn write_grid(path: &Path, grid: &AnyGrid) -> CliResult {
-    let mut writer = FileWriter::new(WriteOptions {
-        grid_stats: false,
-        ..WriteOptions::default()
-    });
-    writer.add(grid);
-    writer
-        .write_file(path)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(())
-}
-
 /// Runs `oxvdb csg`.
 pub(crate) fn run(args: &CsgArgs) -> CliResult {
     let op = match args.op {
@@ -68,7 +47,8 @@ pub(crate) fn run(args: &CsgArgs) -> CliResult {
         CsgKind::Intersection => CsgOp::Intersection,
         CsgKind::Difference => CsgOp::Difference,
     };
-    let (a, b) = (first_grid(&args.a)?, first_grid(&args.b)?);
+    let (first, b) = (read_first_grid(&args.a)?, read_first_grid(&args.b)?.grid);
+    let a = first.grid;
     let (va, vb) = (a.transform().voxel_size(), b.transform().voxel_size());
     if (va - vb).abs().max_element() > 1e-9 * va.abs().max_element() {
         return Err(format!(
@@ -106,5 +86,5 @@ pub(crate) fn run(args: &CsgArgs) -> CliResult {
             .into());
         }
     };
-    write_grid(&args.output, &out)
+    write_grid(&args.output, &out, Some(&first.info), first.file_metadata)
 }

@@ -1,6 +1,6 @@
 //! `oxvdb topology union|intersection|difference A B OUT`: the active set of A's first
 //! grid combined with that of B's first grid (any two value types), written to OUT with
-//! A's value type, name, transform, metadata and values.
+//! A's value type, name, transform, metadata, values, storage options and file metadata.
 
 use std::path::PathBuf;
 
@@ -11,7 +11,7 @@ use oxvdb::tools::{topology_difference, topology_intersection, topology_union};
 use oxvdb::tree::{Tree543, ValueMask};
 
 use super::CliResult;
-use super::csg::{first_grid, write_grid};
+use super::flood_fill::{read_first_grid, write_grid};
 
 /// The topology boolean.
 #[derive(ValueEnum, Clone, Copy, Debug)]
@@ -58,15 +58,20 @@ macro_rules! each_grid {
 
 /// Runs `oxvdb topology`.
 pub(crate) fn run(args: &TopologyArgs) -> CliResult {
-    let (mut a, b) = (first_grid(&args.a)?, first_grid(&args.b)?);
+    let (mut first, b) = (read_first_grid(&args.a)?, read_first_grid(&args.b)?.grid);
     // Only B's topology matters: as a mask tree, one instance of each operation per
     // type of A serves every type of B.
     let mut mask = Tree543::new(ValueMask);
     each_grid!(&b, y => topology_union(&mut mask, &y.tree));
-    each_grid!(&mut a, x => match args.op {
+    each_grid!(&mut first.grid, x => match args.op {
         TopologyKind::Union => topology_union(&mut x.tree, &mask),
         TopologyKind::Intersection => topology_intersection(&mut x.tree, &mask),
         TopologyKind::Difference => topology_difference(&mut x.tree, &mask),
     });
-    write_grid(&args.output, &a)
+    write_grid(
+        &args.output,
+        &first.grid,
+        Some(&first.info),
+        first.file_metadata,
+    )
 }

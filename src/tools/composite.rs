@@ -22,7 +22,7 @@ use std::collections::{BTreeSet, HashMap};
 use glam::Vec3;
 use rayon::prelude::*;
 
-use super::csg::{RootSrc, Src};
+use super::csg::{RootSrc, Src, min_len};
 use super::topology::{TopologyNode, topology_union};
 use crate::math::{Coord, CoordBBox};
 use crate::tree::{
@@ -213,11 +213,6 @@ impl<T: CompositeValue, const LOG2: u32, const SIZE: usize, const WORDS: usize> 
             self.value_mask_mut().fill(true);
         }
     }
-}
-
-/// Children combined per rayon task: leaves are cheap, so several go together.
-fn min_len<C: Node>() -> usize {
-    if C::LEVEL == 0 { 8 } else { 1 }
 }
 
 impl<T, C, const LOG2: u32, const WORDS: usize> CompositeNode<T> for InternalNode<C, LOG2, WORDS>

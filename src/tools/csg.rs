@@ -13,7 +13,7 @@
 //! independently, so the result does not depend on the thread count. Afterwards the
 //! result is pruned as a level set: every node left without active values becomes an
 //! inactive tile of `-background` (inside) or `+background` (outside), by the sign of
-//! its first value, as OpenVDB's `pruneLevelSet`.
+//! its first value ([`prune_level_set`], OpenVDB's `pruneLevelSet`).
 //!
 //! These are the rules of OpenVDB 10's in-place CSG (tools/Merge.h), kept tile for tile:
 //! root and internal tiles of either operand are normalised to `±background`, inactive
@@ -29,16 +29,11 @@
 use rayon::prelude::*;
 use std::collections::{HashMap, HashSet};
 
+use super::flood_fill::SignedValue;
+use super::prune::{PruneNode, erase_background_tiles, prune_level_set};
+use super::topology::{Entry, root_entries, set_root_tile};
 use crate::math::Coord;
-use crate::tree::{
-    BitIter, InternalNode, Leaf, LeafNode, Mask, Node, RootNode, RootSlot, Tree, Value,
-};
-
-/// A value type that level-set CSG works on: ordered, with negation and a zero
-/// (`Default`). `f32` and `f64` are the level-set types; integers work too.
-pub trait CsgValue: Value + PartialOrd {}
-
-impl<T: Value + PartialOrd> CsgValue for T {}
+use crate::tree::{BitIter, InternalNode, Leaf, LeafNode, Mask, Node, RootNode, RootSlot, Tree};
 
 /// The three CSG operations.
 #[derive(Clone, Copy, PartialEq, Eq, Debug, Hash)]
@@ -121,7 +116,7 @@ pub struct CsgContext<T> {
     other_background: T,
 }
 
-impl<T: CsgValue> CsgContext<T> {
+impl<T: SignedValue> CsgContext<T> {
     /// For union and intersection: the value kind that decides a region by itself
     /// (inside for a union, outside for an intersection).
     #[inline]
@@ -169,24 +164,17 @@ impl<T: CsgValue> CsgContext<T> {
 }
 
 /// A tree level that CSG merges: implemented for leaves and internal nodes of any
-/// configuration whose values are a [`CsgValue`].
-pub trait CsgNode<T: CsgValue>: Node<Value = T> {
+/// configuration whose values are a [`SignedValue`] (`f32` and `f64` are the level-set
+/// types; integers work too). The result is pruned with [`prune_level_set`].
+pub trait CsgNode<T: SignedValue>: PruneNode<Value = T> {
     /// Merges `other` (operand `b`'s node at this node's origin) into this one.
     fn csg_merge(&mut self, other: Src<'_, Self>, cx: &CsgContext<T>);
 
     /// Negates every value, tiles and voxels, active or not (OpenVDB's `negate`).
     fn negate_values(&mut self);
-
-    /// The value of the first slot, descending into a child there (`getFirstValue`).
-    fn first_value(&self) -> T;
-
-    /// Bottom-up: replaces every child without active values by an inactive tile of
-    /// `inside` or `outside`, by the sign of its first value. Returns whether this node
-    /// is left without active values.
-    fn prune_level_set(&mut self, outside: T, inside: T) -> bool;
 }
 
-impl<T: CsgValue, const LOG2: u32, const SIZE: usize, const WORDS: usize> CsgNode<T>
+impl<T: SignedValue, const LOG2: u32, const SIZE: usize, const WORDS: usize> CsgNode<T>
     for LeafNode<T, LOG2, SIZE, WORDS>
 {
     fn csg_merge(&mut self, other: Src<'_, Self>, cx: &CsgContext<T>) {
@@ -203,14 +191,6 @@ impl<T: CsgValue, const LOG2: u32, const SIZE: usize, const WORDS: usize> CsgNod
             Some(values) => values.iter_mut().for_each(|v| *v = v.negative()),
             None => (0..SIZE).for_each(|i| self.set_value_at(i, self.value_at(i).negative())),
         }
-    }
-
-    fn first_value(&self) -> T {
-        self.value_at(0)
-    }
-
-    fn prune_level_set(&mut self, _outside: T, _inside: T) -> bool {
-        self.value_mask().is_all_off()
     }
 }
 
@@ -241,7 +221,7 @@ fn merge_leaf<L: Leaf>(
 
 impl<T, C, const LOG2: u32, const WORDS: usize> CsgNode<T> for InternalNode<C, LOG2, WORDS>
 where
-    T: CsgValue,
+    T: SignedValue,
     C: CsgNode<T>,
 {
     fn csg_merge(&mut self, mut other: Src<'_, Self>, cx: &CsgContext<T>) {
@@ -262,41 +242,11 @@ where
         let children: Vec<&mut C> = self.children_mut().collect();
         children.into_par_iter().for_each(|c| c.negate_values());
     }
-
-    fn first_value(&self) -> T {
-        match self.child(0) {
-            Some(child) => child.first_value(),
-            None => self.tile(0).0,
-        }
-    }
-
-    fn prune_level_set(&mut self, outside: T, inside: T) -> bool {
-        let slots: Vec<usize> = self.child_mask().iter_on().collect();
-        let children: Vec<&mut C> = self.children_mut().collect();
-        let inactive: Vec<Option<T>> = children
-            .into_par_iter()
-            .with_min_len(min_len::<C>())
-            .map(|c| {
-                c.prune_level_set(outside, inside).then(|| {
-                    if c.first_value() < T::default() {
-                        inside
-                    } else {
-                        outside
-                    }
-                })
-            })
-            .collect();
-        for (i, tile) in slots.into_iter().zip(inactive) {
-            if let Some(v) = tile {
-                self.set_tile(i, v, false);
-            }
-        }
-        self.child_mask().is_all_off() && self.value_mask().is_all_off()
-    }
 }
 
-/// Children merged per rayon task: leaves are cheap, so several go together.
-fn min_len<C: Node>() -> usize {
+/// Children merged per rayon task (by CSG and composites): leaves are cheap, so several
+/// go together.
+pub(super) fn min_len<C: Node>() -> usize {
     if C::LEVEL == 0 { 8 } else { 1 }
 }
 
@@ -304,7 +254,7 @@ fn min_len<C: Node>() -> usize {
 /// child, with `b`'s child, for the merge to descend into.
 fn merge_union_or_intersection<
     'a,
-    T: CsgValue,
+    T: SignedValue,
     C: CsgNode<T>,
     const LOG2: u32,
     const WORDS: usize,
@@ -335,28 +285,11 @@ fn merge_union_or_intersection<
         }
     }
     // b's children: dropped under a's decisive tiles, moved over a's yielding ones.
-    let mut pairs = Vec::new();
-    let slots: Vec<usize> = bcm.iter_on().collect();
-    for &i in slots.iter().rev() {
-        if decisive.is_on(i) {
-            continue;
-        }
-        if yielding.is_on(i) {
-            if let Some(child) = other.child(i) {
-                node.set_child(i, cx.adopt(child.into_box()));
-            }
-        } else if acm.is_on(i) {
-            if let Some(child) = other.child(i) {
-                pairs.push((i, child));
-            }
-        }
-    }
-    pairs.reverse();
-    pairs
+    take_children(node, other, cx, &bcm, &acm, &decisive, &yielding)
 }
 
 /// Difference at one node; returns the slots to descend into, as above.
-fn merge_difference<'a, T: CsgValue, C: CsgNode<T>, const LOG2: u32, const WORDS: usize>(
+fn merge_difference<'a, T: SignedValue, C: CsgNode<T>, const LOG2: u32, const WORDS: usize>(
     node: &mut InternalNode<C, LOG2, WORDS>,
     other: &mut Src<'a, InternalNode<C, LOG2, WORDS>>,
     cx: &CsgContext<T>,
@@ -382,10 +315,29 @@ fn merge_difference<'a, T: CsgValue, C: CsgNode<T>, const LOG2: u32, const WORDS
     }
     // b's children under a's inside tiles are carved out (negated); under a's outside
     // tiles they change nothing.
+    take_children(node, other, cx, &bcm, &acm, &Mask::OFF, &inside)
+}
+
+/// Goes over `b`'s children (`bcm`): those under `dropped` slots of `node` are left, those
+/// under `adopted` slots are moved into `node` ([`CsgContext::adopt`]), and those where
+/// `node` holds a child too (`acm`) are returned, by ascending slot, to merge into it.
+fn take_children<'a, T: SignedValue, C: CsgNode<T>, const LOG2: u32, const WORDS: usize>(
+    node: &mut InternalNode<C, LOG2, WORDS>,
+    other: &mut Src<'a, InternalNode<C, LOG2, WORDS>>,
+    cx: &CsgContext<T>,
+    bcm: &Mask<WORDS>,
+    acm: &Mask<WORDS>,
+    dropped: &Mask<WORDS>,
+    adopted: &Mask<WORDS>,
+) -> Vec<(usize, Src<'a, C>)> {
     let mut pairs = Vec::new();
     let slots: Vec<usize> = bcm.iter_on().collect();
+    // Highest slot first: each child moved in then shifts only those after it.
     for &i in slots.iter().rev() {
-        if inside.is_on(i) {
+        if dropped.is_on(i) {
+            continue;
+        }
+        if adopted.is_on(i) {
             if let Some(child) = other.child(i) {
                 node.set_child(i, cx.adopt(child.into_box()));
             }
@@ -400,7 +352,7 @@ fn merge_difference<'a, T: CsgValue, C: CsgNode<T>, const LOG2: u32, const WORDS
 }
 
 /// Merges `pairs` (ascending slots, each holding a child of `self`) in parallel.
-fn merge_children<T: CsgValue, C: CsgNode<T>, const LOG2: u32, const WORDS: usize>(
+fn merge_children<T: SignedValue, C: CsgNode<T>, const LOG2: u32, const WORDS: usize>(
     node: &mut InternalNode<C, LOG2, WORDS>,
     pairs: Vec<(usize, Src<'_, C>)>,
     cx: &CsgContext<T>,
@@ -467,58 +419,16 @@ impl<'a, C: Node> RootSrc<'a, C> {
     }
 }
 
-/// What a root entry is, for the root-level rules.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Entry<T> {
-    Child,
-    Tile(T, bool),
-}
-
-fn root_kinds<C: Node>(root: &RootNode<C>) -> HashMap<Coord, Entry<C::Value>> {
-    root.entries()
-        .into_iter()
-        .map(|(k, s)| {
-            let e = match s {
-                RootSlot::Child(_) => Entry::Child,
-                RootSlot::Tile { value, active } => Entry::Tile(*value, *active),
-            };
-            (k, e)
-        })
-        .collect()
-}
-
-fn erase_background_tiles<C: Node>(root: &mut RootNode<C>) {
-    let bg = root.background();
-    let keys: Vec<Coord> = root
-        .entries()
-        .into_iter()
-        .filter_map(|(k, s)| match s {
-            RootSlot::Tile {
-                value,
-                active: false,
-            } if value.is_approx_equal(bg) => Some(k),
-            _ => None,
-        })
-        .collect();
-    for k in keys {
-        root.remove_slot(k);
-    }
-}
-
-fn set_root_tile<C: Node>(root: &mut RootNode<C>, key: Coord, value: C::Value, active: bool) {
-    root.insert_slot(key, RootSlot::Tile { value, active });
-}
-
 /// The root-level rules of a union or intersection; returns the keys where both operands
 /// hold children, with `b`'s child.
-fn root_union_or_intersection<'a, T: CsgValue, C: CsgNode<T>>(
+fn root_union_or_intersection<'a, T: SignedValue, C: CsgNode<T>>(
     a: &mut RootNode<C>,
     b: &mut RootSrc<'a, C>,
     cx: &CsgContext<T>,
 ) -> Vec<(Coord, Src<'a, C>)> {
     let union = cx.op == CsgOp::Union;
     erase_background_tiles(a);
-    let b_kinds = root_kinds(b.get());
+    let b_kinds = root_entries(b.get());
     if !union {
         // Outside b's table is outside b: a's entries there go.
         let gone: Vec<Coord> = a
@@ -531,7 +441,7 @@ fn root_union_or_intersection<'a, T: CsgValue, C: CsgNode<T>>(
             a.remove_slot(k);
         }
     }
-    let a_kinds = root_kinds(a);
+    let a_kinds = root_entries(a);
     // Tile verdicts: a's tiles, then b's where a has none or b's decides over a's.
     #[derive(Clone, Copy, PartialEq, Eq)]
     enum Kind {
@@ -614,15 +524,15 @@ fn root_union_or_intersection<'a, T: CsgValue, C: CsgNode<T>>(
 }
 
 /// The root-level rules of a difference; returns the keys to descend into.
-fn root_difference<'a, T: CsgValue, C: CsgNode<T>>(
+fn root_difference<'a, T: SignedValue, C: CsgNode<T>>(
     a: &mut RootNode<C>,
     b: &mut RootSrc<'a, C>,
     cx: &CsgContext<T>,
 ) -> Vec<(Coord, Src<'a, C>)> {
     let zero = T::default();
     erase_background_tiles(a);
-    let a_kinds = root_kinds(a);
-    let b_kinds = root_kinds(b.get());
+    let a_kinds = root_entries(a);
+    let b_kinds = root_entries(b.get());
     let mut b_keys: Vec<Coord> = b_kinds.keys().copied().collect();
     b_keys.sort_unstable();
     // a's inside tiles and children, the only entries b can change.
@@ -658,7 +568,7 @@ fn root_difference<'a, T: CsgValue, C: CsgNode<T>>(
     pairs
 }
 
-fn check_level_set<T: CsgValue>(bg: T, which: &'static str) -> Result<(), CsgError> {
+fn check_level_set<T: SignedValue>(bg: T, which: &'static str) -> Result<(), CsgError> {
     let zero = T::default();
     if bg > zero && bg.negative() < zero {
         Ok(())
@@ -668,7 +578,7 @@ fn check_level_set<T: CsgValue>(bg: T, which: &'static str) -> Result<(), CsgErr
 }
 
 /// The whole merge: root rules, parallel descent, level-set prune.
-fn csg_tree<T: CsgValue, C: CsgNode<T>>(
+fn csg_tree<T: SignedValue, C: CsgNode<T>>(
     a: &mut Tree<C>,
     mut b: RootSrc<'_, C>,
     op: CsgOp,
@@ -696,46 +606,21 @@ fn csg_tree<T: CsgValue, C: CsgNode<T>>(
         })
         .collect();
     work.into_par_iter().for_each(|(a, b)| a.csg_merge(b, &cx));
-    prune_level_set(a);
+    prune_level_set(a).expect("the background was checked to be positive");
     Ok(())
-}
-
-/// OpenVDB's `pruneLevelSet`: bottom-up, every node left without active values becomes an
-/// inactive tile of `-background` or `+background` by the sign of its first value, and
-/// inactive background root tiles are erased.
-fn prune_level_set<T: CsgValue, C: CsgNode<T>>(tree: &mut Tree<C>) {
-    let outside = tree.background();
-    let inside = outside.negative();
-    let root = tree.root_mut();
-    let inactive: Vec<(Coord, T)> = root
-        .entries_mut()
-        .into_par_iter()
-        .filter_map(|(k, slot)| match slot {
-            RootSlot::Child(child) => child.prune_level_set(outside, inside).then(|| {
-                let v = if child.first_value() < T::default() {
-                    inside
-                } else {
-                    outside
-                };
-                (k, v)
-            }),
-            RootSlot::Tile { .. } => None,
-        })
-        .collect();
-    for (k, v) in inactive {
-        set_root_tile(root, k, v, false);
-    }
-    erase_background_tiles(root);
 }
 
 /// `a = a ∪ b` in place (OpenVDB's `csgUnion(a, b)` with pruning); `b` is consumed, its
 /// nodes moved into `a` where they form the result.
-pub fn csg_union<T: CsgValue, C: CsgNode<T>>(a: &mut Tree<C>, b: Tree<C>) -> Result<(), CsgError> {
+pub fn csg_union<T: SignedValue, C: CsgNode<T>>(
+    a: &mut Tree<C>,
+    b: Tree<C>,
+) -> Result<(), CsgError> {
     csg(a, b, CsgOp::Union)
 }
 
 /// `a = a ∩ b` in place (OpenVDB's `csgIntersection`); `b` is consumed.
-pub fn csg_intersection<T: CsgValue, C: CsgNode<T>>(
+pub fn csg_intersection<T: SignedValue, C: CsgNode<T>>(
     a: &mut Tree<C>,
     b: Tree<C>,
 ) -> Result<(), CsgError> {
@@ -743,7 +628,7 @@ pub fn csg_intersection<T: CsgValue, C: CsgNode<T>>(
 }
 
 /// `a = a - b` in place (OpenVDB's `csgDifference`); `b` is consumed.
-pub fn csg_difference<T: CsgValue, C: CsgNode<T>>(
+pub fn csg_difference<T: SignedValue, C: CsgNode<T>>(
     a: &mut Tree<C>,
     b: Tree<C>,
 ) -> Result<(), CsgError> {
@@ -751,7 +636,7 @@ pub fn csg_difference<T: CsgValue, C: CsgNode<T>>(
 }
 
 /// `a = a op b` in place; `b` is consumed.
-pub fn csg<T: CsgValue, C: CsgNode<T>>(
+pub fn csg<T: SignedValue, C: CsgNode<T>>(
     a: &mut Tree<C>,
     b: Tree<C>,
     op: CsgOp,
@@ -761,7 +646,7 @@ pub fn csg<T: CsgValue, C: CsgNode<T>>(
 
 /// `a = a op b` in place, reading `b` and copying only the nodes of `b` the result
 /// takes.
-pub fn csg_borrowed<T: CsgValue, C: CsgNode<T>>(
+pub fn csg_borrowed<T: SignedValue, C: CsgNode<T>>(
     a: &mut Tree<C>,
     b: &Tree<C>,
     op: CsgOp,
@@ -771,7 +656,7 @@ pub fn csg_borrowed<T: CsgValue, C: CsgNode<T>>(
 
 /// `a op b` as a new tree; both operands are only read, and only the nodes of `a` and
 /// `b` that end up in the result are copied. Equal to what [`csg`] leaves in `a`.
-pub fn csg_copy<T: CsgValue, C: CsgNode<T>>(
+pub fn csg_copy<T: SignedValue, C: CsgNode<T>>(
     a: &Tree<C>,
     b: &Tree<C>,
     op: CsgOp,
@@ -784,7 +669,7 @@ pub fn csg_copy<T: CsgValue, C: CsgNode<T>>(
 }
 
 /// `a ∪ b` as a new tree (OpenVDB's `csgUnionCopy`; see the module notes on tiles).
-pub fn csg_union_copy<T: CsgValue, C: CsgNode<T>>(
+pub fn csg_union_copy<T: SignedValue, C: CsgNode<T>>(
     a: &Tree<C>,
     b: &Tree<C>,
 ) -> Result<Tree<C>, CsgError> {
@@ -792,7 +677,7 @@ pub fn csg_union_copy<T: CsgValue, C: CsgNode<T>>(
 }
 
 /// `a ∩ b` as a new tree (OpenVDB's `csgIntersectionCopy`).
-pub fn csg_intersection_copy<T: CsgValue, C: CsgNode<T>>(
+pub fn csg_intersection_copy<T: SignedValue, C: CsgNode<T>>(
     a: &Tree<C>,
     b: &Tree<C>,
 ) -> Result<Tree<C>, CsgError> {
@@ -800,7 +685,7 @@ pub fn csg_intersection_copy<T: CsgValue, C: CsgNode<T>>(
 }
 
 /// `a - b` as a new tree (OpenVDB's `csgDifferenceCopy`).
-pub fn csg_difference_copy<T: CsgValue, C: CsgNode<T>>(
+pub fn csg_difference_copy<T: SignedValue, C: CsgNode<T>>(
     a: &Tree<C>,
     b: &Tree<C>,
 ) -> Result<Tree<C>, CsgError> {

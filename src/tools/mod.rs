@@ -18,9 +18,8 @@ pub use composite::{
     comp_sum, composite, composite_borrowed,
 };
 pub use csg::{
-    CsgContext, CsgError, CsgNode, CsgOp, CsgValue, Src, csg, csg_borrowed, csg_copy,
-    csg_difference, csg_difference_copy, csg_intersection, csg_intersection_copy, csg_union,
-    csg_union_copy,
+    CsgContext, CsgError, CsgNode, CsgOp, Src, csg, csg_borrowed, csg_copy, csg_difference,
+    csg_difference_copy, csg_intersection, csg_intersection_copy, csg_union, csg_union_copy,
 };
 pub use flood_fill::{
     FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,

@@ -11,7 +11,7 @@
 
 use rayon::prelude::*;
 
-use crate::tree::{InternalNode, Leaf, LeafNode, Node, RootSlot, Tree, Value};
+use crate::tree::{InternalNode, Leaf, LeafNode, Node, RootNode, RootSlot, Tree, Value};
 
 use super::flood_fill::SignedValue;
 
@@ -129,14 +129,13 @@ fn prune_root<C: PruneNode, F: Fn(C::Value) -> C::Value + Sync>(tree: &mut Tree<
             },
         );
     }
-    erase_background_tiles(tree);
+    erase_background_tiles(root);
 }
 
 /// Drops the root's inactive tiles whose value equals the background (within OpenVDB's
 /// tolerance), as `RootNode::eraseBackgroundTiles`.
-fn erase_background_tiles<C: Node>(tree: &mut Tree<C>) {
-    let background = tree.background();
-    let root = tree.root_mut();
+pub(super) fn erase_background_tiles<C: Node>(root: &mut RootNode<C>) {
+    let background = root.background();
     let keys: Vec<_> = root
         .entries()
         .into_iter()

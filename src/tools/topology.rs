@@ -22,10 +22,12 @@
 //! Nothing is pruned afterwards (OpenVDB does not either). Children are processed in
 //! parallel (rayon), each independently, so results do not depend on the thread count.
 
+use std::collections::{HashMap, HashSet};
+
 use rayon::prelude::*;
 
 use crate::math::Coord;
-use crate::tree::{InternalNode, LeafNode, Node, RootSlot, Tree, Value};
+use crate::tree::{InternalNode, LeafNode, Node, RootNode, RootSlot, Tree, Value};
 
 /// A node whose topology can be combined with that of `O`, a node of the same level and
 /// shape with another value type. Implemented for every leaf and internal node.
@@ -290,7 +292,7 @@ fn each_root_pair<C: Node, D: Node>(
     pairs: Vec<(Coord, &D)>,
     f: impl Fn(&mut C, &D) + Sync,
 ) {
-    let mut pairs: std::collections::HashMap<Coord, &D> = pairs.into_iter().collect();
+    let mut pairs: HashMap<Coord, &D> = pairs.into_iter().collect();
     let work: Vec<(&mut C, &D)> = a
         .root_mut()
         .entries_mut()
@@ -306,7 +308,7 @@ fn each_root_pair<C: Node, D: Node>(
 /// Makes active in `a` every voxel active in `a` or `b` (OpenVDB's `topologyUnion`).
 pub fn topology_union<C: TopologyNode<D>, D: Node>(a: &mut Tree<C>, b: &Tree<D>) {
     let bg = a.background();
-    let kinds = entry_kinds(a);
+    let kinds = root_entries(a.root());
     let mut pairs = Vec::new();
     let mut activate = Vec::new();
     let mut copies = Vec::new();
@@ -314,14 +316,14 @@ pub fn topology_union<C: TopologyNode<D>, D: Node>(a: &mut Tree<C>, b: &Tree<D>)
         let here = kinds.get(&k).copied();
         match o {
             Other::Child(d) => match here {
-                Some(Kind::Child) => pairs.push((k, d)),
-                Some(Kind::Tile(v, on)) => copies.push((k, d, v, on)),
+                Some(Entry::Child) => pairs.push((k, d)),
+                Some(Entry::Tile(v, on)) => copies.push((k, d, v, on)),
                 None => copies.push((k, d, bg, false)),
             },
             Other::Tile(true) => match here {
-                Some(Kind::Child) => activate.push(k),
-                Some(Kind::Tile(v, _)) => set_tile(a, k, v, true),
-                None => set_tile(a, k, bg, true),
+                Some(Entry::Child) => activate.push(k),
+                Some(Entry::Tile(v, _)) => set_root_tile(a.root_mut(), k, v, true),
+                None => set_root_tile(a.root_mut(), k, bg, true),
             },
             Other::Tile(false) => {}
         }
@@ -340,7 +342,7 @@ pub fn topology_union<C: TopologyNode<D>, D: Node>(a: &mut Tree<C>, b: &Tree<D>)
     for (k, c) in made {
         a.root_mut().insert_slot(k, RootSlot::Child(c));
     }
-    let keys: std::collections::HashSet<Coord> = activate.into_iter().collect();
+    let keys: HashSet<Coord> = activate.into_iter().collect();
     let work: Vec<&mut C> = a
         .root_mut()
         .entries_mut()
@@ -357,26 +359,25 @@ pub fn topology_union<C: TopologyNode<D>, D: Node>(a: &mut Tree<C>, b: &Tree<D>)
 /// `topologyIntersection`).
 pub fn topology_intersection<C: TopologyNode<D>, D: Node>(a: &mut Tree<C>, b: &Tree<D>) {
     let bg = a.background();
-    let theirs: std::collections::HashMap<Coord, Other<'_, D>> =
-        other_entries(b).into_iter().collect();
+    let theirs: HashMap<Coord, Other<'_, D>> = other_entries(b).into_iter().collect();
     let mut pairs = Vec::new();
     let mut copies = Vec::new();
-    for (k, here) in entry_kinds(a) {
+    for (k, here) in root_entries(a.root()) {
         let there = theirs.get(&k);
         match here {
-            Kind::Child => match there {
+            Entry::Child => match there {
                 None | Some(Other::Tile(false)) => {
                     a.root_mut().remove_slot(k);
                 }
                 Some(Other::Child(d)) => pairs.push((k, *d)),
                 Some(Other::Tile(true)) => {}
             },
-            Kind::Tile(v, true) => match there {
-                None | Some(Other::Tile(false)) => set_tile(a, k, v, false),
+            Entry::Tile(v, true) => match there {
+                None | Some(Other::Tile(false)) => set_root_tile(a.root_mut(), k, v, false),
                 Some(Other::Child(d)) => copies.push((k, *d, v)),
                 Some(Other::Tile(true)) => {}
             },
-            Kind::Tile(_, false) => {}
+            Entry::Tile(_, false) => {}
         }
     }
     each_root_pair(a, pairs, |x, y| x.topology_intersection(y, bg));
@@ -392,14 +393,14 @@ pub fn topology_intersection<C: TopologyNode<D>, D: Node>(a: &mut Tree<C>, b: &T
 /// Deactivates in `a` every voxel active in `b` (OpenVDB's `topologyDifference`).
 pub fn topology_difference<C: TopologyNode<D>, D: Node>(a: &mut Tree<C>, b: &Tree<D>) {
     let bg = a.background();
-    let kinds = entry_kinds(a);
+    let kinds = root_entries(a.root());
     let mut pairs = Vec::new();
     for (k, o) in other_entries(b) {
         let here = kinds.get(&k).copied();
         match o {
             Other::Child(d) => match here {
-                Some(Kind::Child) => pairs.push((k, d)),
-                Some(Kind::Tile(v, true)) => {
+                Some(Entry::Child) => pairs.push((k, d)),
+                Some(Entry::Tile(v, true)) => {
                     a.root_mut()
                         .insert_slot(k, RootSlot::Child(Box::new(C::new_filled(k, v, true))));
                     pairs.push((k, d));
@@ -407,10 +408,10 @@ pub fn topology_difference<C: TopologyNode<D>, D: Node>(a: &mut Tree<C>, b: &Tre
                 _ => {}
             },
             Other::Tile(true) => match here {
-                Some(Kind::Child) => {
+                Some(Entry::Child) => {
                     a.root_mut().remove_slot(k);
                 }
-                Some(Kind::Tile(v, true)) => set_tile(a, k, v, false),
+                Some(Entry::Tile(v, true)) => set_root_tile(a.root_mut(), k, v, false),
                 _ => {}
             },
             Other::Tile(false) => {}
@@ -419,25 +420,31 @@ pub fn topology_difference<C: TopologyNode<D>, D: Node>(a: &mut Tree<C>, b: &Tre
     each_root_pair(a, pairs, |x, y| x.topology_difference(y, bg));
 }
 
-/// What a root entry of `a` is.
-#[derive(Clone, Copy)]
-enum Kind<T> {
+/// What a root entry is, for the root-level rules of the two-grid tools (topology
+/// booleans, CSG).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum Entry<T> {
     Child,
     Tile(T, bool),
 }
 
-fn entry_kinds<C: Node>(a: &Tree<C>) -> std::collections::HashMap<Coord, Kind<C::Value>> {
-    a.root()
-        .entries()
+/// Every entry of `root`, by key.
+pub(super) fn root_entries<C: Node>(root: &RootNode<C>) -> HashMap<Coord, Entry<C::Value>> {
+    root.entries()
         .into_iter()
         .map(|(k, s)| match s {
-            RootSlot::Child(_) => (k, Kind::Child),
-            RootSlot::Tile { value, active } => (k, Kind::Tile(*value, *active)),
+            RootSlot::Child(_) => (k, Entry::Child),
+            RootSlot::Tile { value, active } => (k, Entry::Tile(*value, *active)),
         })
         .collect()
 }
 
-fn set_tile<C: Node>(a: &mut Tree<C>, key: Coord, value: C::Value, active: bool) {
-    a.root_mut()
-        .insert_slot(key, RootSlot::Tile { value, active });
+/// Puts a tile at `key` of `root`, replacing what is there.
+pub(super) fn set_root_tile<C: Node>(
+    root: &mut RootNode<C>,
+    key: Coord,
+    value: C::Value,
+    active: bool,
+) {
+    root.insert_slot(key, RootSlot::Tile { value, active });
 }
