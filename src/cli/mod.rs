@@ -4,6 +4,7 @@
 //! add a variant to [`Command`] and a module here.
 
 mod copy;
+mod csg;
 mod dump;
 mod flood_fill;
 mod morphology;
@@ -12,6 +13,7 @@ mod print;
 mod progress;
 mod prune;
 mod sphere;
+mod topology;
 
 use std::ffi::OsString;
 use std::process::ExitCode;
@@ -66,6 +68,12 @@ pub enum Command {
     /// Erode the active voxels of the first grid of IN by N steps of 6, 18 or 26
     /// neighbours (OpenVDB's erodeActiveValues, tiles preserved) and write it to OUT.
     Erode(morphology::MorphologyArgs),
+    /// Level-set CSG of the first grids of A and B (float or double, same voxel size):
+    /// union, intersection or difference, written to OUT with A's name and transform.
+    Csg(csg::CsgArgs),
+    /// Topology boolean of the first grids of A and B (any value types): A's active set
+    /// united with, intersected with or minus B's, written to OUT with A's values.
+    Topology(topology::TopologyArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -93,6 +101,8 @@ where
         Command::Prune(a) => prune::run(&a),
         Command::Dilate(a) => morphology::run(&a, true),
         Command::Erode(a) => morphology::run(&a, false),
+        Command::Csg(a) => csg::run(&a),
+        Command::Topology(a) => topology::run(&a),
     }
 }
 

@@ -1,15 +1,26 @@
 //! Algorithms built on the tree, one file per family.
 
+mod composite;
+mod csg;
 mod flood_fill;
 mod level_set;
 mod level_set_check;
 mod morphology;
 mod prune;
 mod statistics;
+mod topology;
 
 pub mod operators;
 pub mod sampler;
 
+pub use composite::{
+    CompositeNode, CompositeOp, CompositeValue, comp_max, comp_min, comp_mul, comp_replace,
+    comp_sum, composite, composite_borrowed,
+};
+pub use csg::{
+    CsgContext, CsgError, CsgNode, CsgOp, Src, csg, csg_borrowed, csg_copy, csg_difference,
+    csg_difference_copy, csg_intersection, csg_intersection_copy, csg_union, csg_union_copy,
+};
 pub use flood_fill::{
     FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,
 };
@@ -26,3 +37,4 @@ pub use prune::{
     prune_level_set_with_values,
 };
 pub use statistics::{Histogram, HistogramError, StatValue, Stats, histogram, statistics};
+pub use topology::{TopologyNode, topology_difference, topology_intersection, topology_union};

@@ -136,25 +136,28 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         })
     }
 
-    /// Makes slot `i` a tile, dropping any child there.
-    pub(crate) fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
-        if self.child_mask.is_on(i) {
-            self.take_child(i);
-        }
+    /// Makes slot `i` a tile holding `value` and `active`, returning the child that
+    /// was there, if any; its word's pointer table goes with the word's last child.
+    pub(crate) fn take_child(&mut self, i: usize, value: C::Value, active: bool) -> Option<Box<C>> {
+        let w = i >> 6;
+        let child = if self.child_mask.is_on(i) {
+            self.child_mask.set_off(i);
+            let child = self.children[w].as_mut().and_then(|word| word[i & 63].take());
+            if self.child_mask.words()[w] == 0 {
+                self.children[w] = None;
+            }
+            child
+        } else {
+            None
+        };
         self.tiles[i] = value;
         self.value_mask.set(i, active);
+        child
     }
 
-    /// Removes the child of slot `i` (which must hold one), freeing its word's table
-    /// with the word's last child. The slot's tile value is left as it was.
-    fn take_child(&mut self, i: usize) -> Option<Box<C>> {
-        let w = i >> 6;
-        self.child_mask.set_off(i);
-        let child = self.children[w].as_mut()?[i & 63].take();
-        if self.child_mask.words()[w] == 0 {
-            self.children[w] = None;
-        }
-        child
+    /// Makes slot `i` a tile, dropping any child there.
+    pub(crate) fn set_tile(&mut self, i: usize, value: C::Value, active: bool) {
+        drop(self.take_child(i, value, active));
     }
 
     /// A node from its parts, as a file stores them: `tiles` holds a value for every slot
