@@ -2,13 +2,21 @@
 // run, alternating A B A B ..., a warm-up then N repeats; reports medians.
 //
 //   bench_compare [--radius R] [--full] [--repeats N] [--out DIR] [--name STEM]
+//                 [--only SUBSTR] [--tool-radius R]
 //
 // Default: sphere radius 100 voxels. --full: radius 300 and larger op counts (10^7
-// inserts). Writes DIR/STEM.json and DIR/STEM.md (default results/latest).
+// inserts). The level-set tool rows (ls_*) use spheres of --tool-radius (default 300)
+// at 1 and 2 threads. Writes DIR/STEM.json and DIR/STEM.md (default results/latest).
 #include <openvdb/openvdb.h>
 #include <openvdb/math/Stencils.h>
 #include <openvdb/math/FiniteDifference.h>
 #include <openvdb/io/File.h>
+#include <openvdb/tools/Composite.h>
+#include <openvdb/tools/GridOperators.h>
+#include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/Morphology.h>
+#include <openvdb/tools/SignedFloodFill.h>
+#include <tbb/global_control.h>
 
 extern "C" {
 #include <oxvdb.h>
@@ -51,6 +59,24 @@ double oxbn_weno_norm(const Bn*);
 double oxbn_file_write(const Bn*, const char* path, uint32_t codec);
 double oxbn_file_read(const char* path);
 uint32_t oxbn_threads();
+// tool rows (each tool inside a rayon pool of the row's thread count)
+struct BnPool;
+struct BnVec;
+BnPool* oxbn_pool_new(uint32_t threads);
+void oxbn_pool_free(BnPool*);
+Bn* oxbn_level_set_sphere(const BnPool*, float radius, float cx, float cy, float cz,
+                          float voxel_size, float half_width);
+Bn* oxbn_unfilled(const Bn*);
+void oxbn_signed_flood_fill(const BnPool*, Bn*);
+double oxbn_csg_union(const BnPool*, Bn* a, Bn* b);  // frees b
+void oxbn_dilate(const BnPool*, Bn*, uint32_t iterations);
+BnVec* oxbn_gradient(const BnPool*, const Bn*);
+Bn* oxbn_mean_curvature(const BnPool*, const Bn*);
+void oxbn_vec_free(BnVec*);
+double oxbn_sum_active(const Bn*);
+double oxbn_negative_count(const Bn*);
+uint64_t oxbn_vec_active_voxel_count(const BnVec*);
+double oxbn_vec_sum_length(const BnVec*);
 }
 #define NATIVE(...) __VA_ARGS__
 #else
@@ -128,21 +154,39 @@ static Stat stat_of(std::vector<double> v) {
 using Clock = std::chrono::steady_clock;
 
 // A side of a workload: optional untimed setup, a timed body returning a checksum,
-// optional untimed teardown.
+// optional untimed teardown. With `verify` (the tool rows), the checksum is what it
+// returns instead: (active voxel count, value checksum) of the result, computed after
+// the warm-up run, untimed.
 struct Side {
     std::function<void()> setup;
     std::function<double()> body;
     std::function<void()> teardown;
+    std::function<std::pair<double, double>()> verify;
 };
 
-static double run_once(Side& s, double* checksum) {
+// Set while the threaded tool rows run: each timed run starts after a pause, so that the
+// other side's worker threads (TBB's or rayon's, spinning for work after the previous
+// run) are asleep and do not take the cores from this one.
+static bool g_settle = false;
+// The thread count the stderr progress line shows (0: none).
+static int g_threads_label = 0;
+
+static double run_once(Side& s, double* checksum, double* count = nullptr) {
     if (s.setup) s.setup();
+    if (g_settle) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     auto t0 = Clock::now();
     double c = s.body();
     auto t1 = Clock::now();
-    if (s.teardown) s.teardown();
     g_sink = g_sink + c;
-    if (checksum) *checksum = c;
+    if (checksum) {
+        *checksum = c;
+        if (s.verify) {
+            auto v = s.verify();
+            if (count) *count = v.first;
+            *checksum = v.second;
+        }
+    }
+    if (s.teardown) s.teardown();
     return std::chrono::duration<double, std::nano>(t1 - t0).count();
 }
 
@@ -162,8 +206,11 @@ static int g_mismatches = 0;
 // --only SUBSTR: run only the workloads whose name contains SUBSTR (profiling).
 static std::string g_only;
 
+// `rel_tol`: how far the checksums may differ, relative to the larger (at least 1);
+// sides with `verify` must also agree exactly on the active voxel count. `repeats`:
+// timed runs per side (default --repeats).
 static Row compare(const std::string& workload, const std::string& mode, double nops, Side a,
-                   Side b) {
+                   Side b, double rel_tol = 1e-4, int repeats = 0) {
     Row r;
     r.workload = workload;
     r.mode = mode;
@@ -171,11 +218,17 @@ static Row compare(const std::string& workload, const std::string& mode, double 
         r.check = "skipped";
         return r;
     }
-    double ca = 0, cb = 0;
-    run_once(a, &ca);  // warm-up
-    run_once(b, &cb);
+    double ca = 0, cb = 0, na = -1, nb = -1;
+    run_once(a, &ca, &na);  // warm-up
+    run_once(b, &cb, &nb);
+    if (na != nb) {
+        std::fprintf(stderr, "error: %s/%s active voxel counts differ: openvdb %.0f oxvdb %.0f\n",
+                     workload.c_str(), mode.c_str(), na, nb);
+        r.check = "MISMATCH";
+        g_mismatches++;
+    }
     std::vector<double> ta, tb;
-    for (int i = 0; i < g_repeats; ++i) {
+    for (int i = 0; i < (repeats > 0 ? repeats : g_repeats); ++i) {
         ta.push_back(run_once(a, nullptr) / nops);
         tb.push_back(run_once(b, nullptr) / nops);
     }
@@ -183,15 +236,16 @@ static Row compare(const std::string& workload, const std::string& mode, double 
     r.ox = stat_of(tb);
     r.ov_ns = r.ov.med;
     r.ox_ns = r.ox.med;
-    double tol = 1e-4 * std::max(1.0, std::max(std::fabs(ca), std::fabs(cb)));
-    r.check = std::fabs(ca - cb) <= tol ? "ok" : "MISMATCH";
-    if (r.check != "ok") {
+    double tol = rel_tol * std::max(1.0, std::max(std::fabs(ca), std::fabs(cb)));
+    if (r.check.empty()) r.check = std::fabs(ca - cb) <= tol ? "ok" : "MISMATCH";
+    if (r.check != "ok" && na == nb) {
         std::fprintf(stderr, "error: %s/%s checksums differ: openvdb %.6f oxvdb %.6f\n",
                      workload.c_str(), mode.c_str(), ca, cb);
         g_mismatches++;
     }
-    std::fprintf(stderr, "  %-28s %-8s openvdb %9.2f ns/op  oxvdb %9.2f ns/op  x%.2f\n",
-                 workload.c_str(), mode.c_str(), r.ov_ns, r.ox_ns, r.ox_ns / r.ov_ns);
+    std::fprintf(stderr, "  %-28s %-8s openvdb %9.2f ns/op  oxvdb %9.2f ns/op  x%.2f%s\n",
+                 workload.c_str(), mode.c_str(), r.ov_ns, r.ox_ns, r.ox_ns / r.ov_ns,
+                 g_threads_label > 0 ? (" threads " + std::to_string(g_threads_label)).c_str() : "");
     return r;
 }
 
@@ -360,7 +414,7 @@ static std::string json_str(const std::string& s) {
 }
 
 int main(int argc, char** argv) {
-    int radius = 100;
+    int radius = 100, tool_radius = 300;
     bool full = false;
     std::string outdir = "results", stem = "latest";
     for (int i = 1; i < argc; ++i) {
@@ -371,8 +425,9 @@ int main(int argc, char** argv) {
         else if (a == "--out" && i + 1 < argc) outdir = argv[++i];
         else if (a == "--name" && i + 1 < argc) stem = argv[++i];
         else if (a == "--only" && i + 1 < argc) g_only = argv[++i];
+        else if (a == "--tool-radius" && i + 1 < argc) tool_radius = std::max(2, std::atoi(argv[++i]));
         else {
-            std::fprintf(stderr, "usage: %s [--radius R] [--full] [--repeats N] [--out DIR] [--name STEM] [--only SUBSTR]\n",
+            std::fprintf(stderr, "usage: %s [--radius R] [--full] [--repeats N] [--out DIR] [--name STEM] [--only SUBSTR] [--tool-radius R]\n",
                          argv[0]);
             return 1;
         }
@@ -921,33 +976,364 @@ int main(int argc, char** argv) {
     }
 #endif
 
+    // ------------------------------------------------------ level-set tools --
+    // The tools of issue 5 on level sets of radius --tool-radius (default 300), voxel
+    // size 1, half width 3. native: at 1 and at 2 threads, OpenVDB's TBB limited by a
+    // tbb::global_control(max_allowed_parallelism, n), the Rust engine run inside a rayon
+    // pool of n threads (pool.install). per_call: the C API (liboxvdb's default rayon
+    // pool) against OpenVDB at TBB's default concurrency. Inputs are prepared untimed;
+    // each side's result is checked after the warm-up (active voxel count equal, a
+    // checksum of the values within the row's tolerance). ns/op: per active voxel of the
+    // input sphere.
+    uint64_t tool_active = 0;  // active voxels of the tools' input sphere (0: no tool rows)
+    {
+        const std::vector<std::string> tool_names = {
+            "ls_sphere_create", "ls_signed_flood_fill", "ls_csg_union", "ls_dilate_26nn_x1",
+            "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature"};
+        bool any_tool = false;
+        for (auto& n : tool_names) any_tool |= n.find(g_only) != std::string::npos;
+        if (any_tool) {
+            using namespace openvdb::tools;
+            const float tr = (float)tool_radius, hw = 3.f;
+            // The second sphere of the CSG union: same radius, centre off by half a radius
+            // and more, so that the bands cross and overlap partly.
+            const openvdb::Vec3f cb(0.5f * tr, tr / 3.f, tr / 6.f);
+            std::fprintf(stderr, "level-set tools: spheres R=%d ...\n", tool_radius);
+            FloatGrid::Ptr ls = createLevelSetSphere<FloatGrid>(tr, openvdb::Vec3f(0.f), 1.f, hw);
+            FloatGrid::Ptr ls_b = createLevelSetSphere<FloatGrid>(tr, cb, 1.f, hw);
+            // The band before flood filling: the active voxels only, all else +background.
+            FloatGrid::Ptr ls_u = FloatGrid::create(ls->background());
+            std::vector<oxvdb_coord> uc;
+            std::vector<float> uv;
+            {
+                auto acc = ls_u->getAccessor();
+                for (auto it = ls->cbeginValueOn(); it; ++it) {
+                    acc.setValue(it.getCoord(), *it);
+                    uc.push_back({it.getCoord().x(), it.getCoord().y(), it.getCoord().z()});
+                    uv.push_back(*it);
+                }
+            }
+            const double nops = (double)ls->activeVoxelCount();
+            tool_active = ls->activeVoxelCount();
+            auto ov_sum_active = [](const FloatGrid& g) {
+                double s = 0;
+                for (auto it = g.cbeginValueOn(); it; ++it)
+                    s += (double)*it * (double)it.getVoxelCount();
+                return s;
+            };
+            auto ov_neg_count = [](const FloatGrid& g) {
+                double s = 0;
+                for (auto it = g.cbeginValueAll(); it; ++it)
+                    if (*it < 0.f) s += (double)it.getVoxelCount();
+                return s;
+            };
+            auto ov_count = [](const openvdb::GridBase& g) { return (double)g.activeVoxelCount(); };
+            auto push = [&](Row r, int threads) {
+                r.threads = threads;
+                if (r.check != "skipped") rows.push_back(r);
+            };
+            // OpenVDB's sides (the same at every thread count: TBB is limited around them).
+            FloatGrid::Ptr g, g2;
+            openvdb::Vec3SGrid::Ptr gv;
+            auto ov_verify = [&]() { return std::make_pair(ov_count(*g), ov_sum_active(*g)); };
+            auto ov_reset = [&]() {
+                g.reset();
+                g2.reset();
+                gv.reset();
+            };
+            Side ov_sphere{{}, [&]() {
+                               g = createLevelSetSphere<FloatGrid>(tr, openvdb::Vec3f(0.f), 1.f, hw);
+                               return 0.0;
+                           }, ov_reset, ov_verify};
+            Side ov_flood{[&]() { g = ls_u->deepCopy(); },
+                          [&]() {
+                              signedFloodFill(g->tree());
+                              return 0.0;
+                          },
+                          ov_reset, [&]() { return std::make_pair(ov_count(*g), ov_neg_count(*g)); }};
+            Side ov_csg{[&]() {
+                            g = ls->deepCopy();
+                            g2 = ls_b->deepCopy();
+                        },
+                        [&]() {
+                            csgUnion(*g, *g2);
+                            return 0.0;
+                        },
+                        ov_reset, ov_verify};
+            auto ov_dilate = [&](int k) {
+                return Side{[&]() { g = ls->deepCopy(); },
+                            [&, k]() {
+                                dilateActiveValues(g->tree(), k, NN_FACE_EDGE_VERTEX, IGNORE_TILES);
+                                return 0.0;
+                            },
+                            ov_reset, ov_verify};
+            };
+            Side ov_grad{{}, [&]() {
+                             gv = openvdb::tools::gradient(*ls);
+                             return 0.0;
+                         },
+                         ov_reset, [&]() {
+                             double s = 0;
+                             for (auto it = gv->cbeginValueOn(); it; ++it)
+                                 s += (double)(*it).length() * (double)it.getVoxelCount();
+                             return std::make_pair(ov_count(*gv), s);
+                         }};
+            Side ov_curv{{}, [&]() {
+                             g = meanCurvature(*ls);
+                             return 0.0;
+                         }, ov_reset, ov_verify};
+            // Tolerances: creation, flood fill and dilation are the same algorithm on
+            // the same input (the values are copied or bit-identical); the union's
+            // values are copied from the inputs; the operators are the same float
+            // stencils, whose expressions may round differently.
+            const double exact = 1e-9, ops = 1e-5;
+
+#ifdef OXBN_NATIVE
+            BnPool* pools[3] = {nullptr, oxbn_pool_new(1), oxbn_pool_new(2)};
+            if (!pools[1] || !pools[2]) return 2;
+            Bn* xs = oxbn_level_set_sphere(pools[2], tr, 0.f, 0.f, 0.f, 1.f, hw);
+            Bn* xs_b = oxbn_level_set_sphere(pools[2], tr, cb.x(), cb.y(), cb.z(), 1.f, hw);
+            Bn* xs_u = xs ? oxbn_unfilled(xs) : nullptr;
+            if (!xs || !xs_b || oxbn_active_voxel_count(xs) != ls->activeVoxelCount() ||
+                oxbn_active_voxel_count(xs_b) != ls_b->activeVoxelCount() ||
+                oxbn_sum_active(xs) != ov_sum_active(*ls)) {
+                std::fprintf(stderr, "error: the native level-set spheres differ from OpenVDB's\n");
+                return 3;
+            }
+            Bn *x = nullptr, *x2 = nullptr;
+            BnVec* xv = nullptr;
+            auto nx_verify = [&]() {
+                return std::make_pair((double)oxbn_active_voxel_count(x), oxbn_sum_active(x));
+            };
+            auto nx_reset = [&]() {
+                oxbn_free(x);
+                oxbn_free(x2);
+                oxbn_vec_free(xv);
+                x = x2 = nullptr;
+                xv = nullptr;
+            };
+            // One row per thread count, OpenVDB limited to the same count.
+            auto native_rows = [&](const std::string& name, Side a,
+                                   std::function<Side(const BnPool*)> b, double tol) {
+                if (name.find(g_only) == std::string::npos) return;
+                for (int n : {1, 2}) {
+                    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, n);
+                    g_settle = true;
+                    g_threads_label = n;
+                    push(compare(name, "native", nops, a, b(pools[n]), tol), n);
+                    g_settle = false;
+                    g_threads_label = 0;
+                }
+            };
+            native_rows("ls_sphere_create", ov_sphere, [&](const BnPool* p) {
+                return Side{{}, [&, p]() {
+                                x = oxbn_level_set_sphere(p, tr, 0.f, 0.f, 0.f, 1.f, hw);
+                                return 0.0;
+                            }, nx_reset, nx_verify};
+            }, exact);
+            native_rows("ls_signed_flood_fill", ov_flood, [&](const BnPool* p) {
+                return Side{[&]() { x = oxbn_clone(xs_u); },
+                            [&, p]() {
+                                oxbn_signed_flood_fill(p, x);
+                                return 0.0;
+                            },
+                            nx_reset, [&]() {
+                                return std::make_pair((double)oxbn_active_voxel_count(x),
+                                                      oxbn_negative_count(x));
+                            }};
+            }, 0.0);
+            native_rows("ls_csg_union", ov_csg, [&](const BnPool* p) {
+                return Side{[&]() {
+                                x = oxbn_clone(xs);
+                                x2 = oxbn_clone(xs_b);
+                            },
+                            [&, p]() {
+                                double r = oxbn_csg_union(p, x, x2);  // frees x2
+                                x2 = nullptr;
+                                return r;
+                            },
+                            nx_reset, nx_verify};
+            }, exact);
+            for (int k : {1, 3})
+                native_rows("ls_dilate_26nn_x" + std::to_string(k), ov_dilate(k),
+                            [&, k](const BnPool* p) {
+                                return Side{[&]() { x = oxbn_clone(xs); },
+                                            [&, p, k]() {
+                                                oxbn_dilate(p, x, (uint32_t)k);
+                                                return 0.0;
+                                            },
+                                            nx_reset, nx_verify};
+                            }, exact);
+            native_rows("ls_gradient", ov_grad, [&](const BnPool* p) {
+                return Side{{}, [&, p]() {
+                                xv = oxbn_gradient(p, xs);
+                                return 0.0;
+                            },
+                            nx_reset, [&]() {
+                                return std::make_pair((double)oxbn_vec_active_voxel_count(xv),
+                                                      oxbn_vec_sum_length(xv));
+                            }};
+            }, ops);
+            native_rows("ls_mean_curvature", ov_curv, [&](const BnPool* p) {
+                return Side{{}, [&, p]() {
+                                x = oxbn_mean_curvature(p, xs);
+                                return 0.0;
+                            }, nx_reset, nx_verify};
+            }, ops);
+            oxbn_free(xs);
+            oxbn_free(xs_b);
+            oxbn_free(xs_u);
+            oxbn_pool_free(pools[1]);
+            oxbn_pool_free(pools[2]);
+            const int lib_threads = (int)oxbn_threads();
+#else
+            const int lib_threads = (int)std::thread::hardware_concurrency();
+#endif
+
+            // per_call: one C API call per tool run, liboxvdb's default threads (its
+            // rayon pool: one thread per CPU) against TBB's default.
+            oxvdb_grid_f32 *cs = nullptr, *cs_b = nullptr, *cs_u = nullptr, *c = nullptr;
+            oxvdb_grid_vec3f* cv = nullptr;
+            CK(oxvdb_level_set_sphere_f32(tr, {0.f, 0.f, 0.f}, 1.f, hw, &cs));
+            CK(oxvdb_level_set_sphere_f32(tr, {cb.x(), cb.y(), cb.z()}, 1.f, hw, &cs_b));
+            CK(oxvdb_grid_f32_new(ls->background(), &cs_u));
+            CK(oxvdb_grid_f32_set_batch(cs_u, uc.data(), uv.data(), uc.size()));
+            uc = {};
+            uv = {};
+            // (active count, sum of active values) or the negative-value count of `c`.
+            auto cx_sums = [&](oxvdb_grid_f32* grid, bool negatives) {
+                oxvdb_value_iter_f32* it;
+                CK(oxvdb_value_iter_f32_new(
+                    grid, negatives ? OXVDB_VALUE_FILTER_ALL : OXVDB_VALUE_FILTER_ON, &it));
+                const size_t cap = 4096;
+                std::vector<oxvdb_coord> cc(cap);
+                std::vector<float> vv(cap);
+                std::vector<uint32_t> dd(cap);
+                double s = 0;
+                size_t got;
+                do {
+                    CK(oxvdb_value_iter_f32_next_chunk(it, cap, cc.data(), vv.data(), dd.data(), &got));
+                    for (size_t i = 0; i < got; ++i) {
+                        const double vox = (double)dd[i] * dd[i] * dd[i];
+                        if (negatives) s += vv[i] < 0.f ? vox : 0.0;
+                        else s += vv[i] * vox;
+                    }
+                } while (got == cap);
+                oxvdb_value_iter_f32_free(it);
+                uint64_t n;
+                CK(oxvdb_grid_f32_active_voxel_count(grid, &n));
+                return std::make_pair((double)n, s);
+            };
+            auto cx_verify = [&]() { return cx_sums(c, false); };
+            auto cx_reset = [&]() {
+                oxvdb_grid_f32_free(c);
+                oxvdb_grid_vec3f_free(cv);
+                c = nullptr;
+                cv = nullptr;
+            };
+            auto pc = [&](const std::string& name, Side a, Side b, double tol) {
+                g_threads_label = lib_threads;
+                push(compare(name, "per_call", nops, a, b, tol), lib_threads);
+                g_threads_label = 0;
+            };
+            g_settle = true;
+            pc("ls_sphere_create", ov_sphere,
+               {{}, [&]() {
+                    CK(oxvdb_level_set_sphere_f32(tr, {0.f, 0.f, 0.f}, 1.f, hw, &c));
+                    return 0.0;
+                }, cx_reset, cx_verify}, exact);
+            pc("ls_signed_flood_fill", ov_flood,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs_u, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_signed_flood_fill(c));
+                    return 0.0;
+                },
+                cx_reset, [&]() {
+                    auto r = cx_sums(c, true);
+                    return r;
+                }}, 0.0);
+            pc("ls_csg_union", ov_csg,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_csg(c, cs_b, OXVDB_CSG_UNION));
+                    return 0.0;
+                },
+                cx_reset, cx_verify}, exact);
+            for (int k : {1, 3})
+                pc("ls_dilate_26nn_x" + std::to_string(k), ov_dilate(k),
+                   {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                    [&, k]() {
+                        CK(oxvdb_grid_f32_dilate(c, k, OXVDB_NEIGHBORS_FACE_EDGE_VERTEX,
+                                                 OXVDB_TILE_POLICY_IGNORE));
+                        return 0.0;
+                    },
+                    cx_reset, cx_verify}, exact);
+            pc("ls_gradient", ov_grad,
+               {{}, [&]() {
+                    CK(oxvdb_grid_f32_gradient(cs, &cv));
+                    return 0.0;
+                },
+                cx_reset, [&]() {
+                    oxvdb_value_iter_vec3f* it;
+                    CK(oxvdb_value_iter_vec3f_new(cv, OXVDB_VALUE_FILTER_ON, &it));
+                    const size_t cap = 4096;
+                    std::vector<oxvdb_coord> cc(cap);
+                    std::vector<oxvdb_vec3f> vv(cap);
+                    std::vector<uint32_t> dd(cap);
+                    double s = 0;
+                    size_t got;
+                    do {
+                        CK(oxvdb_value_iter_vec3f_next_chunk(it, cap, cc.data(), vv.data(), dd.data(), &got));
+                        for (size_t i = 0; i < got; ++i)
+                            s += (double)openvdb::Vec3s(vv[i].x, vv[i].y, vv[i].z).length() *
+                                 ((double)dd[i] * dd[i] * dd[i]);
+                    } while (got == cap);
+                    oxvdb_value_iter_vec3f_free(it);
+                    uint64_t n;
+                    CK(oxvdb_grid_vec3f_active_voxel_count(cv, &n));
+                    return std::make_pair((double)n, s);
+                }}, ops);
+            pc("ls_mean_curvature", ov_curv,
+               {{}, [&]() {
+                    CK(oxvdb_grid_f32_mean_curvature(cs, &c));
+                    return 0.0;
+                }, cx_reset, cx_verify}, ops);
+            g_settle = false;
+            oxvdb_grid_f32_free(cs);
+            oxvdb_grid_f32_free(cs_b);
+            oxvdb_grid_f32_free(cs_u);
+        }
+    }
+
     // ----------------------------------------------------------- report --
     std::string machine = machine_desc();
     char buf[512];
     std::ostringstream tbl, md, js, files;
-    std::snprintf(buf, sizeof buf, "%-26s %-8s %12s %12s %8s  %-21s %-21s\n", "workload", "mode",
-                  "OpenVDB ns", "oxvdb ns", "ox/ovdb", "OpenVDB min-max", "oxvdb min-max");
+    std::snprintf(buf, sizeof buf, "%-26s %-8s %3s %12s %12s %8s  %-21s %-21s\n", "workload",
+                  "mode", "thr", "OpenVDB ns", "oxvdb ns", "ox/ovdb", "OpenVDB min-max",
+                  "oxvdb min-max");
     tbl << buf;
-    md << "| workload | mode | OpenVDB ns/op | oxvdb ns/op | ratio oxvdb/OpenVDB | OpenVDB "
-          "min-max | oxvdb min-max | check |\n|---|---|---:|---:|---:|---|---|---|\n";
+    md << "| workload | mode | threads | OpenVDB ns/op | oxvdb ns/op | ratio oxvdb/OpenVDB | "
+          "OpenVDB min-max | oxvdb min-max | check |\n|---|---|---:|---:|---:|---:|---|---|---|\n";
     js << "{\n  \"machine\": " << json_str(machine) << ",\n";
     js << "  \"compiler_flags\": " << json_str(BENCH_CXXFLAGS) << ",\n";
     js << "  \"rust_flags\": " << json_str(BENCH_RUSTFLAGS) << ",\n";
     js << "  \"radius\": " << radius << ", \"half_width\": 3, \"repeats\": " << g_repeats
-       << ", \"active_voxels\": " << n_active << ",\n  \"rows\": [\n";
+       << ", \"active_voxels\": " << n_active << ",\n  \"tool_radius\": " << tool_radius
+       << ", \"tool_active_voxels\": " << tool_active << ",\n  \"rows\": [\n";
     for (size_t i = 0; i < rows.size(); ++i) {
         auto& r = rows[i];
         double ratio = r.ox_ns / r.ov_ns;
         char sa[64], sb[64];
         std::snprintf(sa, sizeof sa, "%.2f-%.2f", r.ov.mn, r.ov.mx);
         std::snprintf(sb, sizeof sb, "%.2f-%.2f", r.ox.mn, r.ox.mx);
-        std::snprintf(buf, sizeof buf, "%-26s %-8s %12.2f %12.2f %8.2f  %-21s %-21s%s\n",
-                      r.workload.c_str(), r.mode.c_str(), r.ov_ns, r.ox_ns, ratio, sa, sb,
-                      r.check == "ok" ? "" : "  CHECKSUM MISMATCH");
+        std::snprintf(buf, sizeof buf, "%-26s %-8s %3d %12.2f %12.2f %8.2f  %-21s %-21s%s\n",
+                      r.workload.c_str(), r.mode.c_str(), r.threads, r.ov_ns, r.ox_ns, ratio, sa,
+                      sb, r.check == "ok" ? "" : "  CHECKSUM MISMATCH");
         tbl << buf;
-        std::snprintf(buf, sizeof buf, "| %s | %s | %.2f | %.2f | %.2f | %s | %s | %s |\n",
-                      r.workload.c_str(), r.mode.c_str(), r.ov_ns, r.ox_ns, ratio, sa, sb,
-                      r.check.c_str());
+        std::snprintf(buf, sizeof buf, "| %s | %s | %d | %.2f | %.2f | %.2f | %s | %s | %s |\n",
+                      r.workload.c_str(), r.mode.c_str(), r.threads, r.ov_ns, r.ox_ns, ratio, sa,
+                      sb, r.check.c_str());
         md << buf;
         auto num = [](double b) {
             if (b < 0) return std::string("null");
@@ -984,6 +1370,11 @@ int main(int argc, char** argv) {
                   radius, n_active, (unsigned long long)ox_leaves, ov_mem,
                   (unsigned long long)ox_mem, (double)ox_mem / ov_mem);
     std::string memline = buf;
+    const std::string tool_note =
+        "ls_* rows: level-set tools on spheres of radius " + std::to_string(tool_radius) +
+        " (voxel size 1, half width 3), ns per active voxel of the input sphere; native rows "
+        "at 1 and 2 threads (TBB limited by tbb::global_control, oxvdb in a rayon pool of as "
+        "many threads), per_call rows at both libraries' default threads";
     std::string filetbl;
     if (!files.str().empty())
         filetbl = "\nfiles (the sphere grid written by each side; ns/op above is per active "
@@ -994,8 +1385,10 @@ int main(int argc, char** argv) {
     if (!have_blosc) filetbl += "\nno blosc file rows: this OpenVDB was built without blosc.\n";
 
     std::printf("machine: %s\ncompiler flags: %s; oxvdb: %s\nsphere R=%d, half width 3, voxel "
-                "size 1; threads 1; warm-up + %d repeats, medians (ns/op)\n\n",
-                machine.c_str(), BENCH_CXXFLAGS, BENCH_RUSTFLAGS, radius, g_repeats);
+                "size 1; threads 1 unless the thr column says otherwise; warm-up + %d repeats, "
+                "medians (ns/op)\n\n%s\n",
+                machine.c_str(), BENCH_CXXFLAGS, BENCH_RUSTFLAGS, radius, g_repeats,
+                tool_note.c_str());
     std::printf("%s\n%s%s\n", tbl.str().c_str(), memline.c_str(), filetbl.c_str());
 #ifdef OXBN_NATIVE
     std::printf("native rows: the Rust engine (bench-compare/native staticlib, same sphere built "
@@ -1008,9 +1401,11 @@ int main(int argc, char** argv) {
     std::string mdfull = "# bench-compare results\n\nmachine: " + machine +
                          "  \ncompiler flags: `" + BENCH_CXXFLAGS + "`; oxvdb: `" + BENCH_RUSTFLAGS +
                          "`  \nsphere R=" +
-                         std::to_string(radius) + ", half width 3, voxel size 1; threads 1; "
-                         "warm-up + " + std::to_string(g_repeats) +
-                         " repeats, alternating OpenVDB/oxvdb, medians\n\n" + md.str() + "\n" +
+                         std::to_string(radius) + ", half width 3, voxel size 1; threads 1 "
+                         "unless the threads column says otherwise; warm-up + " +
+                         std::to_string(g_repeats) +
+                         " repeats, alternating OpenVDB/oxvdb, medians  \n" + tool_note + "\n\n" +
+                         md.str() + "\n" +
                          memline + filetbl +
 #ifdef OXBN_NATIVE
                          "\nnative rows: the Rust engine itself (bench-compare/native staticlib), "

@@ -2,10 +2,14 @@
 //! Every `oxbn_*` function runs one whole workload and returns a checksum.
 #![allow(clippy::missing_safety_doc)]
 
+use glam::Vec3;
 use oxvdb::io::{Compression, FileWriter, VdbReader, WriteOptions};
 use oxvdb::math::stencil::{SevenPoint, Stencil, Weno19};
 use oxvdb::prelude::*;
-use oxvdb::tools::narrow_band_sphere;
+use oxvdb::tools::{
+    NearestNeighbors, TilePolicy, csg_union, dilate_active_values, level_set_sphere,
+    narrow_band_sphere, operators, signed_flood_fill,
+};
 use std::ffi::{CStr, c_char};
 use std::fs::File;
 use std::io::BufWriter;
@@ -259,4 +263,165 @@ pub unsafe extern "C" fn oxbn_file_read(path: *const c_char) -> f64 {
 #[unsafe(no_mangle)]
 pub extern "C" fn oxbn_threads() -> u32 {
     rayon::current_num_threads() as u32
+}
+
+// ------------------------------------------------------------------ tool rows --
+// Each tool runs inside `pool.install`, a rayon pool of the row's thread count (the
+// C++ side limits TBB to the same count); setup (copies) and checks are separate calls,
+// outside the timed region.
+
+/// A rayon pool of the tool rows.
+pub struct BnPool(rayon::ThreadPool);
+
+/// A vec3 grid (the gradient's output).
+pub struct BnVec(Grid<Vec3>);
+
+/// A pool of `n` threads (free with oxbn_pool_free); null if rayon cannot start it.
+#[unsafe(no_mangle)]
+pub extern "C" fn oxbn_pool_new(n: u32) -> *mut BnPool {
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(n.max(1) as usize)
+        .build()
+    {
+        Ok(p) => Box::into_raw(Box::new(BnPool(p))),
+        Err(e) => {
+            eprintln!("oxbn_pool_new({n}): {e}");
+            std::ptr::null_mut()
+        }
+    }
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_pool_free(p: *mut BnPool) {
+    if !p.is_null() {
+        drop(unsafe { Box::from_raw(p) });
+    }
+}
+fn pool<'a>(p: *const BnPool) -> &'a rayon::ThreadPool {
+    &unsafe { &*p }.0
+}
+
+/// `tools::level_set_sphere` (f32, flood-filled, OpenVDB's `createLevelSetSphere`); null
+/// on bad arguments.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_level_set_sphere(
+    p: *const BnPool,
+    radius: f32,
+    cx: f32,
+    cy: f32,
+    cz: f32,
+    voxel_size: f32,
+    half_width: f32,
+) -> *mut Bn {
+    let made =
+        pool(p).install(|| level_set_sphere::<f32>(radius, [cx, cy, cz], voxel_size, half_width));
+    match made {
+        Ok(g) => Box::into_raw(Box::new(Bn(g))),
+        Err(e) => {
+            eprintln!("oxbn_level_set_sphere: {e}");
+            std::ptr::null_mut()
+        }
+    }
+}
+/// The band of `t` before flood filling: a new tree (same background) holding the
+/// active voxels of `t` only, every other value +background.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_unfilled(t: *const Bn) -> *mut Bn {
+    let src = &unsafe { &*t }.0.tree;
+    let mut tree = Tree543::<f32>::new(src.background().abs());
+    {
+        let mut acc = tree.write_accessor();
+        for it in src.iter_value_on() {
+            acc.set_value(it.coord, it.value);
+        }
+    }
+    boxed(tree)
+}
+/// `tools::signed_flood_fill` of `t` in place.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_signed_flood_fill(p: *const BnPool, t: *mut Bn) {
+    let tree = &mut unsafe { &mut *t }.0.tree;
+    pool(p).install(|| signed_flood_fill(tree));
+}
+/// `tools::csg_union(a, b)` in place; consumes (frees) `b`. Returns 0, or -1 if the
+/// backgrounds are no level set's.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_csg_union(p: *const BnPool, a: *mut Bn, b: *mut Bn) -> f64 {
+    let a = &mut unsafe { &mut *a }.0.tree;
+    let b = unsafe { Box::from_raw(b) }.0.tree;
+    match pool(p).install(|| csg_union(a, b)) {
+        Ok(()) => 0.0,
+        Err(e) => {
+            eprintln!("oxbn_csg_union: {e}");
+            -1.0
+        }
+    }
+}
+/// `tools::dilate_active_values(t, iterations, 26 neighbours, IgnoreTiles)` in place.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_dilate(p: *const BnPool, t: *mut Bn, iterations: u32) {
+    let tree = &mut unsafe { &mut *t }.0.tree;
+    pool(p).install(|| {
+        dilate_active_values(
+            tree,
+            iterations,
+            NearestNeighbors::FaceEdgeVertex,
+            TilePolicy::IgnoreTiles,
+        )
+    });
+}
+/// `tools::operators::gradient` of `t` (free with oxbn_vec_free).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_gradient(p: *const BnPool, t: *const Bn) -> *mut BnVec {
+    let grid = &unsafe { &*t }.0;
+    Box::into_raw(Box::new(BnVec(
+        pool(p).install(|| operators::gradient(grid)),
+    )))
+}
+/// `tools::operators::mean_curvature` of `t` (free with oxbn_free).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_mean_curvature(p: *const BnPool, t: *const Bn) -> *mut Bn {
+    let grid = &unsafe { &*t }.0;
+    Box::into_raw(Box::new(Bn(
+        pool(p).install(|| operators::mean_curvature(grid))
+    )))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_vec_free(v: *mut BnVec) {
+    if !v.is_null() {
+        drop(unsafe { Box::from_raw(v) });
+    }
+}
+/// Sum of the active values of `t` (voxels and tiles, a tile counted once per voxel).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_sum_active(t: *const Bn) -> f64 {
+    let tree = &unsafe { &*t }.0.tree;
+    tree.iter_value_on()
+        .map(|it| it.value as f64 * (it.dim as f64).powi(3))
+        .sum()
+}
+/// How many voxels of `t`, active or not, hold a negative value (tiles counted per
+/// voxel): what a signed flood fill decides.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_negative_count(t: *const Bn) -> f64 {
+    let tree = &unsafe { &*t }.0.tree;
+    tree.iter_value_all()
+        .filter(|it| it.value < 0.0)
+        .map(|it| (it.dim as f64).powi(3))
+        .sum()
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_vec_active_voxel_count(v: *const BnVec) -> u64 {
+    unsafe { &*v }.0.tree.active_voxel_count()
+}
+/// Sum of the lengths of the active vectors of `v` (OpenVDB's `Vec3s::length`: squared
+/// length in float, root in double).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_vec_sum_length(v: *const BnVec) -> f64 {
+    let tree = &unsafe { &*v }.0.tree;
+    tree.iter_value_on()
+        .map(|it| {
+            let w = it.value;
+            ((w.x * w.x + w.y * w.y + w.z * w.z) as f64).sqrt() * (it.dim as f64).powi(3)
+        })
+        .sum()
 }

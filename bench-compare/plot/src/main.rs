@@ -80,7 +80,12 @@ fn draw(results: &Value) -> Result<Canvas, String> {
             let w = r["workload"].as_str().unwrap_or("?");
             let m = r["mode"].as_str().unwrap_or("?");
             let ratio = r["ratio"].as_f64().unwrap_or(f64::NAN);
-            (format!("{w} {m}"), m.to_owned(), ratio)
+            // Rows at more than one thread (the tool rows, the file rows) say so.
+            let label = match r["threads"].as_u64() {
+                Some(n) if n > 1 => format!("{w} {m} {n}t"),
+                _ => format!("{w} {m}"),
+            };
+            (label, m.to_owned(), ratio)
         })
         .collect();
     let label_w = labels
