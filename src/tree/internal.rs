@@ -142,7 +142,9 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         let w = i >> 6;
         let child = if self.child_mask.is_on(i) {
             self.child_mask.set_off(i);
-            let child = self.children[w].as_mut().and_then(|word| word[i & 63].take());
+            let child = self.children[w]
+                .as_mut()
+                .and_then(|word| word[i & 63].take());
             if self.child_mask.words()[w] == 0 {
                 self.children[w] = None;
             }
