@@ -1252,13 +1252,21 @@ int main(int argc, char** argv) {
                     auto r = cx_sums(c, true);
                     return r;
                 }}, 0.0);
+            oxvdb_grid_f32* c_b = nullptr;
             pc("ls_csg_union", ov_csg,
-               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+               {[&]() {
+                    CK(oxvdb_grid_f32_clone(cs, &c));
+                    CK(oxvdb_grid_f32_clone(cs_b, &c_b));
+                },
                 [&]() {
-                    CK(oxvdb_grid_f32_csg(c, cs_b, OXVDB_CSG_UNION));
+                    CK(oxvdb_grid_f32_csg_move(c, c_b, OXVDB_CSG_UNION));
                     return 0.0;
                 },
-                cx_reset, cx_verify}, exact);
+                [&]() {
+                    cx_reset();
+                    oxvdb_grid_f32_free(c_b);
+                    c_b = nullptr;
+                }, cx_verify}, exact);
             for (int k : {1, 3})
                 pc("ls_dilate_26nn_x" + std::to_string(k), ov_dilate(k),
                    {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },

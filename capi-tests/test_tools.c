@@ -296,14 +296,15 @@ static void topo_status(void)
     OK(oxvdb_grid_f32_free(a));
 }
 
-/* CSG copies of double level sets: two disjoint spheres (union holds both bands,
+/* CSG copies and moves of double level sets: two disjoint spheres (union holds both bands,
  * intersection nothing, difference the first), overlapping ones equal to the in-place
  * result voxel for voxel; the copy keeps a's name and transform. */
 static void csg_copy_f64(void)
 {
     const oxvdb_vec3f c0 = {0, 0, 0}, c1 = {20, 0, 0}, c2 = {1.5f, 0, 0};
     oxvdb_grid_f64 *a = NULL, *far = NULL, *near = NULL, *out = NULL, *in_place = NULL;
-    uint64_t na = 0, nf = 0, n = 0;
+    oxvdb_grid_f64 *moved = NULL;
+    uint64_t na = 0, nf = 0, n = 0, leaves = 0;
     double v = 0, w = 0;
     bool on = false, on2 = false;
     oxvdb_vec3d vs;
@@ -359,8 +360,35 @@ static void csg_copy_f64(void)
                     CHECK(v == w && on == on2);
                 }
         OK(oxvdb_grid_f64_free(in_place));
+        /* _csg_move: the same result, and b left empty with its background */
+        OK(oxvdb_grid_f64_clone(a, &in_place));
+        OK(oxvdb_grid_f64_clone(near, &moved));
+        OK(oxvdb_grid_f64_csg_move(in_place, moved, op));
+        OK(oxvdb_grid_f64_active_voxel_count(in_place, &nf));
+        CHECK(nf == n);
+        OK(oxvdb_grid_f64_get(out, at(1, 0, 0), &v));
+        OK(oxvdb_grid_f64_get(in_place, at(1, 0, 0), &w));
+        CHECK(v == w);
+        OK(oxvdb_grid_f64_active_voxel_count(moved, &nf));
+        OK(oxvdb_grid_f64_leaf_count(moved, &leaves));
+        OK(oxvdb_grid_f64_background(moved, &v));
+        CHECK(nf == 0 && leaves == 0 && v == 1.5);
+        OK(oxvdb_grid_f64_free(moved));
+        OK(oxvdb_grid_f64_free(in_place));
         OK(oxvdb_grid_f64_free(out));
     }
+    /* a refused _csg_move changes neither grid */
+    OK(oxvdb_grid_f64_clone(near, &moved));
+    OK(oxvdb_grid_f64_set_background(moved, -1.5));
+    OK(oxvdb_grid_f64_active_voxel_count(moved, &nf));
+    EXPECT_STATUS(OXVDB_STATUS_INVALID_ARGUMENT, oxvdb_grid_f64_csg_move(a, moved, 0));
+    OK(oxvdb_grid_f64_active_voxel_count(moved, &n));
+    CHECK(n == nf && n > 0);
+    OK(oxvdb_grid_f64_active_voxel_count(a, &n));
+    CHECK(n == na);
+    EXPECT_STATUS(OXVDB_STATUS_INVALID_ENUM, oxvdb_grid_f64_csg_move(a, near, 3));
+    EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_grid_f64_csg_move(a, NULL, 0));
+    OK(oxvdb_grid_f64_free(moved));
 
     out = NULL;
     EXPECT_STATUS(OXVDB_STATUS_INVALID_ENUM, oxvdb_grid_f64_csg_copy(a, far, 3, &out));

@@ -13,8 +13,8 @@ use std::collections::{HashMap, HashSet};
 use common::TinyUpper;
 use oxvdb::math::{Coord, CoordBBox};
 use oxvdb::tools::{
-    CompositeOp, CsgError, CsgOp, comp_replace, composite, csg, csg_copy, narrow_band_sphere,
-    topology_difference, topology_intersection, topology_union,
+    CompositeOp, CsgError, CsgOp, comp_replace, composite, csg, csg_copy, csg_steal,
+    narrow_band_sphere, topology_difference, topology_intersection, topology_union,
 };
 use oxvdb::tree::{Node, Tree, Tree543, ValueWrite};
 use proptest::prelude::*;
@@ -198,6 +198,31 @@ fn standard_tree_nested_spheres() {
     let u = csg_copy(&big, &small, CsgOp::Union).unwrap();
     assert_eq!(u.leaf_count(), big.leaf_count());
     assert_eq!(u.active_voxel_count(), big.active_voxel_count());
+}
+
+/// `csg_steal` gives what `csg_copy` gives and leaves `b` empty with its background, as
+/// OpenVDB's csgUnion leaves its second grid; refused operands are both kept.
+#[test]
+fn steal_empties_b_and_keeps_operands_on_error() {
+    let reg = region(-20, 20);
+    for op in OPS {
+        let mut a: Tree543<f32> = level_set(reg, 3.0, sphere_sdf([0.0, 0.0, 0.0], 10.0));
+        let mut b: Tree543<f32> = level_set(reg, 2.0, sphere_sdf([6.0, 3.0, -2.0], 8.0));
+        let want = csg_copy(&a, &b, op).unwrap();
+        csg_steal(&mut a, &mut b, op).unwrap();
+        assert!(a == want, "{op:?}");
+        assert_eq!((b.leaf_count(), b.active_voxel_count()), (0, 0));
+        assert_eq!(b.background(), 2.0);
+    }
+    let mut a: Tree543<f32> = level_set(reg, 3.0, sphere_sdf([0.0, 0.0, 0.0], 10.0));
+    let (a0, mut bad) = (a.clone(), Tree543::<f32>::new(-1.0));
+    bad.set_value(Coord::new(1, 2, 3), 0.5);
+    let bad0 = bad.clone();
+    assert_eq!(
+        csg_steal(&mut a, &mut bad, CsgOp::Union),
+        Err(CsgError::NotLevelSet("B"))
+    );
+    assert!(a == a0 && bad == bad0);
 }
 
 #[test]

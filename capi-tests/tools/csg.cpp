@@ -1,4 +1,4 @@
-// Level-set CSG (oxvdb_grid_*_csg, _csg_copy) and composites (oxvdb_grid_*_composite)
+// Level-set CSG (oxvdb_grid_*_csg, _csg_move, _csg_copy) and composites (oxvdb_grid_*_composite)
 // against OpenVDB's csgUnion / csgIntersection / csgDifference (in place, pruned),
 // csg*Copy, and compMax / compMin / compSum / compMul / compReplace.
 //
@@ -130,6 +130,26 @@ TOOLS_TEST("csg/in_place")
             if (okStatus(oxvdb_grid_f32_csg(a, b, op), what)) {
                 compareGrids<TF32>(what, a, *va, 0.0);
                 compareGrids<TF32>(what + ": b unchanged", b, *p.b, 0.0);
+            }
+            TF32::grid_free(a);
+            TF32::grid_free(b);
+        }
+    }
+}
+
+// OpenVDB's csgUnion etc. leave their second grid empty; _csg_move does the same.
+TOOLS_TEST("csg/move")
+{
+    for (const Pair& p : pairs()) {
+        for (uint32_t op : {OXVDB_CSG_UNION, OXVDB_CSG_INTERSECTION, OXVDB_CSG_DIFFERENCE}) {
+            const std::string what = std::string("csg move ") + opName(op) + ", " + p.name;
+            auto va = p.a->deepCopy(), vb = p.b->deepCopy();
+            vdbCsg(*va, *vb, op);
+            TF32::Grid* a = toOxvdb<TF32>(*p.a);
+            TF32::Grid* b = toOxvdb<TF32>(*p.b);
+            if (okStatus(oxvdb_grid_f32_csg_move(a, b, op), what)) {
+                compareGrids<TF32>(what, a, *va, 0.0);
+                compareGrids<TF32>(what + ": b emptied as OpenVDB's", b, *vb, 0.0);
             }
             TF32::grid_free(a);
             TF32::grid_free(b);

@@ -1,13 +1,13 @@
 //! Level-set CSG on float and double grids: union, intersection, difference, in place
-//! or into a new grid (`oxvdb_grid_f32_csg`, `oxvdb_grid_f32_csg_copy`).
+//! or into a new grid (`oxvdb_grid_f32_csg`, `_csg_move`, `_csg_copy`).
 
-use crate::tools::{CsgOp, csg_borrowed, csg_copy};
+use crate::tools::{CsgOp, csg_borrowed, csg_copy, csg_steal};
 use crate::tree::Grid;
 
 use super::boundary::{Out, boundary};
 use super::error::{Error, OXVDB_STATUS_INVALID_ARGUMENT, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
 use super::grid::{GridBody, oxvdb_grid_f32, oxvdb_grid_f64};
-use super::handle::{body_ref, new_handle};
+use super::handle::{body_mut, body_ref, new_handle};
 use super::topology::{Operands, operands};
 
 /// A CSG operation on two level sets (argument `op` of `oxvdb_grid_f32_csg` ...).
@@ -68,17 +68,49 @@ macro_rules! csg_api {
                     let op = csg_op(op)?;
                     // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                     match unsafe { operands(a, b)? } {
-                        Operands::Same(mut g) => {
-                            let out =
-                                csg_copy(&g.grid.tree, &g.grid.tree, op).map_err(csg_error)?;
-                            *g.tree_mut() = out;
-                            Ok(())
-                        }
+                        Operands::Same(mut g) => [<csg_self_ $s>](&mut g, op),
                         Operands::Distinct(mut g, other) => {
                             csg_borrowed(g.tree_mut(), &other.grid.tree, op).map_err(csg_error)
                         }
                     }
                 })
+            }
+
+            /// `a op b` in place as `oxvdb_grid_..._csg` computes it, but `b`'s nodes move
+            /// into `a` instead of being copied, and `b` is left an empty grid with its
+            /// background, transform, name and metadata: what OpenVDB's csgUnion /
+            /// csgIntersection / csgDifference do to their second grid, and the faster
+            /// call where `b` is no longer needed. If `b` is `a`, as `_csg`. Fails as
+            /// `_csg` does, and then changes neither grid. Frees nodes of both (their
+            /// accessors forget their caches; iterators and cursors go stale).
+            ///
+            /// Ownership: borrows both grids for the call. Threads: writes `a` and `b`.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn [<oxvdb_grid_ $s _csg_move>](
+                a: *mut [<oxvdb_grid_ $s>],
+                b: *mut [<oxvdb_grid_ $s>],
+                op: u32,
+            ) -> oxvdb_status {
+                boundary(|| {
+                    let op = csg_op(op)?;
+                    // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                    match unsafe { operands(a, b.cast_const())? } {
+                        Operands::Same(mut g) => [<csg_self_ $s>](&mut g, op),
+                        Operands::Distinct(mut g, _) => {
+                            // SAFETY: header rules 1 and 2; `b` is not `a` (checked by
+                            // `operands`) and its shared borrow there is not used again.
+                            let mut other = unsafe { body_mut(b, "b")? };
+                            csg_steal(g.tree_mut(), other.tree_mut(), op).map_err(csg_error)
+                        }
+                    }
+                })
+            }
+
+            /// `a = a op a` for one grid passed as both operands.
+            fn [<csg_self_ $s>](g: &mut GridBody<$t>, op: CsgOp) -> Result<(), Error> {
+                let out = csg_copy(&g.grid.tree, &g.grid.tree, op).map_err(csg_error)?;
+                *g.tree_mut() = out;
+                Ok(())
             }
 
             /// A new grid holding `a op b` (`op`, an `oxvdb_csg_op`) with `a`'s transform,

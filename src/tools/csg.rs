@@ -644,6 +644,20 @@ pub fn csg<T: SignedValue, C: CsgNode<T>>(
     csg_tree(a, RootSrc::owned(b), op)
 }
 
+/// `a = a op b` in place, moving `b`'s nodes into `a` and leaving `b` empty with its
+/// background, as OpenVDB's `csgUnion` etc. do to their second grid. On error (a
+/// background that is not positive) both trees are left as they were.
+pub fn csg_steal<T: SignedValue, C: CsgNode<T>>(
+    a: &mut Tree<C>,
+    b: &mut Tree<C>,
+    op: CsgOp,
+) -> Result<(), CsgError> {
+    check_level_set(a.background(), "A")?;
+    check_level_set(b.background(), "B")?;
+    let taken = std::mem::replace(b, Tree::new(b.background()));
+    csg(a, taken, op)
+}
+
 /// `a = a op b` in place, reading `b` and copying only the nodes of `b` the result
 /// takes.
 pub fn csg_borrowed<T: SignedValue, C: CsgNode<T>>(

@@ -19,7 +19,8 @@ pub use composite::{
 };
 pub use csg::{
     CsgContext, CsgError, CsgNode, CsgOp, Src, csg, csg_borrowed, csg_copy, csg_difference,
-    csg_difference_copy, csg_intersection, csg_intersection_copy, csg_union, csg_union_copy,
+    csg_difference_copy, csg_intersection, csg_intersection_copy, csg_steal, csg_union,
+    csg_union_copy,
 };
 pub use flood_fill::{
     FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,
