@@ -2560,15 +2560,17 @@ oxvdb_status oxvdb_grid_f32_csg(oxvdb_grid_f32 *a, const oxvdb_grid_f32 *b, uint
 /**
  * `a op b` in place as `oxvdb_grid_..._csg` computes it, but `b`'s nodes move
  * into `a` instead of being copied, and `b` is left an empty grid with its
- * background, transform, name and metadata: what OpenVDB's csgUnion /
- * csgIntersection / csgDifference do to their second grid, and the faster
- * call where `b` is no longer needed. If `b` is `a`, as `_csg`. Fails as
+ * background, transform, name and metadata, as OpenVDB documents for its
+ * csgUnion / csgIntersection / csgDifference (10.0.1 itself leaves the nodes
+ * it did not take in `b`); the faster call where `b` is no longer needed. If `b` is `a`, as `_csg`. Fails as
  * `_csg` does, and then changes neither grid. Frees nodes of both (their
  * accessors forget their caches; iterators and cursors go stale).
  *
  * Ownership: borrows both grids for the call. Threads: writes `a` and `b`.
  */
-oxvdb_status oxvdb_grid_f32_csg_move(oxvdb_grid_f32 *a, oxvdb_grid_f32 *b, uint32_t op);
+oxvdb_status oxvdb_grid_f32_csg_move(oxvdb_grid_f32 *a,
+                                     oxvdb_grid_f32 *b,
+                                     uint32_t op);
 
 /**
  * A new grid holding `a op b` (`op`, an `oxvdb_csg_op`) with `a`'s transform,
@@ -2601,15 +2603,17 @@ oxvdb_status oxvdb_grid_f64_csg(oxvdb_grid_f64 *a, const oxvdb_grid_f64 *b, uint
 /**
  * `a op b` in place as `oxvdb_grid_..._csg` computes it, but `b`'s nodes move
  * into `a` instead of being copied, and `b` is left an empty grid with its
- * background, transform, name and metadata: what OpenVDB's csgUnion /
- * csgIntersection / csgDifference do to their second grid, and the faster
- * call where `b` is no longer needed. If `b` is `a`, as `_csg`. Fails as
+ * background, transform, name and metadata, as OpenVDB documents for its
+ * csgUnion / csgIntersection / csgDifference (10.0.1 itself leaves the nodes
+ * it did not take in `b`); the faster call where `b` is no longer needed. If `b` is `a`, as `_csg`. Fails as
  * `_csg` does, and then changes neither grid. Frees nodes of both (their
  * accessors forget their caches; iterators and cursors go stale).
  *
  * Ownership: borrows both grids for the call. Threads: writes `a` and `b`.
  */
-oxvdb_status oxvdb_grid_f64_csg_move(oxvdb_grid_f64 *a, oxvdb_grid_f64 *b, uint32_t op);
+oxvdb_status oxvdb_grid_f64_csg_move(oxvdb_grid_f64 *a,
+                                     oxvdb_grid_f64 *b,
+                                     uint32_t op);
 
 /**
  * A new grid holding `a op b` (`op`, an `oxvdb_csg_op`) with `a`'s transform,

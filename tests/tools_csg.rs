@@ -201,7 +201,7 @@ fn standard_tree_nested_spheres() {
 }
 
 /// `csg_steal` gives what `csg_copy` gives and leaves `b` empty with its background, as
-/// OpenVDB's csgUnion leaves its second grid; refused operands are both kept.
+/// OpenVDB documents for csgUnion's second grid; refused operands are both kept.
 #[test]
 fn steal_empties_b_and_keeps_operands_on_error() {
     let reg = region(-20, 20);

@@ -137,7 +137,9 @@ TOOLS_TEST("csg/in_place")
     }
 }
 
-// OpenVDB's csgUnion etc. leave their second grid empty; _csg_move does the same.
+// OpenVDB documents that csgUnion etc. leave their second grid empty; 10.0.1 leaves the
+// nodes it did not steal there. _csg_move leaves b empty as documented, so b is checked
+// for that (no leaves, no active voxels, its background kept) instead of against vb.
 TOOLS_TEST("csg/move")
 {
     for (const Pair& p : pairs()) {
@@ -149,7 +151,12 @@ TOOLS_TEST("csg/move")
             TF32::Grid* b = toOxvdb<TF32>(*p.b);
             if (okStatus(oxvdb_grid_f32_csg_move(a, b, op), what)) {
                 compareGrids<TF32>(what, a, *va, 0.0);
-                compareGrids<TF32>(what + ": b emptied as OpenVDB's", b, *vb, 0.0);
+                uint64_t n = 1, leaves = 1;
+                float bg = 0;
+                okStatus(oxvdb_grid_f32_active_voxel_count(b, &n), what);
+                okStatus(oxvdb_grid_f32_leaf_count(b, &leaves), what);
+                okStatus(oxvdb_grid_f32_background(b, &bg), what);
+                check(n == 0 && leaves == 0 && bg == p.b->background(), what + ": b left empty");
             }
             TF32::grid_free(a);
             TF32::grid_free(b);

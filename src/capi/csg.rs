@@ -78,9 +78,9 @@ macro_rules! csg_api {
 
             /// `a op b` in place as `oxvdb_grid_..._csg` computes it, but `b`'s nodes move
             /// into `a` instead of being copied, and `b` is left an empty grid with its
-            /// background, transform, name and metadata: what OpenVDB's csgUnion /
-            /// csgIntersection / csgDifference do to their second grid, and the faster
-            /// call where `b` is no longer needed. If `b` is `a`, as `_csg`. Fails as
+            /// background, transform, name and metadata, as OpenVDB documents for its
+            /// csgUnion / csgIntersection / csgDifference (10.0.1 itself leaves the nodes
+            /// it did not take in `b`); the faster call where `b` is no longer needed. If `b` is `a`, as `_csg`. Fails as
             /// `_csg` does, and then changes neither grid. Frees nodes of both (their
             /// accessors forget their caches; iterators and cursors go stale).
             ///

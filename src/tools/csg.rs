@@ -645,8 +645,8 @@ pub fn csg<T: SignedValue, C: CsgNode<T>>(
 }
 
 /// `a = a op b` in place, moving `b`'s nodes into `a` and leaving `b` empty with its
-/// background, as OpenVDB's `csgUnion` etc. do to their second grid. On error (a
-/// background that is not positive) both trees are left as they were.
+/// background, as OpenVDB documents for `csgUnion` etc. (10.0.1 leaves the nodes it did
+/// not take). On error (a background that is not positive) both trees are unchanged.
 pub fn csg_steal<T: SignedValue, C: CsgNode<T>>(
     a: &mut Tree<C>,
     b: &mut Tree<C>,
