@@ -3,4 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+# One-shot build: incremental caches would only take disk (CI's is small).
+export CARGO_INCREMENTAL=0
+df -h . | tail -n 1
 make test
+df -h . | tail -n 1
