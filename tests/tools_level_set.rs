@@ -49,16 +49,19 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(12))]
 
     /// Flood fill makes every inactive interior value negative and every exterior one
-    /// positive, and fills again to the same grid from the band alone.
+    /// positive, and fills again to the same grid from the band alone. The radius is at
+    /// least 5 so that the voxel nearest the centre (at most 0.87 away) lies inside the
+    /// band's inner edge (3 voxels in), inactive: reset, it must read positive.
     #[test]
     fn flood_fill_signs_the_interior(
-        r in 4.0f32..40.0, cx in -300.0f32..300.0, cy in -300.0f32..300.0, cz in -300.0f32..300.0,
+        r in 5.0f32..40.0, cx in -300.0f32..300.0, cy in -300.0f32..300.0, cz in -300.0f32..300.0,
     ) {
         let g = level_set_sphere::<f32>(r, [cx, cy, cz], 1.0, 3.0).unwrap();
         signs_match_sphere(&g.tree, glam::DVec3::new(cx as f64, cy as f64, cz as f64), r as f64, 1.0);
         let mut band = g.tree.clone();
         reset_inactive(&mut band);
-        prop_assert!(band.get_value(Coord::new(cx as i32, cy as i32, cz as i32)) > 0.0);
+        let mid = Coord::new(cx.round() as i32, cy.round() as i32, cz.round() as i32);
+        prop_assert_eq!(band.probe_value(mid), (band.background(), false));
         signed_flood_fill(&mut band);
         prop_assert!(band == g.tree);
     }
