@@ -3,7 +3,7 @@
 
 use std::mem::MaybeUninit;
 
-use crate::tree::{ValueFilter, ValueItem};
+use crate::tree::{Block, Leaf, ValueFilter, ValueItem, ValueIter};
 
 use super::boundary::{Out, boundary, slice_out};
 use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, OXVDB_STATUS_STALE, oxvdb_status};
@@ -102,17 +102,17 @@ trait Items<T: CValue> {
     fn fill(&mut self, out: &mut ChunkOut<'_, T>, from: usize) -> usize;
 }
 
-impl<T: CValue, I: Iterator<Item = ValueItem<T>>> Items<T> for I {
+impl<'a, T: CValue, L: Leaf<Value = T>, B: Iterator<Item = Block<'a, L>>> Items<T>
+    for ValueIter<'a, L, B>
+{
     fn take_into(&mut self, buf: &mut Vec<ValueItem<T>>, n: usize) {
-        // Internal iteration (`for_each` folds through the nested flat maps), several
-        // times faster than `next` per item.
-        self.by_ref().take(n).for_each(|i| buf.push(i));
+        buf.reserve(n);
+        self.take_each(n, |i| buf.push(i));
     }
 
     fn fill(&mut self, out: &mut ChunkOut<'_, T>, from: usize) -> usize {
         let mut n = from;
-        let room = out.len() - from;
-        self.by_ref().take(room).for_each(|i| {
+        self.take_each(out.len() - from, |i| {
             out.put(n, &i);
             n += 1;
         });

@@ -2,6 +2,8 @@
 
 use crate::math::{Coord, CoordBBox};
 
+use super::node::Leaf;
+
 /// Which values an iteration visits (OpenVDB's ValueOn / ValueOff / ValueAll iterators).
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum ValueFilter {
@@ -67,7 +69,7 @@ pub struct NodeInfo {
 
 /// What node iteration yields at leaf granularity: a leaf, or a tile.
 #[derive(Clone, Copy, Debug)]
-pub enum Block<'a, L: crate::tree::Leaf> {
+pub enum Block<'a, L: Leaf> {
     /// A leaf node.
     Leaf(&'a L),
     /// A tile of an internal or root node.
@@ -98,5 +100,193 @@ impl<T, A: Iterator<Item = T>, B: Iterator<Item = T>> Iterator for Either<A, B> 
             Either::Left(a) => a.fold(init, g),
             Either::Right(b) => b.fold(init, g),
         }
+    }
+}
+
+/// The voxels of one leaf selected by a filter, in offset order: mask words walked by
+/// `trailing_zeros` in a flat loop, so `next` and folds cost a few instructions a voxel.
+#[derive(Clone)]
+pub struct LeafVoxels<'a, L: Leaf> {
+    leaf: &'a L,
+    filter: ValueFilter,
+    /// The next mask word to load.
+    word: usize,
+    /// The offset of bit 0 of `bits`.
+    base: usize,
+    /// The selected bits of the current word not yet visited.
+    bits: u64,
+}
+
+impl<'a, L: Leaf> LeafVoxels<'a, L> {
+    /// The voxels of `leaf` that `filter` selects.
+    #[inline(always)]
+    pub fn new(leaf: &'a L, filter: ValueFilter) -> Self {
+        LeafVoxels {
+            leaf,
+            filter,
+            word: 0,
+            base: 0,
+            bits: 0,
+        }
+    }
+
+    /// The item for the voxel at `offset`; its state follows from the filter but for All.
+    #[inline(always)]
+    fn item(&self, offset: usize) -> ValueItem<L::Value> {
+        ValueItem {
+            coord: self.leaf.offset_to_coord(offset),
+            value: self.leaf.value_at(offset),
+            active: match self.filter {
+                ValueFilter::On => true,
+                ValueFilter::Off => false,
+                ValueFilter::All => self.leaf.is_on_at(offset),
+            },
+            level: 0,
+            dim: 1,
+        }
+    }
+}
+
+impl<L: Leaf> LeafVoxels<'_, L> {
+    /// Calls `f` on up to `n` next voxels; returns how many of the `n` the leaf left
+    /// unvisited (0 unless it ended first).
+    #[inline]
+    fn take_each(&mut self, mut n: usize, f: &mut impl FnMut(ValueItem<L::Value>)) -> usize {
+        let words = self.leaf.value_mask_words();
+        loop {
+            while self.bits != 0 {
+                if n == 0 {
+                    return 0;
+                }
+                let offset = self.base + self.bits.trailing_zeros() as usize;
+                self.bits &= self.bits - 1;
+                f(self.item(offset));
+                n -= 1;
+            }
+            let Some(&w) = words.get(self.word) else {
+                return n;
+            };
+            self.bits = self.filter.select(w);
+            self.base = self.word << 6;
+            self.word += 1;
+        }
+    }
+}
+
+impl<L: Leaf> Iterator for LeafVoxels<'_, L> {
+    type Item = ValueItem<L::Value>;
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<Self::Item> {
+        let words = self.leaf.value_mask_words();
+        while self.bits == 0 {
+            let w = *words.get(self.word)?;
+            self.bits = self.filter.select(w);
+            self.base = self.word << 6;
+            self.word += 1;
+        }
+        let offset = self.base + self.bits.trailing_zeros() as usize;
+        self.bits &= self.bits - 1;
+        Some(self.item(offset))
+    }
+
+    #[inline]
+    fn fold<A, F: FnMut(A, Self::Item) -> A>(mut self, init: A, mut f: F) -> A {
+        let words = self.leaf.value_mask_words();
+        let mut acc = init;
+        loop {
+            while self.bits != 0 {
+                let offset = self.base + self.bits.trailing_zeros() as usize;
+                self.bits &= self.bits - 1;
+                acc = f(acc, self.item(offset));
+            }
+            let Some(&w) = words.get(self.word) else {
+                return acc;
+            };
+            self.bits = self.filter.select(w);
+            self.base = self.word << 6;
+            self.word += 1;
+        }
+    }
+}
+
+/// Value iteration over a tree (OpenVDB's ValueOn/Off/All iterators): the blocks of the
+/// node walk, each leaf expanded into its [`LeafVoxels`], each tile one item.
+pub struct ValueIter<'a, L: Leaf, B> {
+    blocks: B,
+    filter: ValueFilter,
+    /// The leaf being walked, if any.
+    leaf: Option<LeafVoxels<'a, L>>,
+}
+
+impl<'a, L: Leaf, B: Iterator<Item = Block<'a, L>>> ValueIter<'a, L, B> {
+    /// The values `filter` selects in `blocks`, which the node walk made with the same
+    /// filter (it passes the tiles that filter selects).
+    pub(crate) fn new(blocks: B, filter: ValueFilter) -> Self {
+        ValueIter {
+            blocks,
+            filter,
+            leaf: None,
+        }
+    }
+}
+
+impl<'a, L: Leaf, B: Iterator<Item = Block<'a, L>>> ValueIter<'a, L, B> {
+    /// Calls `f` on up to `n` next items and returns how many it visited: what
+    /// `by_ref().take(n).for_each(f)` does, but in the leaves' flat loops, where that
+    /// calls `next` per item (the C API fills its chunks with it).
+    pub fn take_each(&mut self, n: usize, mut f: impl FnMut(ValueItem<L::Value>)) -> usize {
+        let mut left = n;
+        while left > 0 {
+            if let Some(voxels) = &mut self.leaf {
+                left = voxels.take_each(left, &mut f);
+                if left == 0 {
+                    break;
+                }
+                self.leaf = None;
+            }
+            match self.blocks.next() {
+                None => break,
+                Some(Block::Leaf(leaf)) => self.leaf = Some(LeafVoxels::new(leaf, self.filter)),
+                Some(Block::Tile(tile)) => {
+                    f(tile);
+                    left -= 1;
+                }
+            }
+        }
+        n - left
+    }
+}
+
+impl<'a, L: Leaf, B: Iterator<Item = Block<'a, L>>> Iterator for ValueIter<'a, L, B> {
+    type Item = ValueItem<L::Value>;
+
+    #[inline]
+    fn next(&mut self) -> Option<Self::Item> {
+        loop {
+            if let Some(voxels) = &mut self.leaf {
+                if let Some(item) = voxels.next() {
+                    return Some(item);
+                }
+                self.leaf = None;
+            }
+            match self.blocks.next()? {
+                Block::Leaf(leaf) => self.leaf = Some(LeafVoxels::new(leaf, self.filter)),
+                Block::Tile(tile) => return Some(tile),
+            }
+        }
+    }
+
+    #[inline]
+    fn fold<A, F: FnMut(A, Self::Item) -> A>(self, init: A, mut f: F) -> A {
+        let acc = match self.leaf {
+            Some(voxels) => voxels.fold(init, &mut f),
+            None => init,
+        };
+        let filter = self.filter;
+        self.blocks.fold(acc, |acc, block| match block {
+            Block::Leaf(leaf) => LeafVoxels::new(leaf, filter).fold(acc, &mut f),
+            Block::Tile(tile) => f(acc, tile),
+        })
     }
 }

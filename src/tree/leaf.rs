@@ -3,8 +3,8 @@
 use crate::math::{Coord, CoordBBox};
 
 use super::accessor::CacheEnd;
-use super::iter::{Block, NodeInfo, ValueFilter, ValueItem};
-use super::mask::{BitIter, Mask};
+use super::iter::{Block, NodeInfo, ValueFilter};
+use super::mask::Mask;
 use super::node::{Leaf, Node};
 use super::value::{LeafBuffer, Value};
 
@@ -285,18 +285,6 @@ impl<T: Value, const LOG2: u32, const SIZE: usize, const WORDS: usize> Leaf
     #[inline(always)]
     fn values_slice_mut(&mut self) -> Option<&mut [T]> {
         self.buffer.as_mut_slice()
-    }
-
-    #[inline]
-    fn voxels(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<T>> {
-        let words = self.value_mask.words();
-        BitIter::new(WORDS, move |w| filter.select(words[w])).map(move |i| ValueItem {
-            coord: self.offset_to_coord(i),
-            value: self.buffer.get(i),
-            active: self.value_mask.is_on(i),
-            level: 0,
-            dim: 1,
-        })
     }
 }
 

@@ -15,7 +15,7 @@ mod write;
 
 pub use accessor::{CacheChain, CacheEnd, Level, ReadAccessor, TreeCache, WriteAccessor};
 pub use internal::InternalNode;
-pub use iter::{Block, NodeInfo, ValueFilter, ValueItem};
+pub use iter::{Block, LeafVoxels, NodeInfo, ValueFilter, ValueItem, ValueIter};
 pub use leaf::{Leaf3, LeafNode};
 pub use mask::{BitIter, Mask};
 pub use metadata::{MetaMap, MetaValue};

@@ -4,7 +4,7 @@
 use crate::math::{Coord, CoordBBox};
 
 use super::accessor::{CacheChain, CacheEnd};
-use super::iter::{Block, NodeInfo, ValueFilter, ValueItem};
+use super::iter::{Block, LeafVoxels, NodeInfo, ValueFilter};
 use super::value::Value;
 
 /// A node of a VDB tree: a cube of `1 << TOTAL_LOG2` voxels per side at a fixed level.
@@ -143,5 +143,8 @@ pub trait Leaf: Node<Leaf = Self, Below = CacheEnd<Self>> {
     fn values_slice_mut(&mut self) -> Option<&mut [Self::Value]>;
 
     /// The leaf's voxels selected by `filter`, in offset order.
-    fn voxels(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<Self::Value>>;
+    #[inline(always)]
+    fn voxels(&self, filter: ValueFilter) -> LeafVoxels<'_, Self> {
+        LeafVoxels::new(self, filter)
+    }
 }

@@ -6,10 +6,10 @@ use crate::math::{Coord, CoordBBox, Transform};
 
 use super::accessor::{ReadAccessor, TreeCache, WriteAccessor};
 use super::internal::InternalNode;
-use super::iter::{Block, Either, NodeInfo, ValueFilter, ValueItem};
+use super::iter::{Block, NodeInfo, ValueFilter, ValueIter};
 use super::leaf::Leaf3;
 use super::metadata::MetaMap;
-use super::node::{Leaf, Node};
+use super::node::Node;
 use super::root::{RootNode, TreeError};
 use super::write::ValueWrite;
 
@@ -188,27 +188,31 @@ impl<C: Node> Tree<C> {
 
     /// Voxels and tiles selected by `filter`, root entries in key order, each subtree in
     /// storage order.
-    pub fn iter_values(&self, filter: ValueFilter) -> impl Iterator<Item = ValueItem<C::Value>> {
-        self.root
-            .blocks(Some(filter))
-            .flat_map(move |block| match block {
-                Block::Leaf(leaf) => Either::Left(leaf.voxels(filter)),
-                Block::Tile(tile) => Either::Right(std::iter::once(tile)),
-            })
+    pub fn iter_values(
+        &self,
+        filter: ValueFilter,
+    ) -> ValueIter<'_, C::Leaf, impl Iterator<Item = Block<'_, C::Leaf>>> {
+        ValueIter::new(self.root.blocks(Some(filter)), filter)
     }
 
     /// Active voxels and active tiles.
-    pub fn iter_value_on(&self) -> impl Iterator<Item = ValueItem<C::Value>> {
+    pub fn iter_value_on(
+        &self,
+    ) -> ValueIter<'_, C::Leaf, impl Iterator<Item = Block<'_, C::Leaf>>> {
         self.iter_values(ValueFilter::On)
     }
 
     /// Inactive voxels and inactive tiles (not the background outside them).
-    pub fn iter_value_off(&self) -> impl Iterator<Item = ValueItem<C::Value>> {
+    pub fn iter_value_off(
+        &self,
+    ) -> ValueIter<'_, C::Leaf, impl Iterator<Item = Block<'_, C::Leaf>>> {
         self.iter_values(ValueFilter::Off)
     }
 
     /// Every voxel and tile.
-    pub fn iter_value_all(&self) -> impl Iterator<Item = ValueItem<C::Value>> {
+    pub fn iter_value_all(
+        &self,
+    ) -> ValueIter<'_, C::Leaf, impl Iterator<Item = Block<'_, C::Leaf>>> {
         self.iter_values(ValueFilter::All)
     }
 
