@@ -7,6 +7,7 @@ mod leaf;
 mod mask;
 mod metadata;
 mod node;
+mod prefetch;
 mod root;
 #[allow(clippy::module_inception)]
 mod tree;

@@ -5,6 +5,7 @@ use crate::math::{Coord, CoordBBox};
 
 use super::accessor::{CacheChain, CacheEnd};
 use super::iter::{Block, LeafVoxels, NodeInfo, ValueFilter};
+use super::prefetch::prefetch;
 use super::value::Value;
 
 /// A node of a VDB tree: a cube of `1 << TOTAL_LOG2` voxels per side at a fixed level.
@@ -141,6 +142,13 @@ pub trait Leaf: Node<Leaf = Self, Below = CacheEnd<Self>> {
 
     /// The values as one mutable slice, where stored one per element.
     fn values_slice_mut(&mut self) -> Option<&mut [Self::Value]>;
+
+    /// Starts loading the leaf's first values and its `value_mask` into the cache.
+    #[inline(always)]
+    fn prefetch(&self) {
+        prefetch(std::ptr::from_ref(self));
+        prefetch(self.value_mask_words().as_ptr());
+    }
 
     /// The leaf's voxels selected by `filter`, in offset order.
     #[inline(always)]

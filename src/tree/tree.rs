@@ -6,7 +6,7 @@ use crate::math::{Coord, CoordBBox, Transform};
 
 use super::accessor::{ReadAccessor, TreeCache, WriteAccessor};
 use super::internal::InternalNode;
-use super::iter::{Block, NodeInfo, ValueFilter, ValueIter};
+use super::iter::{Block, NodeInfo, Prefetched, ValueFilter, ValueIter};
 use super::leaf::Leaf3;
 use super::metadata::MetaMap;
 use super::node::Node;
@@ -218,10 +218,7 @@ impl<C: Node> Tree<C> {
 
     /// Leaves in order.
     pub fn leaves(&self) -> impl Iterator<Item = &C::Leaf> {
-        self.root.blocks(None).filter_map(|block| match block {
-            Block::Leaf(leaf) => Some(leaf),
-            Block::Tile(_) => None,
-        })
+        Prefetched::new(self.root.blocks(None)).filter_map(Block::leaf)
     }
 
     /// Leaves in order, mutable.
@@ -241,7 +238,9 @@ impl<C: Node> Tree<C> {
 
     /// The leaves as a rayon parallel iterator (OpenVDB's `LeafManager`).
     pub fn par_leaves(&self) -> impl IndexedParallelIterator<Item = &C::Leaf> {
-        self.leaves().collect::<Vec<_>>().into_par_iter()
+        // Not `leaves`: collecting reads no leaf, so nothing is worth prefetching.
+        let leaves: Vec<_> = self.root.blocks(None).filter_map(Block::leaf).collect();
+        leaves.into_par_iter()
     }
 
     /// The leaves as a mutable rayon parallel iterator.
