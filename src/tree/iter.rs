@@ -191,7 +191,7 @@ impl<'a, L: Leaf> LeafVoxels<'a, L> {
 impl<L: Leaf> LeafVoxels<'_, L> {
     /// Calls `f` on up to `n` next voxels; returns how many of the `n` the leaf left
     /// unvisited (0 unless it ended first).
-    #[inline]
+    #[inline(always)]
     fn take_each(&mut self, mut n: usize, f: &mut impl FnMut(ValueItem<L::Value>)) -> usize {
         let words = self.leaf.value_mask_words();
         loop {
@@ -276,6 +276,7 @@ impl<'a, L: Leaf, B: Iterator<Item = Block<'a, L>>> ValueIter<'a, L, B> {
     /// Calls `f` on up to `n` next items and returns how many it visited: what
     /// `by_ref().take(n).for_each(f)` does, but in the leaves' flat loops, where that
     /// calls `next` per item (the C API fills its chunks with it).
+    #[inline(always)]
     pub fn take_each(&mut self, n: usize, mut f: impl FnMut(ValueItem<L::Value>)) -> usize {
         let mut left = n;
         while left > 0 {

@@ -102,10 +102,12 @@ pub unsafe extern "C" fn oxbn_insert(
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_sum_value_on(t: *const Bn) -> f64 {
-    // `sum` folds: internal iteration through the nested iterators, as idiomatic Rust
-    // writes it (a `for` loop calls `next` per item through every level).
-    let tree = &unsafe { &*t }.0.tree;
-    tree.iter_value_on().map(|it| it.value as f64).sum()
+    // A `for` loop: `next` per item, the external iteration a C++ iterator loop is.
+    let mut s = 0.0f64;
+    for it in unsafe { &*t }.0.tree.iter_value_on() {
+        s += it.value as f64;
+    }
+    s
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_sum_leaves(t: *const Bn) -> f64 {
