@@ -104,6 +104,9 @@ static void ck(oxvdb_status st, const char* what) {
 #define CK(x) ck((x), #x)
 
 static volatile double g_sink = 0;
+// Items per batched call (accessor get_batch, value chunks): 1024 coordinates and values
+// (16 KB) stay in L1 between the call that writes them and the loop that reads them.
+static constexpr size_t kBatch = 1024;
 
 // ---------------------------------------------------------------- sphere --
 // The analytic narrow-band loop of src/tools/sphere.rs, producing coordinate/value
@@ -527,9 +530,13 @@ int main(int argc, char** argv) {
         return [&, p = &cs]() {
             oxvdb_accessor_f32* acc;
             CK(oxvdb_accessor_f32_new(oxg, &acc));
-            CK(oxvdb_accessor_f32_get_batch(acc, p->data(), p->size(), outbuf.data()));
+            // In chunks that stay in L1, as a caller streaming its points would.
             double s = 0;
-            for (size_t i = 0; i < p->size(); ++i) s += outbuf[i];
+            for (size_t k = 0; k < p->size(); k += kBatch) {
+                size_t m = std::min(kBatch, p->size() - k);
+                CK(oxvdb_accessor_f32_get_batch(acc, p->data() + k, m, outbuf.data()));
+                for (size_t i = 0; i < m; ++i) s += outbuf[i];
+            }
             oxvdb_accessor_f32_free(acc);
             return s;
         };
@@ -771,7 +778,7 @@ int main(int argc, char** argv) {
                    return s;
                }, {}};
         add(compare("sum_active_value_iter", "per_call", n_active, a, b), true);
-        const size_t cap = 4096;
+        const size_t cap = kBatch;
         std::vector<oxvdb_coord> cc(cap);
         std::vector<float> vv(cap);
         Side bb{{}, [&]() {

@@ -1,7 +1,7 @@
 //! Iteration and structure, generic over the tree shape ([5,4,3], [6,5,4,3], [2,2,2]):
 //! exact value-on / value-off / value-all output and node counts for a lone voxel or tile
 //! at every level (at 0, negative, i32-limit and full-range coordinates), fills decomposed
-//! into tiles and voxels, iteration order, leaves_mut vs par_leaves_mut, voxelize/prune
+//! into tiles and voxels, iteration order, next / fold / take_each agreeing, leaves_mut vs par_leaves_mut, voxelize/prune
 //! round trips, and the collapse of split tiles by prune. The randomized value-on checks
 //! against the model run in tests/differential.rs after every batch.
 
@@ -10,7 +10,7 @@ mod common;
 use common::*;
 use glam::Vec3;
 use oxvdb::math::{Coord, CoordBBox};
-use oxvdb::tree::{Leaf, Node, RootSlot, ValueMask, ValueWrite};
+use oxvdb::tree::{Leaf, Node, RootSlot, ValueFilter, ValueMask, ValueWrite};
 
 /// Coordinates that matter: the origin, just below it, both i32 limits, a full-range
 /// point, and mixed signs next to the limits.
@@ -223,6 +223,57 @@ fn iteration_order<K: Kind, T: TestValue>(test: &str) {
         model.write(it.coord, it.value, true);
     }
     check_tree::<K, T>(&tree, &model, &[], &ctx, true);
+}
+
+/// `next` one by one, `fold`, `take_each` in chunks of several sizes, and `next` then
+/// `fold` from the middle of a leaf all give the same items, for each filter (value-on
+/// only on the shapes whose nodes are too big to list every inactive slot of).
+fn next_fold_take_each_agree<K: Kind, T: TestValue>(test: &str) {
+    let ctx = Ctx::new(test, 0);
+    let mut tree = TreeOf::<K, T>::new(T::from_index(0));
+    let mut rng = Rng::new(11);
+    for &c in spots::<K>() {
+        for _ in 0..40 {
+            let d = |rng: &mut Rng| rng.range(-20, 20);
+            let p = near(c, d(&mut rng), d(&mut rng), d(&mut rng));
+            tree.set_value(p, T::from_index(rng.range(1, 9)));
+        }
+        tree.add_tile(1, near(c, 64, 64, 64), T::from_index(3), true)
+            .unwrap();
+    }
+    let filters: &[ValueFilter] = if K::BIG_NODES {
+        &[ValueFilter::On]
+    } else {
+        &[ValueFilter::On, ValueFilter::Off, ValueFilter::All]
+    };
+    for &f in filters {
+        let mut by_next = Vec::new();
+        for item in tree.iter_values(f) {
+            by_next.push(item);
+        }
+        assert!(
+            by_next.iter().any(|i| i.level > 0),
+            "{ctx}: {f:?} has no tile"
+        );
+        let by_fold = tree.iter_values(f).fold(Vec::new(), |mut v, i| {
+            v.push(i);
+            v
+        });
+        assert_eq!(by_fold, by_next, "{ctx}: {f:?} fold");
+        for chunk in [1, 7, 64, 1000] {
+            let (mut it, mut got) = (tree.iter_values(f), Vec::new());
+            while it.take_each(chunk, |i| got.push(i)) == chunk {}
+            assert_eq!(got, by_next, "{ctx}: {f:?} take_each({chunk})");
+        }
+        let mut it = tree.iter_values(f);
+        let mut mixed: Vec<_> = it.by_ref().take(5).collect();
+        it.take_each(3, |i| mixed.push(i));
+        let mixed = it.fold(mixed, |mut v, i| {
+            v.push(i);
+            v
+        });
+        assert_eq!(mixed, by_next, "{ctx}: {f:?} next, take_each, then fold");
+    }
 }
 
 /// `leaves_mut` and `par_leaves_mut` make the same change; tiles are untouched.
@@ -476,6 +527,8 @@ per_shape! {
     fill_decomposition_i32: fill_decomposition, i32;
     fill_decomposition_vec3: fill_decomposition, Vec3;
     iteration_order_f64: iteration_order, f64;
+    next_fold_take_each_agree_f32: next_fold_take_each_agree, f32;
+    next_fold_take_each_agree_bool: next_fold_take_each_agree, bool;
     leaves_mut_vs_par_f32: leaves_mut_vs_par, f32;
     leaves_mut_vs_par_bool: leaves_mut_vs_par, bool;
     split_and_collapse_f32: split_and_collapse, f32;
