@@ -1,8 +1,9 @@
 //! Iteration and structure, generic over the tree shape ([5,4,3], [6,5,4,3], [2,2,2]):
 //! exact value-on / value-off / value-all output and node counts for a lone voxel or tile
 //! at every level (at 0, negative, i32-limit and full-range coordinates), fills decomposed
-//! into tiles and voxels, iteration order, next / fold / take_each agreeing, leaves_mut vs par_leaves_mut, voxelize/prune
-//! round trips, and the collapse of split tiles by prune. The randomized value-on checks
+//! into tiles and voxels, iteration order, `next` / `fold` / `take_each` agreeing,
+//! leaves_mut vs par_leaves_mut, voxelize/prune round trips, and the collapse of split
+//! tiles by prune. The randomized value-on checks
 //! against the model run in tests/differential.rs after every batch.
 
 mod common;
