@@ -3732,8 +3732,9 @@ oxvdb_status oxvdb_grid_f32_voxelize_active_tiles(oxvdb_grid_f32 *grid);
 
 /**
  * Reads the values at `n` coordinates into `values_out[0..n]` (mask grids: the
- * states), with one accessor cache for the whole batch. `n == 0` allows NULL
- * arrays; the arrays must not overlap.
+ * states), each from the root down as `_get` (OpenVDB's `tree.getValue`): for
+ * scattered points a cache only costs; for coherent ones use an accessor's
+ * `_get_batch`. `n == 0` allows NULL arrays; the arrays must not overlap.
  *
  * Ownership: borrows the arrays for the call. Threads: reads `grid`.
  */
@@ -4021,8 +4022,9 @@ oxvdb_status oxvdb_grid_f64_voxelize_active_tiles(oxvdb_grid_f64 *grid);
 
 /**
  * Reads the values at `n` coordinates into `values_out[0..n]` (mask grids: the
- * states), with one accessor cache for the whole batch. `n == 0` allows NULL
- * arrays; the arrays must not overlap.
+ * states), each from the root down as `_get` (OpenVDB's `tree.getValue`): for
+ * scattered points a cache only costs; for coherent ones use an accessor's
+ * `_get_batch`. `n == 0` allows NULL arrays; the arrays must not overlap.
  *
  * Ownership: borrows the arrays for the call. Threads: reads `grid`.
  */
@@ -4310,8 +4312,9 @@ oxvdb_status oxvdb_grid_i32_voxelize_active_tiles(oxvdb_grid_i32 *grid);
 
 /**
  * Reads the values at `n` coordinates into `values_out[0..n]` (mask grids: the
- * states), with one accessor cache for the whole batch. `n == 0` allows NULL
- * arrays; the arrays must not overlap.
+ * states), each from the root down as `_get` (OpenVDB's `tree.getValue`): for
+ * scattered points a cache only costs; for coherent ones use an accessor's
+ * `_get_batch`. `n == 0` allows NULL arrays; the arrays must not overlap.
  *
  * Ownership: borrows the arrays for the call. Threads: reads `grid`.
  */
@@ -4599,8 +4602,9 @@ oxvdb_status oxvdb_grid_i64_voxelize_active_tiles(oxvdb_grid_i64 *grid);
 
 /**
  * Reads the values at `n` coordinates into `values_out[0..n]` (mask grids: the
- * states), with one accessor cache for the whole batch. `n == 0` allows NULL
- * arrays; the arrays must not overlap.
+ * states), each from the root down as `_get` (OpenVDB's `tree.getValue`): for
+ * scattered points a cache only costs; for coherent ones use an accessor's
+ * `_get_batch`. `n == 0` allows NULL arrays; the arrays must not overlap.
  *
  * Ownership: borrows the arrays for the call. Threads: reads `grid`.
  */
@@ -4888,8 +4892,9 @@ oxvdb_status oxvdb_grid_bool_voxelize_active_tiles(oxvdb_grid_bool *grid);
 
 /**
  * Reads the values at `n` coordinates into `values_out[0..n]` (mask grids: the
- * states), with one accessor cache for the whole batch. `n == 0` allows NULL
- * arrays; the arrays must not overlap.
+ * states), each from the root down as `_get` (OpenVDB's `tree.getValue`): for
+ * scattered points a cache only costs; for coherent ones use an accessor's
+ * `_get_batch`. `n == 0` allows NULL arrays; the arrays must not overlap.
  *
  * Ownership: borrows the arrays for the call. Threads: reads `grid`.
  */
@@ -5185,8 +5190,9 @@ oxvdb_status oxvdb_grid_vec3f_voxelize_active_tiles(oxvdb_grid_vec3f *grid);
 
 /**
  * Reads the values at `n` coordinates into `values_out[0..n]` (mask grids: the
- * states), with one accessor cache for the whole batch. `n == 0` allows NULL
- * arrays; the arrays must not overlap.
+ * states), each from the root down as `_get` (OpenVDB's `tree.getValue`): for
+ * scattered points a cache only costs; for coherent ones use an accessor's
+ * `_get_batch`. `n == 0` allows NULL arrays; the arrays must not overlap.
  *
  * Ownership: borrows the arrays for the call. Threads: reads `grid`.
  */
@@ -5474,8 +5480,9 @@ oxvdb_status oxvdb_grid_mask_voxelize_active_tiles(oxvdb_grid_mask *grid);
 
 /**
  * Reads the values at `n` coordinates into `values_out[0..n]` (mask grids: the
- * states), with one accessor cache for the whole batch. `n == 0` allows NULL
- * arrays; the arrays must not overlap.
+ * states), each from the root down as `_get` (OpenVDB's `tree.getValue`): for
+ * scattered points a cache only costs; for coherent ones use an accessor's
+ * `_get_batch`. `n == 0` allows NULL arrays; the arrays must not overlap.
  *
  * Ownership: borrows the arrays for the call. Threads: reads `grid`.
  */

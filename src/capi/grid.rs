@@ -633,8 +633,9 @@ macro_rules! grid_api {
         }
 
         /// Reads the values at `n` coordinates into `values_out[0..n]` (mask grids: the
-        /// states), with one accessor cache for the whole batch. `n == 0` allows NULL
-        /// arrays; the arrays must not overlap.
+        /// states), each from the root down as `_get` (OpenVDB's `tree.getValue`): for
+        /// scattered points a cache only costs; for coherent ones use an accessor's
+        /// `_get_batch`. `n == 0` allows NULL arrays; the arrays must not overlap.
         ///
         /// Ownership: borrows the arrays for the call. Threads: reads `grid`.
         #[unsafe(no_mangle)]
@@ -649,7 +650,10 @@ macro_rules! grid_api {
                 let (g, coords, out) = unsafe {
                     (body_ref(grid, "grid")?, slice(coords, n, "coords")?, slice_out(values_out, n, "values_out")?)
                 };
-                Cached::<$t>::default().get_batch(g.grid.tree.root(), coords, out);
+                for (c, o) in coords.iter().zip(out) {
+                    let (v, on) = g.grid.tree.probe_value((*c).into());
+                    o.write(v.to_c(on));
+                }
                 Ok(())
             })
         }
