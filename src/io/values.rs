@@ -479,35 +479,11 @@ mod tests {
             background: 0i32,
         };
         let mut dest = [0i32; 64];
-        assert!(
-            read_values(
-                &mut Cursor::new(&[9], 0),
-                &mut dest,
-                &[0],
-                &codec,
-                &mut Vec::new()
-            )
-            .is_err()
-        );
-        assert!(
-            read_values(
-                &mut Cursor::new(&[5, 1], 0),
-                &mut dest,
-                &[0],
-                &codec,
-                &mut Vec::new()
-            )
-            .is_err()
-        );
-        assert!(
-            read_values(
-                &mut Cursor::new(&[6, 0, 0], 0),
-                &mut dest,
-                &[0],
-                &codec,
-                &mut Vec::new()
-            )
-            .is_err()
-        );
+        let inputs: [&[u8]; 3] = [&[9], &[5, 1], &[6, 0, 0]];
+        for bytes in inputs {
+            let mut cursor = Cursor::new(bytes, 0);
+            let read = read_values(&mut cursor, &mut dest, &[0], &codec, &mut Vec::new());
+            assert!(read.is_err(), "{bytes:?}");
+        }
     }
 }
