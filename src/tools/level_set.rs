@@ -23,7 +23,7 @@ use rayon::prelude::*;
 
 use crate::math::stencil::Real;
 use crate::math::{Coord, Transform};
-use crate::tree::{Grid, Leaf, Lower, Node, RootSlot, Tree543, Upper};
+use crate::tree::{Grid, Leaf, Lower, Node, Tree543};
 
 use super::flood_fill::{SignedValue, signed_flood_fill};
 
@@ -212,21 +212,7 @@ where
             stack.into_iter().flatten()
         })
         .collect();
-    let mut tree = Tree543::<T>::new(background);
-    let mut uppers: std::collections::BTreeMap<Coord, Box<Upper<T>>> = Default::default();
-    for lower in lowers {
-        let origin = lower.origin();
-        let key = origin.aligned(Upper::<T>::TOTAL_LOG2);
-        let upper = uppers
-            .entry(key)
-            .or_insert_with(|| Box::new(Upper::<T>::new_filled(key, background, false)));
-        upper.set_child(Upper::<T>::coord_to_offset(origin), lower);
-    }
-    let root = tree.root_mut();
-    for (key, upper) in uppers {
-        root.insert_slot(key, RootSlot::Child(upper));
-    }
-    tree
+    Tree543::from_lowers(background, lowers)
 }
 
 /// The grid around a rasterized band: flood-filled, voxel size `dx`, class "level set".

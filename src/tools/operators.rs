@@ -22,8 +22,8 @@ use crate::math::Coord;
 use crate::math::operators::{self, Map, Neighbours};
 use crate::math::stencil::Real;
 use crate::tree::{
-    BitIter, Block, Grid, Leaf, Leaf3, MetaMap, Node, ReadAccessor, Tree543, Upper, Value,
-    ValueFilter, ValueItem,
+    BitIter, Block, Grid, Leaf, Leaf3, Lower, MetaMap, Node, ReadAccessor, RootSlot, Tree543,
+    Upper, Value, ValueFilter, ValueItem,
 };
 
 /// Side of a leaf in voxels.
@@ -132,26 +132,44 @@ impl<T: Copy> Neighbours<T> for At<'_, T> {
 }
 
 /// A tree with the leaves and leaf value masks of `input`, every value `background`,
-/// and the active tiles of `input` (returned, not copied).
+/// and the active tiles of `input` (returned, not copied). Each lower internal node is
+/// copied in parallel, so the output's leaves are allocated and filled on every thread.
 fn topology_copy<S: Value, T: Value>(
     input: &Tree543<S>,
     background: T,
 ) -> (Tree543<T>, Vec<ValueItem<S>>) {
-    let mut out = Tree543::<T>::new(background);
-    let mut tiles = Vec::new();
-    {
-        let mut acc = out.write_accessor();
-        for block in input.root().blocks(Some(ValueFilter::On)) {
-            match block {
-                Block::Leaf(leaf) => acc
-                    .touch_leaf(leaf.origin())
+    let tiles = input
+        .root()
+        .blocks(Some(ValueFilter::On))
+        .filter_map(|block| match block {
+            Block::Tile(tile) => Some(tile),
+            Block::Leaf(_) => None,
+        })
+        .collect();
+    let lowers: Vec<&Lower<S>> = input
+        .root()
+        .entries()
+        .into_iter()
+        .filter_map(|(_, slot)| match slot {
+            RootSlot::Child(upper) => Some(upper.children()),
+            RootSlot::Tile { .. } => None,
+        })
+        .flatten()
+        .filter(|lower| lower.children().next().is_some())
+        .collect();
+    let copies: Vec<Box<Lower<T>>> = lowers
+        .into_par_iter()
+        .map(|lower| {
+            let mut out = Box::new(Lower::<T>::new_filled(lower.origin(), background, false));
+            for leaf in lower.children() {
+                out.touch_leaf(leaf.origin())
                     .value_mask_words_mut()
-                    .copy_from_slice(leaf.value_mask_words()),
-                Block::Tile(tile) => tiles.push(tile),
+                    .copy_from_slice(leaf.value_mask_words());
             }
-        }
-    }
-    (out, tiles)
+            out
+        })
+        .collect();
+    (Tree543::from_lowers(background, copies), tiles)
 }
 
 /// Applies `op` at every active voxel of `input` (active tiles voxelized first), each

@@ -10,7 +10,7 @@ use super::iter::{Block, NodeInfo, Prefetched, ValueFilter, ValueIter};
 use super::leaf::Leaf3;
 use super::metadata::MetaMap;
 use super::node::Node;
-use super::root::{RootNode, TreeError};
+use super::root::{RootNode, RootSlot, TreeError};
 use super::write::ValueWrite;
 
 /// The lower internal node of the standard tree: 16^3 slots of 8^3 leaves (128^3 voxels).
@@ -246,6 +246,31 @@ impl<C: Node> Tree<C> {
     /// The leaves as a mutable rayon parallel iterator.
     pub fn par_leaves_mut(&mut self) -> impl IndexedParallelIterator<Item = &mut C::Leaf> {
         self.leaves_mut().collect::<Vec<_>>().into_par_iter()
+    }
+}
+
+impl<T: super::value::Value> Tree543<T> {
+    /// A tree of `lowers` (lower internal nodes at distinct origins), each put under an
+    /// upper node of inactive `background` tiles: how tools assemble the nodes they
+    /// built in parallel.
+    pub(crate) fn from_lowers(
+        background: T,
+        lowers: impl IntoIterator<Item = Box<Lower<T>>>,
+    ) -> Self {
+        let mut uppers: std::collections::BTreeMap<Coord, Box<Upper<T>>> = Default::default();
+        for lower in lowers {
+            let origin = lower.origin();
+            let key = origin.aligned(Upper::<T>::TOTAL_LOG2);
+            let upper = uppers
+                .entry(key)
+                .or_insert_with(|| Box::new(Upper::<T>::new_filled(key, background, false)));
+            upper.set_child(Upper::<T>::coord_to_offset(origin), lower);
+        }
+        let mut tree = Tree543::<T>::new(background);
+        for (key, upper) in uppers {
+            tree.root.insert_slot(key, RootSlot::Child(upper));
+        }
+        tree
     }
 }
 
