@@ -108,6 +108,23 @@ static volatile double g_sink = 0;
 // (16 KB) stay in L1 between the call that writes them and the loop that reads them.
 static constexpr size_t kBatch = 1024;
 
+// The sum a batched row's caller takes of a returned batch. Four partial sums: one running
+// sum is a chain of dependent adds (about 4 cycles each) that, in a loop of its own, nothing
+// overlaps, while the per-item loops of the other rows hide it behind their lookups. So
+// the harness's own reduction does not count as library time.
+static double batch_sum(const float* v, size_t m) {
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    size_t i = 0;
+    for (; i + 4 <= m; i += 4) {
+        s0 += v[i];
+        s1 += v[i + 1];
+        s2 += v[i + 2];
+        s3 += v[i + 3];
+    }
+    for (; i < m; ++i) s0 += v[i];
+    return (s0 + s1) + (s2 + s3);
+}
+
 // ---------------------------------------------------------------- sphere --
 // The analytic narrow-band loop of src/tools/sphere.rs, producing coordinate/value
 // arrays that both sides are built from.
@@ -535,7 +552,7 @@ int main(int argc, char** argv) {
             for (size_t k = 0; k < p->size(); k += kBatch) {
                 size_t m = std::min(kBatch, p->size() - k);
                 CK(oxvdb_accessor_f32_get_batch(acc, p->data() + k, m, outbuf.data()));
-                for (size_t i = 0; i < m; ++i) s += outbuf[i];
+                s += batch_sum(outbuf.data(), m);
             }
             oxvdb_accessor_f32_free(acc);
             return s;
@@ -570,9 +587,7 @@ int main(int argc, char** argv) {
         add(compare("random_lookup_no_accessor", "per_call", n_lookup, a, b), true);
         Side bb{{}, [&]() {
                     CK(oxvdb_grid_f32_get_batch(oxg, rnd.data(), rnd.size(), outbuf.data()));
-                    double s = 0;
-                    for (size_t i = 0; i < rnd.size(); ++i) s += outbuf[i];
-                    return s;
+                    return batch_sum(outbuf.data(), rnd.size());
                 }, {}};
         add(compare("random_lookup_no_accessor", "batched", n_lookup, a, bb), true);
         NATIVE(add(compare("random_lookup_no_accessor", "native", n_lookup, a,
@@ -789,7 +804,7 @@ int main(int argc, char** argv) {
                     do {
                         CK(oxvdb_value_iter_f32_next_chunk(it, cap, cc.data(), vv.data(), nullptr,
                                                            &got));
-                        for (size_t i = 0; i < got; ++i) s += vv[i];
+                        s += batch_sum(vv.data(), got);
                     } while (got == cap);
                     oxvdb_value_iter_f32_free(it);
                     return s;
