@@ -108,6 +108,28 @@ pub(crate) fn new_handle<K: Kind>(body: K::Body) -> *mut K {
     Box::into_raw(Box::new(handle)).cast()
 }
 
+/// The handle at `ptr` if it is a live, unpoisoned handle tagged `tag`; `None` for
+/// anything else, which [`check`] turns into its error. Nothing in it can fail or panic:
+/// the fast paths of the per-item calls use it directly.
+///
+/// # Safety
+/// As for [`check`].
+#[inline(always)]
+pub(crate) unsafe fn live<'a, B>(ptr: *const Handle<B>, tag: u32) -> Option<&'a Handle<B>> {
+    if ptr.is_null() || !ptr.is_aligned() {
+        return None;
+    }
+    // SAFETY: every handle starts with a `Header` (`repr(C)`), and headers are never
+    // freed; the caller guarantees the memory is readable. Atomics make reads racing a
+    // (contract-breaking) concurrent free well defined.
+    let header = unsafe { &*ptr.cast::<Header>() };
+    if header.tag.load(Ordering::Acquire) != tag || header.poisoned.load(Ordering::Relaxed) {
+        return None;
+    }
+    // SAFETY: the tag says the header belongs to a live `Handle<B>`.
+    Some(unsafe { &*ptr })
+}
+
 /// Checks a handle pointer: not NULL, tagged `tag`, alive, and (unless `poisoned_ok`)
 /// not poisoned.
 ///
@@ -121,21 +143,40 @@ pub(crate) unsafe fn check<'a, B>(
     name: &str,
     poisoned_ok: bool,
 ) -> Result<&'a Handle<B>, Error> {
+    // SAFETY: forwarded from the caller.
+    match unsafe { live(ptr, tag) } {
+        Some(handle) => Ok(handle),
+        // SAFETY: forwarded from the caller.
+        None => unsafe { refuse(ptr, tag, name, poisoned_ok) },
+    }
+}
+
+/// What [`check`] says of a pointer [`live`] refused: the error, or the handle if it is
+/// live and only poisoned while `poisoned_ok`.
+///
+/// # Safety
+/// As for [`check`].
+#[cold]
+#[inline(never)]
+unsafe fn refuse<'a, B>(
+    ptr: *const Handle<B>,
+    tag: u32,
+    name: &str,
+    poisoned_ok: bool,
+) -> Result<&'a Handle<B>, Error> {
     if ptr.is_null() {
         return Err(null(name));
     }
     if !ptr.is_aligned() {
         return Err(tag_error(0, tag, name));
     }
-    // SAFETY: every handle starts with a `Header` (`repr(C)`), and headers are never
-    // freed; the caller guarantees the memory is readable. Atomics make reads racing a
-    // (contract-breaking) concurrent free well defined.
+    // SAFETY: as in `live`.
     let header = unsafe { &*ptr.cast::<Header>() };
     let found = header.tag.load(Ordering::Acquire);
     if found != tag {
         return Err(tag_error(found, tag, name));
     }
-    if !poisoned_ok && header.poisoned.load(Ordering::Relaxed) {
+    if !poisoned_ok {
         return Err(poisoned_error(name));
     }
     // SAFETY: the tag says the header belongs to a live `Handle<B>`.
@@ -248,6 +289,21 @@ pub(crate) unsafe fn body_ref<'a, K: Kind>(
     unsafe { Ok(check(ptr.cast::<Handle<K::Body>>(), K::TAG, name, false)?.body()) }
 }
 
+/// The body of handle `ptr`, exclusive, if [`live`] accepts it: the fast paths' access,
+/// without [`MutGuard`]. Only code that cannot panic may use it (nothing would poison the
+/// handle).
+///
+/// # Safety
+/// As for [`check`] and [`Handle::body_mut`].
+#[inline(always)]
+pub(crate) unsafe fn live_body_mut<'a, K: Kind>(ptr: *mut K) -> Option<&'a mut K::Body> {
+    // SAFETY: forwarded from the caller; a live handle has a non-NULL body it owns.
+    unsafe {
+        let handle = live(ptr.cast_const().cast::<Handle<K::Body>>(), K::TAG)?;
+        Some(&mut *handle.body.load(Ordering::Relaxed))
+    }
+}
+
 /// The body of handle `ptr`, exclusive, after [`check`].
 ///
 /// # Safety
@@ -358,6 +414,22 @@ impl<B> Link<B> {
         unsafe {
             self.check()?;
             Ok(&*self.body)
+        }
+    }
+
+    /// The linked body if the handle is alive and not poisoned (see [`live`]).
+    ///
+    /// # Safety
+    /// As for [`Handle::body`].
+    #[inline(always)]
+    pub(crate) unsafe fn live_body<'a>(self) -> Option<&'a B>
+    where
+        B: 'a,
+    {
+        // SAFETY: forwarded from the caller; the live tag keeps `self.body` allocated.
+        unsafe {
+            live(self.handle, self.tag)?;
+            Some(&*self.body)
         }
     }
 

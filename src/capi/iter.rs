@@ -6,9 +6,11 @@ use std::mem::MaybeUninit;
 use crate::tree::{Block, Leaf, ValueFilter, ValueItem, ValueIter};
 
 use super::boundary::{Out, boundary, slice_out};
-use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, OXVDB_STATUS_STALE, oxvdb_status};
+use super::error::{
+    Error, OXVDB_STATUS_INVALID_ENUM, OXVDB_STATUS_OK, OXVDB_STATUS_STALE, oxvdb_status,
+};
 use super::grid::GridBody;
-use super::handle::{Kind, Link, body_mut, body_ref, free, new_handle};
+use super::handle::{Kind, Link, body_mut, body_ref, free, live_body_mut, new_handle};
 use super::types::{CValue, for_each_value_type, oxvdb_coord, oxvdb_vec3f};
 
 /// Which values an iterator visits. Passed as `uint32_t`; other values fail with
@@ -175,6 +177,24 @@ impl<T: CValue> ValueIterBody<T> {
         Ok(item)
     }
 
+    /// The next waiting item, if the grid is alive and unchanged: `_next`'s fast path,
+    /// in which nothing can fail or panic. `None` (no item waiting, or any check that
+    /// fails) leaves everything as it was, for [`ValueIterBody::next_item`] to handle.
+    ///
+    /// # Safety
+    /// As for [`ValueIterBody::check`].
+    #[inline(always)]
+    unsafe fn next_waiting(&mut self) -> Option<ValueItem<T>> {
+        // SAFETY: forwarded from the caller.
+        let g = unsafe { self.grid.live_body()? };
+        if g.epoch != self.epoch {
+            return None;
+        }
+        let item = *self.ahead.get(self.taken)?;
+        self.taken += 1;
+        Some(item)
+    }
+
     /// Fills `out` with the waiting items, then from the engine iterator; returns how
     /// many were written.
     ///
@@ -326,6 +346,37 @@ macro_rules! value_iter_api {
             item_out: *mut [<oxvdb_value_item_ $s>],
             found_out: *mut bool,
         ) -> oxvdb_status {
+            // The fast path: a live iterator of a live, unchanged grid with an item
+            // waiting. Anything else takes the full path, which checks it all again.
+            if !item_out.is_null() && !found_out.is_null() {
+                // SAFETY: header rules 1 and 2: valid pointers, the grid only read.
+                if let Some(it) = unsafe { live_body_mut(iter) } {
+                    // SAFETY: as above.
+                    if let Some(i) = unsafe { it.next_waiting() } {
+                        // SAFETY: non-NULL and valid for writes (header rule 1).
+                        unsafe {
+                            item_out.write([<value_item_ $s>](i));
+                            found_out.write(true);
+                        }
+                        return OXVDB_STATUS_OK;
+                    }
+                }
+            }
+            // SAFETY: forwarded.
+            unsafe { [<value_iter_ $s _next_full>](iter, item_out, found_out) }
+        }
+
+        /// `_next` with every check and error: the refill, the end, bad arguments.
+        ///
+        /// # Safety
+        /// As for `_next`.
+        #[cold]
+        #[inline(never)]
+        unsafe fn [<value_iter_ $s _next_full>](
+            iter: *mut [<oxvdb_value_iter_ $s>],
+            item_out: *mut [<oxvdb_value_item_ $s>],
+            found_out: *mut bool,
+        ) -> oxvdb_status {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let (mut it, out, found) = unsafe {
@@ -335,16 +386,22 @@ macro_rules! value_iter_api {
                 let item = unsafe { it.next_item()? };
                 found.write(item.is_some());
                 if let Some(i) = item {
-                    out.write([<oxvdb_value_item_ $s>] {
-                        coord: i.coord.into(),
-                        value: i.value.to_c(i.active),
-                        dim: i.dim,
-                        level: i.level,
-                        active: i.active,
-                    });
+                    out.write([<value_item_ $s>](i));
                 }
                 Ok(())
             })
+        }
+
+        /// The C item of an engine item.
+        #[inline(always)]
+        fn [<value_item_ $s>](i: ValueItem<$t>) -> [<oxvdb_value_item_ $s>] {
+            [<oxvdb_value_item_ $s>] {
+                coord: i.coord.into(),
+                value: i.value.to_c(i.active),
+                dim: i.dim,
+                level: i.level,
+                active: i.active,
+            }
         }
 
         /// Exports up to `capacity` next values into caller arrays: coordinates into

@@ -41,12 +41,14 @@ fn get(acc: *mut oxvdb_accessor_f32, xyz: oxvdb_coord) -> f32 {
     v
 }
 
-/// The body of every `extern "C" fn` in src/capi starts with the boundary call, and
-/// every one of them is exported under the `oxvdb_` prefix.
+/// The body of every `extern "C" fn` in src/capi starts with the boundary call, or with a
+/// fast path (marked by its comment, code that cannot fail or panic) that otherwise calls
+/// a `_full` function starting with the boundary call; every one of them is exported
+/// under the `oxvdb_` prefix.
 #[test]
 fn every_export_runs_inside_the_boundary() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src/capi");
-    let mut checked = 0;
+    let (mut checked, mut fast) = (0, 0);
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_none_or(|e| e != "rs") || path.ends_with("tests.rs") {
@@ -73,11 +75,33 @@ fn every_export_runs_inside_the_boundary() {
             );
             let open = at + src[at..].find('{').unwrap();
             let body = src[open + 1..].trim_start();
-            assert!(
-                body.starts_with("boundary(||"),
-                "{path:?}: {name} does not start with the boundary call"
-            );
+            if body.starts_with("// The fast path:") {
+                let op = name.rsplit(' ').next().unwrap().trim_end_matches(">]");
+                let call = format!("{op}_full>](");
+                let end = body.find("\n        }\n").expect("end of the export");
+                assert!(
+                    body[..end].contains(&call),
+                    "{path:?}: the fast path of {name} does not fall back to {call}"
+                );
+                fast += 1;
+            } else {
+                assert!(
+                    body.starts_with("boundary(||"),
+                    "{path:?}: {name} does not start with the boundary call"
+                );
+            }
             found += 1;
+        }
+        for (at, _) in src.match_indices("_full>](") {
+            let line_start = src[..at].rfind('\n').map_or(0, |i| i + 1);
+            if !src[line_start..at].trim_start().starts_with("unsafe fn ") {
+                continue;
+            }
+            let open = at + src[at..].find('{').unwrap();
+            assert!(
+                src[open + 1..].trim_start().starts_with("boundary(||"),
+                "{path:?}: the full path at byte {at} does not start with the boundary call"
+            );
         }
         assert_eq!(
             found, exports,
@@ -86,6 +110,7 @@ fn every_export_runs_inside_the_boundary() {
         checked += found;
     }
     assert!(checked >= 50, "only {checked} exports found");
+    assert!(fast >= 1, "no fast path found");
 }
 
 #[test]
@@ -337,5 +362,103 @@ fn iterators_and_cursors_go_stale() {
         assert_eq!(oxvdb_value_iter_f32_free(it), OXVDB_STATUS_OK);
         assert_eq!(oxvdb_leaf_cursor_f32_free(cur), OXVDB_STATUS_OK);
         assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+    }
+}
+
+/// `_next` answers from its fast path while the grid is alive and unchanged and items
+/// wait, and from the full path otherwise: the same items as `_next_chunk` across
+/// refills, then STALE once the tree changed and FREED_HANDLE once the grid is gone.
+#[test]
+fn fast_paths_agree_with_the_full_paths() {
+    let g = new_grid(0.0);
+    // SAFETY: live handles and valid pointers throughout; each freed once.
+    unsafe {
+        // 1300 voxels over several leaves: more than one 512-item refill.
+        let pts: Vec<oxvdb_coord> = (0..1300).map(|i| c(i % 37, i / 37, -(i % 5))).collect();
+        let vals: Vec<f32> = (0..1300).map(|i| i as f32).collect();
+        assert_eq!(
+            oxvdb_grid_f32_set_batch(g, pts.as_ptr(), vals.as_ptr(), pts.len()),
+            OXVDB_STATUS_OK
+        );
+        let mut all = ptr::null_mut();
+        assert_eq!(oxvdb_value_iter_f32_new(g, 0, &mut all), OXVDB_STATUS_OK);
+        let mut coords = vec![oxvdb_coord::default(); 2000];
+        let mut values = vec![0f32; 2000];
+        let mut n = 0;
+        assert_eq!(
+            oxvdb_value_iter_f32_next_chunk(
+                all,
+                2000,
+                coords.as_mut_ptr(),
+                values.as_mut_ptr(),
+                ptr::null_mut(),
+                &mut n
+            ),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(n, 1300);
+        let mut it = ptr::null_mut();
+        assert_eq!(oxvdb_value_iter_f32_new(g, 0, &mut it), OXVDB_STATUS_OK);
+        let mut acc = ptr::null_mut();
+        assert_eq!(oxvdb_accessor_f32_new(g, &mut acc), OXVDB_STATUS_OK);
+        let mut item = std::mem::MaybeUninit::uninit();
+        let mut found = false;
+        for k in 0..n {
+            assert_eq!(
+                oxvdb_value_iter_f32_next(it, item.as_mut_ptr(), &mut found),
+                OXVDB_STATUS_OK
+            );
+            assert!(found);
+            let i: oxvdb_value_item_f32 = item.assume_init();
+            assert_eq!((i.coord, i.value), (coords[k], values[k]));
+            assert_eq!(get(acc, i.coord), i.value);
+        }
+        assert_eq!(
+            oxvdb_value_iter_f32_next(it, item.as_mut_ptr(), &mut found),
+            OXVDB_STATUS_OK
+        );
+        assert!(!found);
+        // A NULL output goes to the full path and its error.
+        assert_eq!(
+            oxvdb_value_iter_f32_next(it, ptr::null_mut(), &mut found),
+            OXVDB_STATUS_NULL_POINTER
+        );
+        // Items waiting, then the grid freed: the iterator and the accessor refuse.
+        let mut again = ptr::null_mut();
+        assert_eq!(oxvdb_value_iter_f32_new(g, 0, &mut again), OXVDB_STATUS_OK);
+        assert_eq!(
+            oxvdb_value_iter_f32_next(again, item.as_mut_ptr(), &mut found),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(get(acc, coords[0]), values[0]);
+        // A change to the tree: the waiting items are stale.
+        let mut changed = ptr::null_mut();
+        assert_eq!(
+            oxvdb_value_iter_f32_new(g, 0, &mut changed),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(
+            oxvdb_value_iter_f32_next(changed, item.as_mut_ptr(), &mut found),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(oxvdb_grid_f32_set(g, c(500, 0, 0), 1.0), OXVDB_STATUS_OK);
+        assert_eq!(
+            oxvdb_value_iter_f32_next(changed, item.as_mut_ptr(), &mut found),
+            OXVDB_STATUS_STALE
+        );
+        assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+        assert_eq!(
+            oxvdb_value_iter_f32_next(again, item.as_mut_ptr(), &mut found),
+            OXVDB_STATUS_FREED_HANDLE
+        );
+        let mut v = 0f32;
+        assert_eq!(
+            oxvdb_accessor_f32_get(acc, coords[0], &mut v),
+            OXVDB_STATUS_FREED_HANDLE
+        );
+        for h in [it, all, again, changed] {
+            assert_eq!(oxvdb_value_iter_f32_free(h), OXVDB_STATUS_OK);
+        }
+        assert_eq!(oxvdb_accessor_f32_free(acc), OXVDB_STATUS_OK);
     }
 }
