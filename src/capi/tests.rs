@@ -423,7 +423,7 @@ fn fast_paths_agree_with_the_full_paths() {
             oxvdb_value_iter_f32_next(it, ptr::null_mut(), &mut found),
             OXVDB_STATUS_NULL_POINTER
         );
-        // Items waiting, then the grid freed: the iterator and the accessor refuse.
+        // An iterator with items waiting and an accessor with a cached leaf.
         let mut again = ptr::null_mut();
         assert_eq!(oxvdb_value_iter_f32_new(g, 0, &mut again), OXVDB_STATUS_OK);
         assert_eq!(
@@ -446,6 +446,7 @@ fn fast_paths_agree_with_the_full_paths() {
             oxvdb_value_iter_f32_next(changed, item.as_mut_ptr(), &mut found),
             OXVDB_STATUS_STALE
         );
+        // The grid freed: the iterator and the accessor refuse.
         assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
         assert_eq!(
             oxvdb_value_iter_f32_next(again, item.as_mut_ptr(), &mut found),
