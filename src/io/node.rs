@@ -186,7 +186,7 @@ impl<C: NodeIo, const LOG2: u32, const WORDS: usize> NodeIo for InternalNode<C, 
         let size = WORDS * 64;
         let mut stored = vec![<<C::Value as FileValue>::Stored>::default(); size];
         read_values(cur, &mut stored, value_mask.words(), codec, &mut Vec::new())?;
-        let tiles: Box<[C::Value]> = stored.into_iter().map(C::Value::from_stored).collect();
+        let tiles: Vec<C::Value> = stored.into_iter().map(C::Value::from_stored).collect();
         let mut children = Vec::with_capacity(child_mask.count_on() as usize);
         let m = (1usize << LOG2) - 1;
         let c = C::TOTAL_LOG2;
@@ -199,7 +199,7 @@ impl<C: NodeIo, const LOG2: u32, const WORDS: usize> NodeIo for InternalNode<C, 
             children.push(Box::new(C::read_topology(cur, o, codec)?));
         }
         Ok(InternalNode::from_parts(
-            origin, child_mask, value_mask, tiles, children,
+            origin, child_mask, value_mask, &tiles, children,
         ))
     }
 

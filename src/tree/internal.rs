@@ -1,6 +1,8 @@
 //! Internal nodes: `(1 << LOG2)^3` slots, each a child node or a tile, with a
 //! `child_mask` (slot holds a child) and a `value_mask` (slot holds an active tile).
 
+use std::ops::{Index, IndexMut};
+
 use crate::math::{Coord, CoordBBox};
 
 use super::accessor::Level;
@@ -24,7 +26,51 @@ pub struct InternalNode<C: Node, const LOG2: u32, const WORDS: usize> {
     child_mask: Mask<WORDS>,
     value_mask: Mask<WORDS>,
     children: [Option<Box<ChildWord<C>>>; WORDS],
-    tiles: Box<[C::Value]>,
+    tiles: Tiles<C::Value, WORDS>,
+}
+
+/// The tile values of an internal node, one per slot, grouped by mask word as the child
+/// pointers are: a slot index splits into word and bit, so indexing needs no run-time
+/// bounds check (and the accessor fast paths, which read tiles, cannot panic).
+#[derive(Clone)]
+struct Tiles<T, const WORDS: usize>(Box<[[T; 64]; WORDS]>);
+
+impl<T: Copy, const WORDS: usize> Tiles<T, WORDS> {
+    /// `value` in every slot.
+    fn filled(value: T) -> Self {
+        Self::from_fn(|_| value)
+    }
+
+    /// `f(i)` in slot `i`.
+    fn from_fn(mut f: impl FnMut(usize) -> T) -> Self {
+        let words: Box<[[T; 64]]> = (0..WORDS)
+            .map(|w| std::array::from_fn(|b| f(w * 64 + b)))
+            .collect();
+        match words.try_into() {
+            Ok(words) => Tiles(words),
+            Err(_) => unreachable!("WORDS words were collected"),
+        }
+    }
+
+    /// Every slot's value, in slot order.
+    fn as_slice(&self) -> &[T] {
+        self.0.as_flattened()
+    }
+}
+
+impl<T, const WORDS: usize> Index<usize> for Tiles<T, WORDS> {
+    type Output = T;
+    #[inline(always)]
+    fn index(&self, i: usize) -> &T {
+        &self.0[i >> 6][i & 63]
+    }
+}
+
+impl<T, const WORDS: usize> IndexMut<usize> for Tiles<T, WORDS> {
+    #[inline(always)]
+    fn index_mut(&mut self, i: usize) -> &mut T {
+        &mut self.0[i >> 6][i & 63]
+    }
 }
 
 /// The child pointers of the 64 slots of one `child_mask` word.
@@ -170,7 +216,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         origin: Coord,
         child_mask: Mask<WORDS>,
         mut value_mask: Mask<WORDS>,
-        tiles: Box<[C::Value]>,
+        tiles: &[C::Value],
         children: Vec<Box<C>>,
     ) -> Self {
         let () = Self::SIZES_AGREE;
@@ -195,7 +241,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
             child_mask,
             value_mask,
             children,
-            tiles,
+            tiles: Tiles::from_fn(|i| tiles[i]),
         }
     }
 
@@ -221,7 +267,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             child_mask: Mask::OFF,
             value_mask: Mask::filled(active),
             children: std::array::from_fn(|_| None),
-            tiles: vec![value; Self::SIZE].into_boxed_slice(),
+            tiles: Tiles::filled(value),
         }
     }
 
@@ -339,7 +385,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
         } else {
             return None;
         };
-        let mut scratch = self.tiles.to_vec();
+        let mut scratch = self.tiles.as_slice().to_vec();
         C::Value::constant_value(&mut scratch, tolerance).map(|v| (v, active))
     }
 
@@ -392,7 +438,7 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
     fn mem_usage(&self) -> usize {
         std::mem::size_of::<Self>()
             + self.children.iter().flatten().count() * std::mem::size_of::<ChildWord<C>>()
-            + std::mem::size_of_val(&*self.tiles)
+            + std::mem::size_of_val(self.tiles.as_slice())
             + self.children().map(|c| c.mem_usage()).sum::<usize>()
     }
 
