@@ -23,9 +23,9 @@ use std::mem::MaybeUninit;
 use crate::tree::{CacheChain, Leaf3, RootNode, TreeCache, Upper};
 
 use super::boundary::{Out, boundary, slice, slice_out};
-use super::error::{Error, oxvdb_status};
+use super::error::{Error, OXVDB_STATUS_OK, oxvdb_status};
 use super::grid::GridBody;
-use super::handle::{Link, MutGuard, body_mut, free, new_handle};
+use super::handle::{Link, MutGuard, body_mut, free, live_body_mut, new_handle};
 use super::types::{CValue, for_each_value_type, oxvdb_coord, oxvdb_vec3f};
 
 /// The engine's accessor cache for a standard tree, and whether it may serve writes.
@@ -70,17 +70,36 @@ impl<T: CValue> Cached<T> {
         root: &RootNode<Upper<T>>,
         xyz: crate::math::Coord,
     ) -> (T, bool) {
+        match self.probe_cache(xyz) {
+            Some(hit) => hit,
+            None => self.probe_from_root(root, xyz),
+        }
+    }
+
+    /// Value and state at `xyz` from the deepest cached node holding it, if any. Nothing
+    /// in it can fail or panic: `_get`'s fast path.
+    #[inline(always)]
+    pub(crate) fn probe_cache(&mut self, xyz: crate::math::Coord) -> Option<(T, bool)> {
         // A hit below the root records deeper nodes from shared borrows too, so any read
         // leaves the cache read-only for the next write (found under Miri).
         self.writable = false;
-        // SAFETY: every cached node belongs to `root`'s tree (one accessor, one grid) and
-        // is alive and unaliased by any later exclusive borrow: `sync` emptied the cache
+        // SAFETY: every cached node belongs to the tree of this accessor's grid and is
+        // alive and unaliased by any later exclusive borrow: `sync` emptied the cache
         // after any change made by others, and this cache's own writes only add boxed
-        // nodes. `root` is borrowed shared, so nothing mutates the tree meanwhile.
-        match unsafe { self.cache.probe(xyz) } {
-            Some(hit) => hit,
-            None => root.probe_cached(xyz, &mut self.cache),
-        }
+        // nodes. The grid is only read meanwhile (header rule 2).
+        unsafe { self.cache.probe(xyz) }
+    }
+
+    /// Value and state at `xyz` by a walk from the root, which refills the cache: for a
+    /// caller that already found no cached node holding `xyz`.
+    #[inline(always)]
+    pub(crate) fn probe_from_root(
+        &mut self,
+        root: &RootNode<Upper<T>>,
+        xyz: crate::math::Coord,
+    ) -> (T, bool) {
+        self.writable = false;
+        root.probe_cached(xyz, &mut self.cache)
     }
 
     /// Applies `f` to the value and state at `xyz` of `grid`'s tree; the cache stays
@@ -181,6 +200,20 @@ impl<T: CValue> AccessorBody<T> {
         Ok((g, &mut self.cached))
     }
 
+    /// Value and state at `xyz` from the cache, if the grid is alive: `Some(None)` if no
+    /// cached node holds `xyz`; `None` if the grid is freed or poisoned. Nothing in it can
+    /// fail or panic: `_get`'s fast path.
+    ///
+    /// # Safety
+    /// As for [`AccessorBody::read`].
+    #[inline(always)]
+    unsafe fn probe_fast(&mut self, xyz: crate::math::Coord) -> Option<Option<(T, bool)>> {
+        // SAFETY: forwarded from the caller.
+        let g = unsafe { self.grid.live_body()? };
+        self.cached.sync(g.epoch);
+        Some(self.cached.probe_cache(xyz))
+    }
+
     /// The grid, exclusive, with the cache synchronised to it.
     ///
     /// # Safety
@@ -256,6 +289,61 @@ macro_rules! accessor_api {
         /// accessor's thread only.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn [<oxvdb_accessor_ $s _get>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            xyz: oxvdb_coord,
+            value_out: *mut $v,
+        ) -> oxvdb_status {
+            // The fast path: a live accessor of a live grid with a cached node holding
+            // `xyz`. After a cache miss, a walk from the root; anything else takes the
+            // full path, which checks it all again.
+            if !value_out.is_null() {
+                // SAFETY: header rules 1 and 2: valid pointers, the grid only read.
+                if let Some(a) = unsafe { live_body_mut(accessor) } {
+                    // SAFETY: as above.
+                    match unsafe { a.probe_fast(xyz.into()) } {
+                        Some(Some((v, on))) => {
+                            // SAFETY: non-NULL and valid for writes (header rule 1).
+                            unsafe { value_out.write(v.to_c(on)) };
+                            return OXVDB_STATUS_OK;
+                        }
+                        // SAFETY: as above.
+                        Some(None) => return unsafe { [<accessor_ $s _get_miss_full>](a, xyz, value_out) },
+                        None => {}
+                    }
+                }
+            }
+            // SAFETY: forwarded.
+            unsafe { [<accessor_ $s _get_full>](accessor, xyz, value_out) }
+        }
+
+        /// `_get` after its fast path found no cached node holding `xyz`: a walk from the
+        /// root, which refills the cache. Not cold: scattered lookups take it every time.
+        ///
+        /// # Safety
+        /// As for `_get`; `a` passed the fast path's checks, and `value_out` is not NULL.
+        #[inline(never)]
+        unsafe fn [<accessor_ $s _get_miss_full>](
+            a: &mut AccessorBody<$t>,
+            xyz: oxvdb_coord,
+            value_out: *mut $v,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: as for `_get`'s fast path.
+                let (g, c) = unsafe { a.read()? };
+                let (v, on) = c.probe_from_root(g.grid.tree.root(), xyz.into());
+                // SAFETY: non-NULL and valid for writes (header rule 1).
+                unsafe { value_out.write(v.to_c(on)) };
+                Ok(())
+            })
+        }
+
+        /// `_get` with every check and error: bad arguments, a freed grid.
+        ///
+        /// # Safety
+        /// As for `_get`.
+        #[cold]
+        #[inline(never)]
+        unsafe fn [<accessor_ $s _get_full>](
             accessor: *mut [<oxvdb_accessor_ $s>],
             xyz: oxvdb_coord,
             value_out: *mut $v,

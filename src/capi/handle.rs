@@ -119,6 +119,16 @@ pub(crate) unsafe fn live<'a, B>(ptr: *const Handle<B>, tag: u32) -> Option<&'a 
     if ptr.is_null() || !ptr.is_aligned() {
         return None;
     }
+    // SAFETY: forwarded from the caller; `ptr` is non-NULL and aligned.
+    unsafe { live_aligned(ptr, tag) }
+}
+
+/// [`live`] for a pointer already known to be non-NULL and aligned (a [`Link`]'s).
+///
+/// # Safety
+/// As for [`check`], and `ptr` is non-NULL and aligned.
+#[inline(always)]
+unsafe fn live_aligned<'a, B>(ptr: *const Handle<B>, tag: u32) -> Option<&'a Handle<B>> {
     // SAFETY: every handle starts with a `Header` (`repr(C)`), and headers are never
     // freed; the caller guarantees the memory is readable. Atomics make reads racing a
     // (contract-breaking) concurrent free well defined.
@@ -426,9 +436,10 @@ impl<B> Link<B> {
     where
         B: 'a,
     {
-        // SAFETY: forwarded from the caller; the live tag keeps `self.body` allocated.
+        // SAFETY: forwarded from the caller; `Link::new` got a live, hence non-NULL and
+        // aligned, handle; the live tag keeps `self.body` allocated.
         unsafe {
-            live(self.handle, self.tag)?;
+            live_aligned(self.handle, self.tag)?;
             Some(&*self.body)
         }
     }

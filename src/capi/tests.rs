@@ -368,6 +368,8 @@ fn iterators_and_cursors_go_stale() {
 /// `_next` answers from its fast path while the grid is alive and unchanged and items
 /// wait, and from the full path otherwise: the same items as `_next_chunk` across
 /// refills, then STALE once the tree changed and FREED_HANDLE once the grid is gone.
+/// `_get` answers from its cached leaf the same values, and not from a leaf a change
+/// freed.
 #[test]
 fn fast_paths_agree_with_the_full_paths() {
     let g = new_grid(0.0);
@@ -446,6 +448,16 @@ fn fast_paths_agree_with_the_full_paths() {
             oxvdb_value_iter_f32_next(changed, item.as_mut_ptr(), &mut found),
             OXVDB_STATUS_STALE
         );
+        // A fill that turns the accessor's cached leaf into a tile: `_get` reads the tile.
+        let o = coords[0];
+        let (x, y, z) = (o.x & !7, o.y & !7, o.z & !7);
+        let leaf = oxvdb_bbox {
+            min: c(x, y, z),
+            max: c(x + 7, y + 7, z + 7),
+        };
+        assert_eq!(get(acc, o), values[0]);
+        assert_eq!(oxvdb_grid_f32_fill(g, leaf, 9.0, true), OXVDB_STATUS_OK);
+        assert_eq!(get(acc, o), 9.0);
         // The grid freed: the iterator and the accessor refuse.
         assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
         assert_eq!(
