@@ -8,11 +8,12 @@
 //! status instead of being used. Dead headers are kept in a global list so that leak
 //! checkers see them as reachable; each costs 16 bytes (plus 8 in the list) for the rest
 //! of the process. A mutation that panics leaves the handle poisoned: the guard returned
-//! by [`body_mut`] marks it while unwinding.
+//! by [`body_mut`] sets the tag's poison bit while unwinding, so that one comparison of
+//! the tag tells a live, unpoisoned handle of the right type from everything else.
 
 use std::ops::{Deref, DerefMut};
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicU32, Ordering};
+use std::sync::atomic::{AtomicPtr, AtomicU32, Ordering};
 
 use super::boundary::null;
 use super::error::{
@@ -50,6 +51,8 @@ pub(crate) const SUFFIXES: [&str; 7] = ["f32", "f64", "i32", "i64", "bool", "vec
 const LIVE: u32 = 0x4F58_0000;
 const DEAD: u32 = 0xDEAD_0000;
 const MAGIC: u32 = 0xFFFF_0000;
+/// Set in a live tag when a mutation panicked (families use bits 8-14).
+const POISON: u32 = 0x8000;
 
 /// The live tag of a family and value type.
 pub(crate) const fn tag(family: u32, index: u32) -> u32 {
@@ -59,6 +62,7 @@ pub(crate) const fn tag(family: u32, index: u32) -> u32 {
 /// "oxvdb_grid_f32" (or "oxvdb_file" for an untyped family) for a live or dead tag;
 /// `None` if the tag is neither.
 fn tag_name(tag: u32) -> Option<String> {
+    let tag = tag & !POISON;
     if tag & MAGIC != LIVE && tag & MAGIC != DEAD {
         return None;
     }
@@ -76,7 +80,6 @@ fn tag_name(tag: u32) -> Option<String> {
 #[repr(C)]
 pub(crate) struct Header {
     tag: AtomicU32,
-    poisoned: AtomicBool,
 }
 
 /// A handle: the header, then the body (NULL once freed).
@@ -101,7 +104,6 @@ pub(crate) fn new_handle<K: Kind>(body: K::Body) -> *mut K {
     let handle = Handle {
         header: Header {
             tag: AtomicU32::new(K::TAG),
-            poisoned: AtomicBool::new(false),
         },
         body: AtomicPtr::new(Box::into_raw(Box::new(body))),
     };
@@ -133,7 +135,7 @@ unsafe fn live_aligned<'a, B>(ptr: *const Handle<B>, tag: u32) -> Option<&'a Han
     // freed; the caller guarantees the memory is readable. Atomics make reads racing a
     // (contract-breaking) concurrent free well defined.
     let header = unsafe { &*ptr.cast::<Header>() };
-    if header.tag.load(Ordering::Acquire) != tag || header.poisoned.load(Ordering::Relaxed) {
+    if header.tag.load(Ordering::Acquire) != tag {
         return None;
     }
     // SAFETY: the tag says the header belongs to a live `Handle<B>`.
@@ -183,10 +185,10 @@ unsafe fn refuse<'a, B>(
     // SAFETY: as in `live`.
     let header = unsafe { &*ptr.cast::<Header>() };
     let found = header.tag.load(Ordering::Acquire);
-    if found != tag {
-        return Err(tag_error(found, tag, name));
+    if found & !POISON != tag {
+        return Err(tag_error(found & !POISON, tag, name));
     }
-    if !poisoned_ok {
+    if found != tag && !poisoned_ok {
         return Err(poisoned_error(name));
     }
     // SAFETY: the tag says the header belongs to a live `Handle<B>`.
@@ -281,7 +283,7 @@ impl<B> Drop for MutGuard<'_, B> {
     #[inline(always)]
     fn drop(&mut self) {
         if std::thread::panicking() {
-            self.header.poisoned.store(true, Ordering::Relaxed);
+            self.header.tag.fetch_or(POISON, Ordering::Relaxed);
         }
     }
 }
