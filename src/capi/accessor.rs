@@ -181,6 +181,10 @@ impl<T: CValue> Cached<T> {
     }
 }
 
+/// What `_get`'s fast path found: the live grid it synchronised the cache to, and the
+/// value and state at the point if a cached node holds it.
+type FastProbe<'g, T> = (&'g GridBody<T>, Option<(T, bool)>);
+
 /// What an accessor handle owns: its cache and the link to its grid.
 pub(crate) struct AccessorBody<T: CValue> {
     grid: Link<GridBody<T>>,
@@ -200,18 +204,21 @@ impl<T: CValue> AccessorBody<T> {
         Ok((g, &mut self.cached))
     }
 
-    /// Value and state at `xyz` from the cache, if the grid is alive: `Some(None)` if no
-    /// cached node holds `xyz`; `None` if the grid is freed or poisoned. Nothing in it can
-    /// fail or panic: `_get`'s fast path.
+    /// The grid, if it is alive, with the cache synchronised to it, and the value and
+    /// state at `xyz` from the cache (`None` if no cached node holds `xyz`); `None` if the
+    /// grid is freed or poisoned. Nothing in it can fail or panic: `_get`'s fast path.
     ///
     /// # Safety
     /// As for [`AccessorBody::read`].
     #[inline(always)]
-    unsafe fn probe_fast(&mut self, xyz: crate::math::Coord) -> Option<Option<(T, bool)>> {
+    unsafe fn probe_fast<'g>(&mut self, xyz: crate::math::Coord) -> Option<FastProbe<'g, T>>
+    where
+        T: 'g,
+    {
         // SAFETY: forwarded from the caller.
         let g = unsafe { self.grid.live_body()? };
         self.cached.sync(g.epoch);
-        Some(self.cached.probe_cache(xyz))
+        Some((g, self.cached.probe_cache(xyz)))
     }
 
     /// The grid, exclusive, with the cache synchronised to it.
@@ -301,13 +308,13 @@ macro_rules! accessor_api {
                 if let Some(a) = unsafe { live_body_mut(accessor) } {
                     // SAFETY: as above.
                     match unsafe { a.probe_fast(xyz.into()) } {
-                        Some(Some((v, on))) => {
+                        Some((_, Some((v, on)))) => {
                             // SAFETY: non-NULL and valid for writes (header rule 1).
                             unsafe { value_out.write(v.to_c(on)) };
                             return OXVDB_STATUS_OK;
                         }
                         // SAFETY: as above.
-                        Some(None) => return unsafe { [<accessor_ $s _get_miss_full>](a, xyz, value_out) },
+                        Some((g, None)) => return unsafe { [<accessor_ $s _get_miss_full>](&mut a.cached, g, xyz, value_out) },
                         None => {}
                     }
                 }
@@ -317,19 +324,21 @@ macro_rules! accessor_api {
         }
 
         /// `_get` after its fast path found no cached node holding `xyz`: a walk from the
-        /// root, which refills the cache. Not cold: scattered lookups take it every time.
+        /// root of `g`, the grid the fast path checked and synchronised `c` to, which
+        /// refills the cache. Not cold: scattered lookups take it every time. A read only
+        /// records nodes, one per level, so a panic (none is known) leaves `c` consistent
+        /// and the accessor need not be poisoned.
         ///
         /// # Safety
-        /// As for `_get`; `a` passed the fast path's checks, and `value_out` is not NULL.
+        /// As for `_get`; `value_out` is not NULL.
         #[inline(never)]
         unsafe fn [<accessor_ $s _get_miss_full>](
-            a: &mut AccessorBody<$t>,
+            c: &mut Cached<$t>,
+            g: &GridBody<$t>,
             xyz: oxvdb_coord,
             value_out: *mut $v,
         ) -> oxvdb_status {
             boundary(|| {
-                // SAFETY: as for `_get`'s fast path.
-                let (g, c) = unsafe { a.read()? };
                 let (v, on) = c.probe_from_root(g.grid.tree.root(), xyz.into());
                 // SAFETY: non-NULL and valid for writes (header rule 1).
                 unsafe { value_out.write(v.to_c(on)) };
