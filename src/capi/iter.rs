@@ -3,7 +3,7 @@
 
 use std::mem::MaybeUninit;
 
-use crate::tree::{Block, Leaf, ValueFilter, ValueItem, ValueIter};
+use crate::tree::{BoxedBlocks, Leaf3, ValueFilter, ValueItem, ValueIter};
 
 use super::boundary::{Out, boundary, slice_out};
 use super::error::{
@@ -44,22 +44,19 @@ fn value_filter(raw: u32) -> Result<ValueFilter, Error> {
     })
 }
 
-/// How many items `_next` takes from the engine iterator at a time: one leaf's worth.
-const BLOCK: usize = 512;
+/// The engine iterator a C value iterator holds: over the standard tree, its node walk
+/// boxed so that the type can be named.
+type Iter<T> = ValueIter<'static, Leaf3<T>, BoxedBlocks<'static, Leaf3<T>>>;
 
-/// What a value iterator owns: the engine iterator over its grid's tree, and the items
-/// it already took from it for `_next`.
+/// What a value iterator owns: the engine iterator over its grid's tree.
 pub(crate) struct ValueIterBody<T: CValue> {
     grid: Link<GridBody<T>>,
     epoch: u64,
     /// Borrows the grid's tree: advanced only after checking that the grid is alive and
-    /// unchanged since (same epoch), dropped without being advanced otherwise.
-    iter: Box<dyn Items<T>>,
-    /// Items taken ahead for `_next` (copies: they borrow nothing), handed out from
-    /// `ahead[taken..]`. Every call still checks the grid's liveness and epoch first, so
-    /// a change between calls fails with STALE whether or not items are waiting here.
-    ahead: Vec<ValueItem<T>>,
-    taken: usize,
+    /// unchanged since (same epoch), dropped without being advanced otherwise. Every
+    /// call checks both first, so a change between calls fails with STALE wherever the
+    /// iterator stands.
+    iter: Iter<T>,
 }
 
 /// The caller arrays `_next_chunk` writes into, all of one length; the optional ones
@@ -73,10 +70,6 @@ pub(crate) struct ChunkOut<'a, T: CValue> {
 }
 
 impl<T: CValue> ChunkOut<'_, T> {
-    fn len(&self) -> usize {
-        self.coords.len()
-    }
-
     /// Writes `item` at position `n`.
     #[inline(always)]
     fn put(&mut self, n: usize, i: &ValueItem<T>) {
@@ -94,34 +87,6 @@ impl<T: CValue> ChunkOut<'_, T> {
     }
 }
 
-/// An engine value iterator behind one virtual call per block: the loops run inside the
-/// monomorphized iterator, so a block costs what the Rust iteration costs.
-trait Items<T: CValue> {
-    /// Appends up to `n` next items to `buf`.
-    fn take_into(&mut self, buf: &mut Vec<ValueItem<T>>, n: usize);
-    /// Writes the next items into `out` from position `from` until it is full or the
-    /// iteration ends; returns the position reached.
-    fn fill(&mut self, out: &mut ChunkOut<'_, T>, from: usize) -> usize;
-}
-
-impl<'a, T: CValue, L: Leaf<Value = T>, B: Iterator<Item = Block<'a, L>>> Items<T>
-    for ValueIter<'a, L, B>
-{
-    fn take_into(&mut self, buf: &mut Vec<ValueItem<T>>, n: usize) {
-        buf.reserve(n);
-        self.take_each(n, |i| buf.push(i));
-    }
-
-    fn fill(&mut self, out: &mut ChunkOut<'_, T>, from: usize) -> usize {
-        let mut n = from;
-        self.take_each(out.len() - from, |i| {
-            out.put(n, &i);
-            n += 1;
-        });
-        n
-    }
-}
-
 impl<T: CValue> ValueIterBody<T> {
     /// An iterator over `g`, the body of the grid `grid` links to.
     ///
@@ -136,9 +101,7 @@ impl<T: CValue> ValueIterBody<T> {
         ValueIterBody {
             grid,
             epoch: g.epoch,
-            iter: Box::new(tree.iter_values(filter)),
-            ahead: Vec::new(),
-            taken: 0,
+            iter: tree.iter_values_dyn(filter),
         }
     }
 
@@ -159,57 +122,45 @@ impl<T: CValue> ValueIterBody<T> {
         Ok(())
     }
 
-    /// The next item, taking a block from the engine iterator when none is waiting.
+    /// The next item, walking on to the next block when the current leaf is done.
     ///
     /// # Safety
     /// As for [`ValueIterBody::check`].
-    #[inline(always)]
     unsafe fn next_item(&mut self) -> Result<Option<ValueItem<T>>, Error> {
         // SAFETY: forwarded from the caller.
         unsafe { self.check()? };
-        if self.taken == self.ahead.len() {
-            self.ahead.clear();
-            self.taken = 0;
-            self.iter.take_into(&mut self.ahead, BLOCK);
-        }
-        let item = self.ahead.get(self.taken).copied();
-        self.taken += item.is_some() as usize;
-        Ok(item)
+        Ok(self.iter.next())
     }
 
-    /// The next waiting item, if the grid is alive and unchanged: `_next`'s fast path,
-    /// in which nothing can fail or panic. `None` (no item waiting, or any check that
-    /// fails) leaves everything as it was, for [`ValueIterBody::next_item`] to handle.
+    /// The next voxel of the current leaf, if the grid is alive and unchanged: `_next`'s
+    /// fast path, in which nothing can fail or panic. `None` (the leaf is done, or a
+    /// check fails) leaves everything as it was, for [`ValueIterBody::next_item`].
     ///
     /// # Safety
     /// As for [`ValueIterBody::check`].
     #[inline(always)]
-    unsafe fn next_waiting(&mut self) -> Option<ValueItem<T>> {
+    unsafe fn next_in_leaf(&mut self) -> Option<ValueItem<T>> {
         // SAFETY: forwarded from the caller.
         let g = unsafe { self.grid.live_body()? };
         if g.epoch != self.epoch {
             return None;
         }
-        let item = *self.ahead.get(self.taken)?;
-        self.taken += 1;
-        Some(item)
+        self.iter.next_in_leaf()
     }
 
-    /// Fills `out` with the waiting items, then from the engine iterator; returns how
-    /// many were written.
+    /// Fills `out` from the engine iterator; returns how many items were written.
     ///
     /// # Safety
     /// As for [`ValueIterBody::check`].
     unsafe fn fill(&mut self, out: &mut ChunkOut<'_, T>) -> Result<usize, Error> {
         // SAFETY: forwarded from the caller.
         unsafe { self.check()? };
-        let waiting = &self.ahead[self.taken..];
-        let n = waiting.len().min(out.len());
-        for (k, i) in waiting[..n].iter().enumerate() {
-            out.put(k, i);
-        }
-        self.taken += n;
-        Ok(self.iter.fill(out, n))
+        let mut n = 0;
+        self.iter.take_each(out.coords.len(), |i| {
+            out.put(n, &i);
+            n += 1;
+        });
+        Ok(n)
     }
 }
 
@@ -346,13 +297,13 @@ macro_rules! value_iter_api {
             item_out: *mut [<oxvdb_value_item_ $s>],
             found_out: *mut bool,
         ) -> oxvdb_status {
-            // The fast path: a live iterator of a live, unchanged grid with an item
-            // waiting. Anything else takes the full path, which checks it all again.
+            // The fast path: a live iterator of a live, unchanged grid inside a leaf with
+            // voxels left. Anything else takes the full path, which checks it all again.
             if !item_out.is_null() && !found_out.is_null() {
                 // SAFETY: header rules 1 and 2: valid pointers, the grid only read.
                 if let Some(it) = unsafe { live_body_mut(iter) } {
                     // SAFETY: as above.
-                    if let Some(i) = unsafe { it.next_waiting() } {
+                    if let Some(i) = unsafe { it.next_in_leaf() } {
                         // SAFETY: non-NULL and valid for writes (header rule 1).
                         unsafe {
                             item_out.write([<value_item_ $s>](i));
@@ -366,7 +317,7 @@ macro_rules! value_iter_api {
             unsafe { [<value_iter_ $s _next_full>](iter, item_out, found_out) }
         }
 
-        /// `_next` with every check and error: the refill, the end, bad arguments.
+        /// `_next` with every check and error: the next block, the end, bad arguments.
         ///
         /// # Safety
         /// As for `_next`.

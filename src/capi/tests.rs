@@ -365,9 +365,10 @@ fn iterators_and_cursors_go_stale() {
     }
 }
 
-/// `_next` answers from its fast path while the grid is alive and unchanged and items
-/// wait, and from the full path otherwise: the same items as `_next_chunk` across
-/// refills, then STALE once the tree changed and FREED_HANDLE once the grid is gone.
+/// `_next` answers from its fast path while the grid is alive and unchanged and the
+/// current leaf has voxels left, and from the full path otherwise: the same items as
+/// `_next_chunk` across leaves, then STALE once the tree changed and FREED_HANDLE once
+/// the grid is gone.
 /// `_get` answers from its cached leaf the same values, and not from a leaf a change
 /// freed.
 #[test]
@@ -375,7 +376,8 @@ fn fast_paths_agree_with_the_full_paths() {
     let g = new_grid(0.0);
     // SAFETY: live handles and valid pointers throughout; each freed once.
     unsafe {
-        // 1300 voxels over several leaves: more than one 512-item refill.
+        // 1300 voxels over several leaves: `_next` steps inside a leaf on its fast path and
+        // walks on to the next leaf on its full path.
         let pts: Vec<oxvdb_coord> = (0..1300).map(|i| c(i % 37, i / 37, -(i % 5))).collect();
         let vals: Vec<f32> = (0..1300).map(|i| i as f32).collect();
         assert_eq!(

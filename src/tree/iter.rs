@@ -174,6 +174,10 @@ impl<'a, L: Leaf> LeafVoxels<'a, L> {
     /// The item for the voxel at `offset`; its state follows from the filter but for All.
     #[inline(always)]
     fn item(&self, offset: usize) -> ValueItem<L::Value> {
+        // `offset` is below SIZE (a mask bit); the mask, a no-op, shows it to the compiler,
+        // which then reads the buffer without a bounds check and its panic path (the C
+        // API's `_next` fast path must not be able to panic).
+        let offset = offset & (L::SIZE - 1);
         ValueItem {
             coord: self.leaf.offset_to_coord(offset),
             value: self.leaf.value_at(offset),
@@ -272,7 +276,20 @@ impl<'a, L: Leaf, B: Iterator<Item = Block<'a, L>>> ValueIter<'a, L, B> {
     }
 }
 
+/// A node walk's blocks behind a virtual call per block (see [`Tree::iter_values_dyn`]).
+///
+/// [`Tree::iter_values_dyn`]: crate::tree::Tree::iter_values_dyn
+pub(crate) type BoxedBlocks<'a, L> = Box<dyn Iterator<Item = Block<'a, L>> + 'a>;
+
 impl<'a, L: Leaf, B: Iterator<Item = Block<'a, L>>> ValueIter<'a, L, B> {
+    /// The next voxel of the leaf being walked, if it has one left: a step that needs no
+    /// node walk and cannot fail (the C API's `_next` fast path). `None` tells nothing of
+    /// the end; [`Iterator::next`] goes on from where this stopped.
+    #[inline(always)]
+    pub(crate) fn next_in_leaf(&mut self) -> Option<ValueItem<L::Value>> {
+        self.leaf.as_mut()?.next()
+    }
+
     /// Calls `f` on up to `n` next items and returns how many it visited: what
     /// `by_ref().take(n).for_each(f)` does, but in the leaves' flat loops, where that
     /// calls `next` per item (the C API fills its chunks with it).

@@ -16,6 +16,7 @@ mod write;
 
 pub use accessor::{CacheChain, CacheEnd, Level, ReadAccessor, TreeCache, WriteAccessor};
 pub use internal::InternalNode;
+pub(crate) use iter::BoxedBlocks;
 pub use iter::{Block, LeafVoxels, NodeInfo, ValueFilter, ValueItem, ValueIter};
 pub use leaf::{Leaf3, LeafNode};
 pub use mask::{BitIter, Mask};

@@ -6,7 +6,7 @@ use crate::math::{Coord, CoordBBox, Transform};
 
 use super::accessor::{ReadAccessor, TreeCache, WriteAccessor};
 use super::internal::InternalNode;
-use super::iter::{Block, NodeInfo, Prefetched, ValueFilter, ValueIter};
+use super::iter::{Block, BoxedBlocks, NodeInfo, Prefetched, ValueFilter, ValueIter};
 use super::leaf::Leaf3;
 use super::metadata::MetaMap;
 use super::node::Node;
@@ -193,6 +193,15 @@ impl<C: Node> Tree<C> {
         filter: ValueFilter,
     ) -> ValueIter<'_, C::Leaf, impl Iterator<Item = Block<'_, C::Leaf>>> {
         ValueIter::new(self.root.blocks(Some(filter)), filter)
+    }
+
+    /// [`Tree::iter_values`] with the node walk behind one virtual call per block: a type
+    /// that can be named, for the C API's iterators to hold.
+    pub(crate) fn iter_values_dyn(
+        &self,
+        filter: ValueFilter,
+    ) -> ValueIter<'_, C::Leaf, BoxedBlocks<'_, C::Leaf>> {
+        ValueIter::new(Box::new(self.root.blocks(Some(filter))), filter)
     }
 
     /// Active voxels and active tiles.
