@@ -427,7 +427,7 @@ fn fast_paths_agree_with_the_full_paths() {
             oxvdb_value_iter_f32_next(it, ptr::null_mut(), &mut found),
             OXVDB_STATUS_NULL_POINTER
         );
-        // An iterator with items waiting and an accessor with a cached leaf.
+        // An iterator inside its first leaf and an accessor with a cached leaf.
         let mut again = ptr::null_mut();
         assert_eq!(oxvdb_value_iter_f32_new(g, 0, &mut again), OXVDB_STATUS_OK);
         assert_eq!(

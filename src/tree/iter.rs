@@ -290,6 +290,23 @@ impl<'a, L: Leaf, B: Iterator<Item = Block<'a, L>>> ValueIter<'a, L, B> {
         self.leaf.as_mut()?.next()
     }
 
+    /// The first item after the current leaf: `next`'s walk on through the blocks.
+    #[inline(never)]
+    fn next_block_item(&mut self) -> Option<ValueItem<L::Value>> {
+        loop {
+            if let Some(voxels) = &mut self.leaf {
+                if let Some(item) = voxels.next() {
+                    return Some(item);
+                }
+                self.leaf = None;
+            }
+            match self.blocks.next()? {
+                Block::Leaf(leaf) => self.leaf = Some(LeafVoxels::new(leaf, self.filter)),
+                Block::Tile(tile) => return Some(tile),
+            }
+        }
+    }
+
     /// Calls `f` on up to `n` next items and returns how many it visited: what
     /// `by_ref().take(n).for_each(f)` does, but in the leaves' flat loops, where that
     /// calls `next` per item (the C API fills its chunks with it).
@@ -320,19 +337,13 @@ impl<'a, L: Leaf, B: Iterator<Item = Block<'a, L>>> ValueIter<'a, L, B> {
 impl<'a, L: Leaf, B: Iterator<Item = Block<'a, L>>> Iterator for ValueIter<'a, L, B> {
     type Item = ValueItem<L::Value>;
 
-    #[inline]
+    /// The step inside a leaf is inlined into the caller's loop; walking on to the next
+    /// block is a call, once per leaf or tile.
+    #[inline(always)]
     fn next(&mut self) -> Option<Self::Item> {
-        loop {
-            if let Some(voxels) = &mut self.leaf {
-                if let Some(item) = voxels.next() {
-                    return Some(item);
-                }
-                self.leaf = None;
-            }
-            match self.blocks.next()? {
-                Block::Leaf(leaf) => self.leaf = Some(LeafVoxels::new(leaf, self.filter)),
-                Block::Tile(tile) => return Some(tile),
-            }
+        match self.next_in_leaf() {
+            Some(item) => Some(item),
+            None => self.next_block_item(),
         }
     }
 
