@@ -758,6 +758,19 @@ int main(int argc, char** argv) {
                    xg = nullptr;
                }};
         add(compare("set_off_then_prune", "per_call", m, a, b), true);
+        Side bb{b.setup,
+                [&]() {
+                    oxvdb_accessor_f32* acc;
+                    CK(oxvdb_accessor_f32_new(xg, &acc));
+                    CK(oxvdb_accessor_f32_set_off_batch(acc, off.data(), off.size()));
+                    oxvdb_accessor_f32_free(acc);
+                    CK(oxvdb_grid_f32_prune(xg, 0.f));
+                    uint64_t n;
+                    CK(oxvdb_grid_f32_active_voxel_count(xg, &n));
+                    return (double)n;
+                },
+                b.teardown};
+        add(compare("set_off_then_prune", "batched", m, a, bb), true);
 #ifdef OXBN_NATIVE
         Bn* nx = nullptr;
         Side bn{[&]() { nx = oxbn_clone(nb); },

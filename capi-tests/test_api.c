@@ -87,7 +87,7 @@ static const oxvdb_coord stencil_offsets[5] = {{0, 0, 0}, {1, 0, 1}, {-1, 0, -1}
     oxvdb_leaf_cursor_##S *cur = NULL;                                                  \
     oxvdb_value_item_##S item;                                                          \
     oxvdb_leaf_##S leaf;                                                                \
-    oxvdb_coord coords[NBATCH], chunk_coords[7];                                        \
+    oxvdb_coord coords[NBATCH], off[NBATCH / 2], chunk_coords[7];                       \
     V values[NBATCH], got[NBATCH], chunk_values[7];                                     \
     uint32_t dims[7], levels[7];                                                        \
     bool actives[7];                                                                    \
@@ -439,6 +439,16 @@ static const oxvdb_coord stencil_offsets[5] = {{0, 0, 0}, {1, 0, 1}, {-1, 0, -1}
     for (i = 0; i < NBATCH; i++) CHECK(eq_##S(got[i], make_##S(i)));                    \
     OK(oxvdb_accessor_##S##_get_batch(acc, NULL, 0, NULL));                             \
     EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_accessor_##S##_set_batch(acc, coords, NULL, 2)); \
+    /* set_off_batch: every other point off, values kept; the rest stay on */           \
+    for (i = 0; i < NBATCH / 2; i++) off[i] = coords[2 * i];                            \
+    OK(oxvdb_accessor_##S##_set_off_batch(acc, off, NBATCH / 2));                       \
+    for (i = 0; i < NBATCH; i++) {                                                      \
+        OK(oxvdb_grid_##S##_probe(g, coords[i], &v, &on));                              \
+        CHECK(on == (i % 2 == 1) && eq_##S(v, expect_##S(on, make_##S(i))));            \
+    }                                                                                   \
+    OK(oxvdb_accessor_##S##_set_off_batch(acc, NULL, 0));                               \
+    EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_accessor_##S##_set_off_batch(acc, NULL, 2)); \
+    OK(oxvdb_accessor_##S##_set_batch(acc, coords, values, NBATCH));                    \
     /* stencil gather around coords[4]: three set diagonal neighbours and one unset */  \
     OK(oxvdb_accessor_##S##_get_stencil(acc, coords[4], stencil_offsets, 5, got));      \
     CHECK(eq_##S(got[0], make_##S(4)) && eq_##S(got[1], make_##S(5)));                  \

@@ -1547,6 +1547,17 @@ oxvdb_status oxvdb_accessor_f32_set_batch(oxvdb_accessor_f32 *accessor,
                                           size_t n);
 
 /**
+ * Marks the voxels at `coords[i]` inactive, keeping their values, in order,
+ * through the accessor's cache (a batch of `_set_off`). `n == 0` allows NULL.
+ *
+ * Ownership: borrows the array for the call. Threads: writes the grid: nothing
+ * else may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f32_set_off_batch(oxvdb_accessor_f32 *accessor,
+                                              const oxvdb_coord *coords,
+                                              size_t n);
+
+/**
  * Forgets the cached nodes (never needed for correctness: changes made other
  * than through this accessor are detected).
  *
@@ -1696,6 +1707,17 @@ oxvdb_status oxvdb_accessor_f64_set_batch(oxvdb_accessor_f64 *accessor,
                                           const oxvdb_coord *coords,
                                           const double *values,
                                           size_t n);
+
+/**
+ * Marks the voxels at `coords[i]` inactive, keeping their values, in order,
+ * through the accessor's cache (a batch of `_set_off`). `n == 0` allows NULL.
+ *
+ * Ownership: borrows the array for the call. Threads: writes the grid: nothing
+ * else may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_f64_set_off_batch(oxvdb_accessor_f64 *accessor,
+                                              const oxvdb_coord *coords,
+                                              size_t n);
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other
@@ -1849,6 +1871,17 @@ oxvdb_status oxvdb_accessor_i32_set_batch(oxvdb_accessor_i32 *accessor,
                                           size_t n);
 
 /**
+ * Marks the voxels at `coords[i]` inactive, keeping their values, in order,
+ * through the accessor's cache (a batch of `_set_off`). `n == 0` allows NULL.
+ *
+ * Ownership: borrows the array for the call. Threads: writes the grid: nothing
+ * else may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i32_set_off_batch(oxvdb_accessor_i32 *accessor,
+                                              const oxvdb_coord *coords,
+                                              size_t n);
+
+/**
  * Forgets the cached nodes (never needed for correctness: changes made other
  * than through this accessor are detected).
  *
@@ -2000,6 +2033,17 @@ oxvdb_status oxvdb_accessor_i64_set_batch(oxvdb_accessor_i64 *accessor,
                                           size_t n);
 
 /**
+ * Marks the voxels at `coords[i]` inactive, keeping their values, in order,
+ * through the accessor's cache (a batch of `_set_off`). `n == 0` allows NULL.
+ *
+ * Ownership: borrows the array for the call. Threads: writes the grid: nothing
+ * else may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_i64_set_off_batch(oxvdb_accessor_i64 *accessor,
+                                              const oxvdb_coord *coords,
+                                              size_t n);
+
+/**
  * Forgets the cached nodes (never needed for correctness: changes made other
  * than through this accessor are detected).
  *
@@ -2149,6 +2193,17 @@ oxvdb_status oxvdb_accessor_bool_set_batch(oxvdb_accessor_bool *accessor,
                                            const oxvdb_coord *coords,
                                            const bool *values,
                                            size_t n);
+
+/**
+ * Marks the voxels at `coords[i]` inactive, keeping their values, in order,
+ * through the accessor's cache (a batch of `_set_off`). `n == 0` allows NULL.
+ *
+ * Ownership: borrows the array for the call. Threads: writes the grid: nothing
+ * else may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_bool_set_off_batch(oxvdb_accessor_bool *accessor,
+                                               const oxvdb_coord *coords,
+                                               size_t n);
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other
@@ -2304,6 +2359,17 @@ oxvdb_status oxvdb_accessor_vec3f_set_batch(oxvdb_accessor_vec3f *accessor,
                                             size_t n);
 
 /**
+ * Marks the voxels at `coords[i]` inactive, keeping their values, in order,
+ * through the accessor's cache (a batch of `_set_off`). `n == 0` allows NULL.
+ *
+ * Ownership: borrows the array for the call. Threads: writes the grid: nothing
+ * else may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_vec3f_set_off_batch(oxvdb_accessor_vec3f *accessor,
+                                                const oxvdb_coord *coords,
+                                                size_t n);
+
+/**
  * Forgets the cached nodes (never needed for correctness: changes made other
  * than through this accessor are detected).
  *
@@ -2453,6 +2519,17 @@ oxvdb_status oxvdb_accessor_mask_set_batch(oxvdb_accessor_mask *accessor,
                                            const oxvdb_coord *coords,
                                            const bool *values,
                                            size_t n);
+
+/**
+ * Marks the voxels at `coords[i]` inactive, keeping their values, in order,
+ * through the accessor's cache (a batch of `_set_off`). `n == 0` allows NULL.
+ *
+ * Ownership: borrows the array for the call. Threads: writes the grid: nothing
+ * else may use it meanwhile.
+ */
+oxvdb_status oxvdb_accessor_mask_set_off_batch(oxvdb_accessor_mask *accessor,
+                                               const oxvdb_coord *coords,
+                                               size_t n);
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other

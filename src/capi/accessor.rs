@@ -111,16 +111,50 @@ impl<T: CValue> Cached<T> {
         xyz: crate::math::Coord,
         f: impl FnOnce(&mut T, &mut bool),
     ) {
+        let root = self.begin_write(grid);
+        self.write(root, xyz, f);
+        self.epoch = grid.epoch;
+    }
+
+    /// Applies each `f` at its `xyz`, in order, as one change of the grid (one epoch
+    /// bump); the cache stays valid for the grid's new epoch.
+    #[inline(always)]
+    fn modify_all<F: FnOnce(&mut T, &mut bool)>(
+        &mut self,
+        grid: &mut GridBody<T>,
+        ops: impl IntoIterator<Item = (crate::math::Coord, F)>,
+    ) {
+        let root = self.begin_write(grid);
+        for (xyz, f) in ops {
+            self.write(root, xyz, f);
+        }
+        self.epoch = grid.epoch;
+    }
+
+    /// The root of `grid` for writes through this cache (which then holds only nodes
+    /// recorded for writing); bumps the grid's epoch.
+    #[inline(always)]
+    fn begin_write<'g>(&mut self, grid: &'g mut GridBody<T>) -> &'g mut RootNode<Upper<T>> {
         if !self.writable {
             self.forget();
         }
-        let root = grid.root_mut();
+        grid.root_mut()
+    }
+
+    /// Applies `f` at `xyz` through the cache, else by a walk from `root`, which
+    /// [`Cached::begin_write`] gave.
+    #[inline(always)]
+    fn write(
+        &mut self,
+        root: &mut RootNode<Upper<T>>,
+        xyz: crate::math::Coord,
+        f: impl FnOnce(&mut T, &mut bool),
+    ) {
         // SAFETY: as in `probe`, and every cached node was recorded for writing
-        // (`writable`); `root` is borrowed exclusively, so nothing else uses the tree.
+        // (`begin_write`); `root` is borrowed exclusively, so nothing else uses the tree.
         if let Err(f) = unsafe { self.cache.modify(xyz, f) } {
             root.modify_cached(xyz, f, &mut self.cache);
         }
-        self.epoch = grid.epoch;
     }
 
     /// The leaf containing `xyz`, if there is one.
@@ -167,6 +201,12 @@ impl<T: CValue> Cached<T> {
         }
     }
 
+    /// Marks the voxels at `coords` inactive, in order, keeping their values.
+    pub(crate) fn set_off_batch(&mut self, grid: &mut GridBody<T>, coords: &[oxvdb_coord]) {
+        let off = |_: &mut T, on: &mut bool| *on = false;
+        self.modify_all(grid, coords.iter().map(|c| ((*c).into(), off)));
+    }
+
     /// Sets `values[i]` at `coords[i]`, active, in order.
     pub(crate) fn set_batch(
         &mut self,
@@ -174,10 +214,13 @@ impl<T: CValue> Cached<T> {
         coords: &[oxvdb_coord],
         values: &[T::C],
     ) {
-        for (c, v) in coords.iter().zip(values) {
+        let ops = coords.iter().zip(values).map(|(c, v)| {
             let value = T::from_c(*v);
-            self.modify(grid, (*c).into(), |x, on| (*x, *on) = (value, true));
-        }
+            ((*c).into(), move |x: &mut T, on: &mut bool| {
+                (*x, *on) = (value, true)
+            })
+        });
+        self.modify_all(grid, ops);
     }
 }
 
@@ -598,6 +641,27 @@ macro_rules! accessor_api {
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
                 let (mut g, c) = unsafe { a.write()? };
                 c.set_batch(&mut g, coords, values);
+                Ok(())
+            })
+        }
+
+        /// Marks the voxels at `coords[i]` inactive, keeping their values, in order,
+        /// through the accessor's cache (a batch of `_set_off`). `n == 0` allows NULL.
+        ///
+        /// Ownership: borrows the array for the call. Threads: writes the grid: nothing
+        /// else may use it meanwhile.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_accessor_ $s _set_off_batch>](
+            accessor: *mut [<oxvdb_accessor_ $s>],
+            coords: *const oxvdb_coord,
+            n: usize,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (mut a, coords) = unsafe { (body_mut(accessor, "accessor")?, slice(coords, n, "coords")?) };
+                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
+                let (mut g, c) = unsafe { a.write()? };
+                c.set_off_batch(&mut g, coords);
                 Ok(())
             })
         }
