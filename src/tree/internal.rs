@@ -3,6 +3,8 @@
 
 use std::ops::{Index, IndexMut};
 
+use rayon::prelude::*;
+
 use crate::math::{Coord, CoordBBox};
 
 use super::accessor::Level;
@@ -171,15 +173,23 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
     /// The child at slot `i`, created from the tile there if the slot holds none.
     pub(crate) fn child_or_split(&mut self, i: usize) -> &mut C {
         let origin = self.offset_to_origin(i);
+        let was_child = self.child_mask.is_on(i);
         let (tiles, child_mask, value_mask) =
             (&self.tiles, &mut self.child_mask, &mut self.value_mask);
-        let word = self.children[i >> 6].get_or_insert_with(empty_word);
-        word[i & 63].get_or_insert_with(|| {
+        let mut split = || {
             let child = C::new_filled(origin, tiles[i], value_mask.is_on(i));
             child_mask.set_on(i);
             value_mask.set_off(i);
             Box::new(child)
-        })
+        };
+        let slot = &mut self.children[i >> 6].get_or_insert_with(empty_word)[i & 63];
+        if !was_child {
+            // A slot whose mask bit is off holds no child, so it is written without being
+            // read: a random insert would otherwise wait on a cache miss for the old `None`.
+            debug_assert!(slot.is_none());
+            std::mem::forget(slot.replace(split()));
+        }
+        slot.get_or_insert_with(split)
     }
 
     /// Makes slot `i` a tile holding `value` and `active`, returning the child that
@@ -416,7 +426,23 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
 
     fn active_voxel_count(&self) -> u64 {
         let tiles = self.value_mask.count_on() as u64 * (C::DIM as u64).pow(3);
-        tiles + self.children().map(|c| c.active_voxel_count()).sum::<u64>()
+        let children: u64 = if C::LEVEL == 0 {
+            // Leaves lie scattered over the heap: each word's leaves are asked for before
+            // any is counted, so their masks load in parallel rather than one miss at a time.
+            let count_word = |word: &ChildWord<C>| {
+                word.iter().flatten().for_each(|c| c.prefetch_masks());
+                word.iter()
+                    .flatten()
+                    .map(|c| c.active_voxel_count())
+                    .sum::<u64>()
+            };
+            self.children.iter().flatten().map(|w| count_word(w)).sum()
+        } else {
+            // One task per internal child, as OpenVDB counts in parallel.
+            let children: Vec<&C> = self.children().collect();
+            children.into_par_iter().map(C::active_voxel_count).sum()
+        };
+        tiles + children
     }
 
     fn node_counts(&self, counts: &mut [u64]) {

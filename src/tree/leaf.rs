@@ -6,6 +6,7 @@ use super::accessor::CacheEnd;
 use super::iter::{Block, NodeInfo, ValueFilter};
 use super::mask::Mask;
 use super::node::{Leaf, Node};
+use super::prefetch::prefetch;
 use super::value::{LeafBuffer, Value};
 
 /// A leaf of `SIZE = (1 << LOG2)^3` voxels (`WORDS = SIZE / 64` mask words), values stored
@@ -178,6 +179,11 @@ impl<T: Value, const LOG2: u32, const SIZE: usize, const WORDS: usize> Node
     #[inline]
     fn active_voxel_count(&self) -> u64 {
         self.value_mask.count_on() as u64
+    }
+
+    #[inline(always)]
+    fn prefetch_masks(&self) {
+        prefetch(self.value_mask.words().as_ptr());
     }
 
     fn node_counts(&self, counts: &mut [u64]) {

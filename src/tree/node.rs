@@ -82,6 +82,12 @@ pub trait Node: Sized + Clone + Send + Sync {
     /// Active voxels, each tile counted by its extent.
     fn active_voxel_count(&self) -> u64;
 
+    /// Starts loading the node's masks into the cache, for walks over scattered nodes.
+    #[inline(always)]
+    fn prefetch_masks(&self) {
+        prefetch(std::ptr::from_ref(self));
+    }
+
     /// Adds one to `counts[level]` for this node and every node below it.
     fn node_counts(&self, counts: &mut [u64]);
 
@@ -147,7 +153,7 @@ pub trait Leaf: Node<Leaf = Self, Below = CacheEnd<Self>> {
     #[inline(always)]
     fn prefetch(&self) {
         prefetch(std::ptr::from_ref(self));
-        prefetch(self.value_mask_words().as_ptr());
+        self.prefetch_masks();
     }
 
     /// The leaf's voxels selected by `filter`, in offset order.
