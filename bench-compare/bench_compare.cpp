@@ -642,12 +642,20 @@ int main(int argc, char** argv) {
     scan.shrink_to_fit();
 
     // ------------------------------------------------------ random insert --
-    {
-        std::vector<oxvdb_coord> ins(n_insert);
-        std::vector<float> insv(n_insert);
-        std::uniform_int_distribution<int> d(0, 1023);
+    // Uniform random coordinates into an empty grid: sparse (1.3 inserts per new leaf in the
+    // default run), and the dense case, 10^7 into [0,256)^3 (about 300 per leaf).
+    struct InsertCase {
+        const char* name;
+        size_t n;
+        int side;
+    };
+    for (InsertCase ic : {InsertCase{"random_insert_accessor", n_insert, 1024},
+                          InsertCase{"random_insert_dense", 10000000, 256}}) {
+        std::vector<oxvdb_coord> ins(ic.n);
+        std::vector<float> insv(ic.n);
+        std::uniform_int_distribution<int> d(0, ic.side - 1);
         std::uniform_real_distribution<float> dv(-1.f, 1.f);
-        for (size_t i = 0; i < n_insert; ++i) {
+        for (size_t i = 0; i < ic.n; ++i) {
             ins[i] = {d(rng), d(rng), d(rng)};
             insv[i] = dv(rng);
         }
@@ -658,7 +666,7 @@ int main(int argc, char** argv) {
             return Side{[&]() { g = FloatGrid::create(0.f); },
                         [&]() {
                             auto acc = g->getAccessor();
-                            for (size_t i = 0; i < n_insert; ++i)
+                            for (size_t i = 0; i < ic.n; ++i)
                                 acc.setValue(Coord(ins[i].x, ins[i].y, ins[i].z), insv[i]);
                             return (double)g->activeVoxelCount();
                         },
@@ -684,14 +692,14 @@ int main(int argc, char** argv) {
                [&]() {
                    oxvdb_accessor_f32* acc;
                    CK(oxvdb_accessor_f32_new(xg, &acc));
-                   for (size_t i = 0; i < n_insert; ++i)
+                   for (size_t i = 0; i < ic.n; ++i)
                        if (oxvdb_accessor_f32_set(acc, ins[i], insv[i]))
                            ck(OXVDB_STATUS_PANIC, "set");
                    oxvdb_accessor_f32_free(acc);
                    return xcount();
                },
                xteardown};
-        Row r = compare("random_insert_accessor", "per_call", n_insert, mk_a(), b);
+        Row r = compare(ic.name, "per_call", ic.n, mk_a(), b);
         r.ov_bytes = ovb;
         r.ox_bytes = oxb;
         if (r.check != "skipped") rows.push_back(r);
@@ -699,24 +707,24 @@ int main(int argc, char** argv) {
                 [&]() {
                     oxvdb_accessor_f32* acc;
                     CK(oxvdb_accessor_f32_new(xg, &acc));
-                    CK(oxvdb_accessor_f32_set_batch(acc, ins.data(), insv.data(), n_insert));
+                    CK(oxvdb_accessor_f32_set_batch(acc, ins.data(), insv.data(), ic.n));
                     oxvdb_accessor_f32_free(acc);
                     return xcount();
                 },
                 xteardown};
-        r = compare("random_insert_accessor", "batched", n_insert, mk_a(), bb);
+        r = compare(ic.name, "batched", ic.n, mk_a(), bb);
         r.ov_bytes = ovb;
         r.ox_bytes = oxb;
         if (r.check != "skipped") rows.push_back(r);
 #ifdef OXBN_NATIVE
         Bn* nt = nullptr;
-        Side bn{{}, [&]() { return oxbn_insert(ins.data(), insv.data(), n_insert, &nt); },
+        Side bn{{}, [&]() { return oxbn_insert(ins.data(), insv.data(), ic.n, &nt); },
                 [&]() {
                     oxb = (double)oxbn_mem_usage(nt);
                     oxbn_free(nt);
                     nt = nullptr;
                 }};
-        r = compare("random_insert_accessor", "native", n_insert, mk_a(), bn);
+        r = compare(ic.name, "native", ic.n, mk_a(), bn);
         r.ov_bytes = ovb;
         r.ox_bytes = oxb;
         if (r.check != "skipped") rows.push_back(r);
