@@ -438,9 +438,15 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> Node for InternalNode<C, LOG2
             };
             self.children.iter().flatten().map(|w| count_word(w)).sum()
         } else {
-            // One task per internal child, as OpenVDB counts in parallel.
+            // One task per internal child, as OpenVDB counts in parallel; a node with few
+            // children counts them on this thread, since a task costs more than a small
+            // subtree's count (and small trees, most calls, stay off the thread pool).
             let children: Vec<&C> = self.children().collect();
-            children.into_par_iter().map(C::active_voxel_count).sum()
+            if children.len() < 16 {
+                children.into_iter().map(C::active_voxel_count).sum()
+            } else {
+                children.into_par_iter().map(C::active_voxel_count).sum()
+            }
         };
         tiles + children
     }
