@@ -136,15 +136,29 @@ impl Sub for Coord {
 }
 
 impl Hash for Coord {
-    /// The spatial hash of Teschner et al. 2003, spread over 64 bits so that hash tables
-    /// that take their control bits from the top (hashbrown) distribute too.
+    /// All 96 bits mixed into all 64: one folded 64x64->128-bit multiply of the packed
+    /// components (the mixer of foldhash and wyhash). Root keys are child origins,
+    /// multiples of 4096, so a hash whose low bits follow the coordinates' low bits (the
+    /// Teschner et al. xor of products) leaves those bits zero for every key, and
+    /// hashbrown, which takes the first bucket from the low bits, then probes from one
+    /// place for all of them.
     #[inline]
     fn hash<H: Hasher>(&self, state: &mut H) {
-        let h = (self.x as u32).wrapping_mul(73_856_093)
-            ^ (self.y as u32).wrapping_mul(19_349_663)
-            ^ (self.z as u32).wrapping_mul(83_492_791);
-        state.write_u64((h as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        let xy = (self.x as u32 as u64) | ((self.y as u32 as u64) << 32);
+        let z = self.z as u32 as u64;
+        state.write_u64(folded_multiply(
+            xy ^ 0x243F_6A88_85A3_08D3,
+            z ^ 0x1319_8A2E_0370_7344,
+        ));
     }
+}
+
+/// The high and low halves of the 128-bit product of `a` and `b`, xor-ed: every output
+/// bit depends on every input bit of both.
+#[inline(always)]
+fn folded_multiply(a: u64, b: u64) -> u64 {
+    let p = (a as u128).wrapping_mul(b as u128);
+    (p as u64) ^ ((p >> 64) as u64)
 }
 
 impl fmt::Debug for Coord {
@@ -159,7 +173,8 @@ impl fmt::Display for Coord {
     }
 }
 
-/// A hasher that passes a single `write_u64` through: `Coord` already mixes its bits.
+/// A hasher that passes a single `write_u64` through: `Coord`'s hash already mixes its
+/// bits fully.
 #[derive(Default, Clone, Copy)]
 pub struct CoordHasher(u64);
 
@@ -212,6 +227,30 @@ mod tests {
                 Coord::new(1, 0, 0)
             ]
         );
+    }
+
+    /// The first bucket of each of 20,000 root keys (origins of 4096^3 regions, uniform
+    /// over [-2^30, 2^30)^3) in a table of 2^15 buckets, taken from the hash's low bits as
+    /// hashbrown takes it: no bucket may start more than a handful of probes.
+    #[test]
+    fn root_keys_spread_over_the_low_bits() {
+        use std::hash::BuildHasher;
+        let build = std::hash::BuildHasherDefault::<CoordHasher>::default();
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            ((state >> 33) as i32).wrapping_sub(1 << 30)
+        };
+        let buckets = 1usize << 15;
+        let mut load = vec![0u32; buckets];
+        for _ in 0..20_000 {
+            let key = Coord::new(next(), next(), next()).aligned(12);
+            load[build.hash_one(key) as usize & (buckets - 1)] += 1;
+        }
+        let worst = load.iter().copied().max().unwrap();
+        assert!(worst <= 8, "{worst} root keys share one first bucket");
     }
 
     #[test]
