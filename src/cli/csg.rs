@@ -10,7 +10,7 @@ use oxvdb::io::AnyGrid;
 use oxvdb::tools::{CsgError, CsgOp, csg};
 
 use super::CliResult;
-use super::flood_fill::{read_first_grid, write_grid};
+use super::files::{read_first_grid, write_grid};
 
 /// The CSG operation.
 #[derive(ValueEnum, Clone, Copy, Debug)]

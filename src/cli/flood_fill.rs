@@ -1,15 +1,14 @@
-//! `oxvdb flood-fill`: signed flood fill of a level set (OpenVDB's `signedFloodFill`),
-//! and the file plumbing the grid-to-grid subcommands share: read the first grid of IN,
-//! write it to OUT with its name, transform, metadata and the file's metadata.
+//! `oxvdb flood-fill`: signed flood fill of a level set (OpenVDB's `signedFloodFill`).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::Args;
 
-use oxvdb::io::{AnyGrid, FileWriter, GridInfo, MetaMap, VdbReader, WriteOptions};
+use oxvdb::io::AnyGrid;
 use oxvdb::tools::signed_flood_fill;
 
 use super::CliResult;
+use super::files::{read_first_grid, write_grid};
 
 /// Arguments of `oxvdb flood-fill`.
 #[derive(Args, Debug)]
@@ -20,56 +19,6 @@ pub struct FloodFillArgs {
     /// The file to write.
     #[arg(value_name = "OUT")]
     pub output: PathBuf,
-}
-
-/// The first grid of a file, how it was stored, and the file's metadata.
-pub(super) struct FirstGrid {
-    pub grid: AnyGrid,
-    pub info: GridInfo,
-    pub file_metadata: MetaMap,
-}
-
-/// Reads the first grid of `path`.
-pub(super) fn read_first_grid(path: &Path) -> Result<FirstGrid, String> {
-    let shown = path.display();
-    let mut reader = VdbReader::open(path).map_err(|e| format!("{shown}: {e}"))?;
-    if reader.grids().is_empty() {
-        return Err(format!("{shown}: the file holds no grid"));
-    }
-    let grid = reader.read_grid(0).map_err(|e| format!("{shown}: {e}"))?;
-    let info = reader
-        .read_grid_info(0)
-        .map_err(|e| format!("{shown}: {e}"))?;
-    Ok(FirstGrid {
-        grid,
-        info,
-        file_metadata: reader.metadata().clone(),
-    })
-}
-
-/// Writes `grid` alone to `path`, stored as `info` says (compression, map type,
-/// precision), with the file metadata `file_metadata`.
-pub(super) fn write_grid(
-    path: &Path,
-    grid: &AnyGrid,
-    info: Option<&GridInfo>,
-    file_metadata: MetaMap,
-) -> CliResult {
-    let mut writer = FileWriter::new(WriteOptions {
-        grid_stats: false,
-        ..WriteOptions::default()
-    });
-    writer.set_metadata(file_metadata);
-    let index = writer.add(grid);
-    if let Some(info) = info {
-        writer.set_map_type(index, info.map_type)?;
-        writer.set_compression_flags(index, info.compression)?;
-        writer.set_half(index, info.half_float)?;
-    }
-    writer
-        .write_file(path)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(())
 }
 
 /// Runs `oxvdb flood-fill`.

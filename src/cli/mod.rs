@@ -6,6 +6,7 @@
 mod copy;
 mod csg;
 mod dump;
+mod files;
 mod flood_fill;
 mod morphology;
 mod platonic;

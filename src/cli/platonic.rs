@@ -9,7 +9,7 @@ use oxvdb::io::{AnyGrid, MetaMap};
 use oxvdb::tools::level_set_platonic;
 
 use super::CliResult;
-use super::flood_fill::write_grid;
+use super::files::write_grid;
 use super::sphere::BandArgs;
 
 /// Arguments of `oxvdb platonic`.

@@ -11,7 +11,7 @@ use oxvdb::io::AnyGrid;
 use oxvdb::tools::prune_level_set;
 
 use super::CliResult;
-use super::flood_fill::{read_first_grid, write_grid};
+use super::files::{read_first_grid, write_grid};
 
 /// Arguments of `oxvdb prune`.
 #[derive(Args, Debug)]

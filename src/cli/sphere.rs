@@ -9,7 +9,7 @@ use oxvdb::io::{AnyGrid, MetaMap};
 use oxvdb::tools::level_set_sphere;
 
 use super::CliResult;
-use super::flood_fill::write_grid;
+use super::files::write_grid;
 
 /// Parses "X,Y,Z" (three numbers).
 fn parse_xyz(s: &str) -> Result<[f32; 3], String> {

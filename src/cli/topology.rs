@@ -11,7 +11,7 @@ use oxvdb::tools::{topology_difference, topology_intersection, topology_union};
 use oxvdb::tree::{Tree543, ValueMask};
 
 use super::CliResult;
-use super::flood_fill::{read_first_grid, write_grid};
+use super::files::{read_first_grid, write_grid};
 
 /// The topology boolean.
 #[derive(ValueEnum, Clone, Copy, Debug)]
