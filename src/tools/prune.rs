@@ -82,8 +82,9 @@ impl<C: PruneNode, const LOG2: u32, const WORDS: usize> PruneNode for InternalNo
                 .into_par_iter()
                 .for_each(|child| child.prune_inactive_by(pick));
         }
-        // Highest slot first: each removal then shifts only the children kept after it.
-        let mut empty: Vec<(usize, C::Value)> = self
+        // Collected first (the children are borrowed while looked at), then each replaced
+        // by its tile: one pointer cleared, nothing else moves.
+        let empty: Vec<(usize, C::Value)> = self
             .child_mask()
             .iter_on()
             .filter_map(|i| {
@@ -93,7 +94,6 @@ impl<C: PruneNode, const LOG2: u32, const WORDS: usize> PruneNode for InternalNo
                     .then(|| (i, pick(child.first_value())))
             })
             .collect();
-        empty.reverse();
         for (i, value) in empty {
             self.set_tile(i, value, false);
         }
