@@ -332,7 +332,8 @@ fn take_children<'a, T: SignedValue, C: CsgNode<T>, const LOG2: u32, const WORDS
 ) -> Vec<(usize, Src<'a, C>)> {
     let mut pairs = Vec::new();
     let slots: Vec<usize> = bcm.iter_on().collect();
-    // Highest slot first: each child moved in then shifts only those after it.
+    // A child moved in is one pointer write, so the order does not matter; this loop
+    // goes from the highest slot down, hence the reversal of `pairs` at the end.
     for &i in slots.iter().rev() {
         if dropped.is_on(i) {
             continue;
