@@ -21,7 +21,7 @@ SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-po
 DEPS := $(PREFIX)/include/oxvdb.h $(OXVDB_LIBDIR)/liboxvdb.so.0 check.h Makefile
 
 PROGRAMS := test_api_asan test_api test_threads_asan test_threads test_file_asan test_file \
-	test_tools_asan test_tools \
+	test_tools_asan test_tools test_misuse_asan \
 	test_cpp_asan test_cpp smoke_static header_c99.o header_cpp17.o
 
 .PHONY: all run bench cmake
@@ -35,6 +35,13 @@ $(B)/%_asan: %.c $(DEPS) | $(B)
 	$(CC) $(C99) -O1 -g $(SAN) $(OXVDB_CFLAGS) $< -o $@ $(OXVDB_LIBS) $(RPATH) -lm -pthread
 $(B)/%: %.c $(DEPS) | $(B)
 	$(CC) $(C99) -O1 -g $(OXVDB_CFLAGS) $< -o $@ $(OXVDB_LIBS) $(RPATH) -lm -pthread
+# The misuse sweep: its cases are generated from the installed header at build time, so
+# they always match the library under test (gen_misuse.py fails on a function it cannot
+# classify).
+$(B)/misuse_cases.h: gen_misuse.py $(PREFIX)/include/oxvdb.h | $(B)
+	python3 gen_misuse.py $(PREFIX)/include/oxvdb.h $@
+$(B)/test_misuse_asan: test_misuse.c $(B)/misuse_cases.h $(DEPS) | $(B)
+	$(CC) $(C99) -O1 -g $(SAN) -I$(B) $(OXVDB_CFLAGS) $< -o $@ $(OXVDB_LIBS) $(RPATH)
 $(B)/test_cpp_asan: test_cpp.cpp $(DEPS) | $(B)
 	$(CXX) $(CXX17) -O1 -g $(SAN) $(OXVDB_CFLAGS) $< -o $@ $(OXVDB_LIBS) $(RPATH) -pthread
 $(B)/test_cpp: test_cpp.cpp $(DEPS) | $(B)
