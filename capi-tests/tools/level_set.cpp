@@ -1,4 +1,4 @@
-// Level-set tools against OpenVDB 10.0.1: sphere creation (same algorithm: exact), box and
+// Level-set tools against OpenVDB 10.0.1: sphere creation (same algorithm: bit for bit), box and
 // platonic solids (OpenVDB uses mesh-to-volume, oxvdb the analytic distance: values
 // compared where both are active, the rest checked as properties), signed flood fill and
 // pruning (same algorithms on the same input: exact), statistics and histograms, and
@@ -63,8 +63,39 @@ const SphereCase kSpheres[] = {
     {100.f, {0.f, 0.f, 0.f}, 1.f, 3.f},       {7.f, {-1.f, 2.f, -3.f}, 0.25f, 6.f},
 };
 
-// oxvdb's sphere equals OpenVDB's (topology exact, values to 1e-5 voxel), with the same
-// background, voxel size and class.
+// Every value OpenVDB's grid stores (voxels and tiles, active or not) and its background
+// have the same bits in oxvdb's grid (so -0 and +0 differ).
+template <class T>
+void sameBits(const std::string& what, typename T::Grid* g, const typename T::VGrid& vdb)
+{
+    using CV = typename T::CV;
+    const CV wantBg = T::toC(vdb.background());
+    CV bg{};
+    okStatus(T::background(g, &bg), what + " background");
+    check(std::memcmp(&bg, &wantBg, sizeof bg) == 0, what + ": background bits");
+    typename T::Acc* acc = nullptr;
+    if (!okStatus(T::acc_new(g, &acc), what + " accessor")) return;
+    long values = 0, differ = 0;
+    for (auto it = vdb.tree().cbeginValueAll(); it; ++it) {
+        CV v{};
+        bool on = false;
+        okStatus(T::acc_probe(acc, oc(it.getCoord()), &v, &on), what + " probe");
+        const CV want = T::toC(*it);
+        ++values;
+        if (std::memcmp(&v, &want, sizeof v) != 0) {
+            if (differ++ < 4)
+                std::printf("  %s: %s holds %s, OpenVDB %s\n", what.c_str(),
+                            cstr(it.getCoord()).c_str(), T::str(v).c_str(),
+                            T::str(want).c_str());
+        }
+    }
+    T::acc_free(acc);
+    check(differ == 0, fmt("%s: %ld of %ld values differ in their bits", what.c_str(), differ,
+                           values));
+}
+
+// oxvdb's sphere equals OpenVDB's: the same topology, and every value and the background
+// bit for bit; the same voxel size and class.
 template <class T>
 void sphereCase(const SphereCase& s)
 {
@@ -74,7 +105,8 @@ void sphereCase(const SphereCase& s)
     auto vdb = openvdb::tools::createLevelSetSphere<V>(s.radius, s.center, s.voxel, s.half);
     typename T::Grid* g = nullptr;
     if (!okStatus(LS<T>::sphere(s.radius, ov(s.center), s.voxel, s.half, &g), what)) return;
-    compareGrids<T>(what, g, *vdb, 1e-5 * s.voxel);
+    compareGrids<T>(what, g, *vdb, 0.0);
+    sameBits<T>(what, g, *vdb);
     oxvdb_vec3d vs{};
     okStatus(LS<T>::voxel_size(g, &vs), what + " voxel_size");
     check(vs.x == vdb->voxelSize().x() && vs.z == vdb->voxelSize().z(), what + " voxel size");

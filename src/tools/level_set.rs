@@ -11,12 +11,22 @@
 //! voxels written leaf by leaf into lower nodes the column owns, the lower nodes then
 //! hung into upper nodes and the root.
 //!
-//! The sphere evaluates exactly OpenVDB's expression in the grid's value type over
-//! exactly its index ranges, so band and values are OpenVDB's bit for bit. OpenVDB builds
-//! boxes and platonic solids with mesh-to-volume; here their exact signed distance is
-//! evaluated analytically (outside: distance to the nearest face; inside: minus the
-//! distance to the nearest face plane, exact for a convex solid), which agrees with
-//! mesh-to-volume's values up to its single-precision rounding.
+//! The sphere evaluates OpenVDB's expression over OpenVDB's index ranges, so band and
+//! values are OpenVDB's bit for bit (capi-tests/tools/level_set.cpp compares every stored
+//! value's bits, f32 and f64, on spheres of several radii, centres and voxel sizes).
+//!
+//! OpenVDB builds boxes and platonic solids with mesh-to-volume, which renormalizes the
+//! values next to the surface and dilates its band by face neighbours; here the exact
+//! signed distance is evaluated analytically (outside: distance to the nearest face;
+//! inside: minus the distance to the nearest face plane, exact for a convex solid). The
+//! two are not the same grid. What capi-tests/tools/level_set.cpp checks against
+//! OpenVDB: where both are active, at least 98% of the values agree to 1e-4 voxel and none
+//! differs by more than 0.6 voxel (renormalization moves values near sharp edges); a
+//! voxel active only in OpenVDB lies within 0.05 voxel of the band's edge (oxvdb keeps
+//! band voxels around convex edges and corners that OpenVDB leaves out); every value
+//! has OpenVDB's sign where |OpenVDB's value| exceeds 1e-4 voxel; the result passes
+//! OpenVDB's level-set checks 1-8, and check 9 (|grad| = 1 at zero crossings) fails on no
+//! more voxels than OpenVDB's own grid.
 
 use glam::DVec3;
 use rayon::prelude::*;
@@ -243,8 +253,8 @@ fn band_background<T: LevelSetValue>(dx: T, w: T) -> T {
 
 /// A narrow-band level set of the sphere of `radius` around `center` (world units),
 /// `half_width` voxels on each side of the surface (OpenVDB's `createLevelSetSphere`;
-/// the same band and values). A sphere under 1.5 voxels in radius gives an empty grid,
-/// as OpenVDB's.
+/// the same band and values, bit for bit). A sphere under 1.5 voxels in radius gives an
+/// empty grid, as OpenVDB's.
 pub fn level_set_sphere<T: LevelSetValue>(
     radius: f32,
     center: [f32; 3],
@@ -312,8 +322,9 @@ pub fn narrow_band_sphere(radius: f32, half_width: f32) -> Tree543<f32> {
     )
 }
 
-/// A narrow-band level set of the axis-aligned box `min..max` (world units), as
-/// OpenVDB's `createLevelSetBox` with a linear transform of `voxel_size`.
+/// A narrow-band level set of the axis-aligned box `min..max` (world units), the box of
+/// OpenVDB's `createLevelSetBox` with a linear transform of `voxel_size`, as its exact
+/// signed distance (the module notes say how far it agrees with OpenVDB's grid).
 pub fn level_set_box<T: LevelSetValue>(
     min: [f64; 3],
     max: [f64; 3],
@@ -567,7 +578,9 @@ fn platonic_mesh(faces: u32) -> Result<Mesh, LevelSetError> {
 
 /// A narrow-band level set of the platonic solid with `faces` faces (4 tetrahedron,
 /// 6 cube, 8 octahedron, 12 dodecahedron, 20 icosahedron), OpenVDB's unit solid scaled by
-/// `scale` and moved to `center` (world units), as `createLevelSetPlatonic`.
+/// `scale` and moved to `center` (world units): the solid of `createLevelSetPlatonic`,
+/// but its exact signed distance, not OpenVDB's mesh-to-volume grid (the module notes
+/// say how far the two agree).
 pub fn level_set_platonic<T: LevelSetValue>(
     faces: u32,
     scale: f32,
