@@ -447,15 +447,11 @@ struct Known {
     const char* workaround;
     long hits;
 };
-inline Known g_known[4] = {
+inline Known g_known[3] = {
     {"set_only(xyz, v) with v == background where no root entry covers xyz: OpenVDB's "
      "RootNode::setValueOnly adds an empty upper internal node (node count level 2 "
      "+1), oxvdb adds nothing",
      "the OpenVDB call is skipped (it changes no value)", 0},
-    {"set_background(v) with v == the current background: OpenVDB returns at once, oxvdb "
-     "still rewrites inactive values approx-equal to v or -v (e.g. 1e-9 -> 0 with "
-     "background 0)",
-     "such an op gets another value", 0},
     {"vec3f prune with tolerance > 0: OpenVDB tests (max - v) > tolerance with Vec3's "
      "lexicographic operator>, oxvdb per component, so OpenVDB merges nodes oxvdb keeps",
      "vec3f prunes use tolerance 0", 0},
@@ -1244,10 +1240,6 @@ public:
             op.k = T::kMask ? K_PRUNE : K_SET_BG;
             op.acc = -1;
             if (T::kMask) op.v = tolerance();
-            else if (!g_strict && T::eq(op.v, bg)) { // KNOWN 1
-                op.v = T::plant(bg);
-                ++g_known[1].hits;
-            }
         } else if (roll < 670) {
             op.k = smallActiveTiles(t) ? K_VOXELIZE : K_PRUNE;
             op.acc = -1;
@@ -1280,11 +1272,11 @@ private:
     Rng& mR;
     std::vector<std::array<int64_t, 3>> mCenters;
 
-    // KNOWN 2 (vec3f) and 3 (bool): prune tolerances OpenVDB treats differently.
+    // KNOWN 1 (vec3f) and 2 (bool): prune tolerances OpenVDB treats differently.
     CV tolerance()
     {
         const CV t = T::tol(mR);
-        constexpr int known = std::is_same_v<T, TVec3> ? 2 : std::is_same_v<T, TBool> ? 3 : -1;
+        constexpr int known = std::is_same_v<T, TVec3> ? 1 : std::is_same_v<T, TBool> ? 2 : -1;
         if constexpr (known >= 0) {
             if (!g_strict && !T::eq(t, CV{})) {
                 ++g_known[known].hits;
