@@ -1,8 +1,12 @@
 //! Round trips through OpenVDB, driven by `make io-test` (mk/io.mk), which builds
-//! `capi-tests/io/io_gen` and `io_check` against Debian's OpenVDB and sets
-//! `OXVDB_IO_DIR`: files written by OpenVDB must read in oxvdb exactly as OpenVDB reads
-//! them, and files oxvdb writes here are then read back by OpenVDB (capi-tests/io/run.sh).
-//! Without `OXVDB_IO_DIR` the tests say so and pass.
+//! `capi-tests/io/io_gen` and `io_check` against Debian's OpenVDB, has them write and
+//! dump files into its build directory, and runs these tests with `--include-ignored`
+//! and `OXVDB_IO_DIR` set to that directory: files written by OpenVDB must read in oxvdb
+//! exactly as OpenVDB reads them, and files oxvdb writes here are then read back by
+//! OpenVDB (capi-tests/io/run.sh).
+//!
+//! They need those files, so a plain `cargo test` lists them as ignored (counted, with the
+//! reason); run without `OXVDB_IO_DIR` they fail.
 
 mod io_common;
 
@@ -13,18 +17,18 @@ use io_common::*;
 use oxvdb::io::{AnyGrid, Compression, FileWriter, VdbReader, WriteOptions};
 use oxvdb::tree::{MetaMap, ValueMask};
 
-fn io_dir() -> Option<PathBuf> {
-    let dir = std::env::var_os("OXVDB_IO_DIR").map(PathBuf::from);
-    if dir.is_none() {
-        eprintln!("OXVDB_IO_DIR is not set: run `make io-test` for the OpenVDB round trips");
-    }
-    dir
+/// The directory `make io-test` fills with OpenVDB's files (`files/`) and dumps (`out/`).
+fn io_dir() -> PathBuf {
+    std::env::var_os("OXVDB_IO_DIR").map(PathBuf::from).expect(
+        "OXVDB_IO_DIR is not set: these tests need OpenVDB's files, run them with `make io-test`",
+    )
 }
 
 /// oxvdb's dump of every OpenVDB-written file equals OpenVDB's (`io_check dump`).
 #[test]
+#[ignore = "needs OpenVDB's files: run by `make io-test`"]
 fn openvdb_files_read_as_openvdb_reads_them() {
-    let Some(dir) = io_dir() else { return };
+    let dir = io_dir();
     let mut n = 0;
     for entry in std::fs::read_dir(dir.join("files")).unwrap() {
         let path = entry.unwrap().path();
@@ -47,8 +51,9 @@ fn openvdb_files_read_as_openvdb_reads_them() {
 
 /// The trees io_gen builds with OpenVDB equal the same trees built with oxvdb.
 #[test]
+#[ignore = "needs OpenVDB's files: run by `make io-test`"]
 fn openvdb_trees_equal_oxvdb_trees() {
-    let Some(dir) = io_dir() else { return };
+    let dir = io_dir();
     let want: Vec<AnyGrid> = vec![
         test_grid::<f32>("float").into(),
         test_grid::<f64>("double").into(),
@@ -71,8 +76,9 @@ fn openvdb_trees_equal_oxvdb_trees() {
 /// Writes the files that run.sh has OpenVDB read back: every type, compression and
 /// mask option, half floats, instances, repeated names, file metadata.
 #[test]
+#[ignore = "needs OpenVDB's files: run by `make io-test`"]
 fn write_files_for_openvdb() {
-    let Some(dir) = io_dir() else { return };
+    let dir = io_dir();
     let out = dir.join("rust");
     std::fs::create_dir_all(&out).unwrap();
     let mut grids = all_types();

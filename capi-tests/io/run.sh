@@ -72,7 +72,7 @@ for f in "$files"/*.vdb; do
 done
 
 # Rust tests: oxvdb reads OpenVDB's files; oxvdb writes files for step 3.
-if OXVDB_IO_DIR=$B "$CARGO" test --quiet --test io_openvdb > "$out/cargo.log" 2>&1; then pass; else
+if OXVDB_IO_DIR=$B "$CARGO" test --quiet --test io_openvdb -- --include-ignored > "$out/cargo.log" 2>&1; then pass; else
     fail "cargo test --test io_openvdb"
     tail -n 20 "$out/cargo.log"
 fi
