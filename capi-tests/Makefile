@@ -18,7 +18,7 @@ WARN := -Wall -Wextra -Werror -pedantic
 C99 := -std=c99 $(WARN)
 CXX17 := -std=c++17 $(WARN)
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-DEPS := $(PREFIX)/include/oxvdb.h $(OXVDB_LIBDIR)/liboxvdb.so.0 check.h Makefile
+DEPS := $(PREFIX)/include/oxvdb.h $(OXVDB_LIBDIR)/liboxvdb.so.0 check.h values.h Makefile
 
 PROGRAMS := test_api_asan test_api test_threads_asan test_threads test_file_asan test_file \
 	test_tools_asan test_tools \

@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include "check.h"
+#include "values.h"
 
 #define THREADS 4
 #define RADIUS 30.0
@@ -18,14 +19,6 @@
 static oxvdb_grid_f32 *grid;
 static oxvdb_leaf_cursor_f32 *cursor;
 static size_t leaf_total;
-
-static oxvdb_coord xyz(int32_t x, int32_t y, int32_t z) {
-  oxvdb_coord c;
-  c.x = x;
-  c.y = y;
-  c.z = z;
-  return c;
-}
 
 /* The value and state the grid must hold at (x, y, z). */
 static float expected(int x, int y, int z, bool *on) {
