@@ -1,10 +1,14 @@
 /* The C API end to end, once per value type: every exported function, its results
  * checked against values computed from the same deterministic inputs, and its error
  * paths (NULL, wrong handle type, freed handles, stale iterators, bad enums, bad
- * boxes and levels). Built as C99 with -Wall -Wextra -Werror -pedantic and run under
- * ASan+UBSan and valgrind. */
+ * boxes and levels), then handle reclamation: `test_api [N [KIB]]` makes and frees N
+ * accessors (20000 by default; grids and value iterators among them) and, given KIB,
+ * checks that resident memory grew by at most KIB KiB. Built as C99 with -Wall -Wextra
+ * -Werror -pedantic and run under ASan+UBSan and valgrind. */
+#define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdint.h>
+#include <unistd.h>
 
 #include "check.h"
 #include "values.h"
@@ -604,7 +608,9 @@ static void suite_common(void) {
   EXPECT_STATUS(OXVDB_STATUS_WRONG_HANDLE_TYPE,
                 oxvdb_grid_f64_free((oxvdb_grid_f64 *)(void *)f));
   OK(oxvdb_grid_f64_free(d));
-  EXPECT_STATUS(OXVDB_STATUS_WRONG_HANDLE_TYPE,
+  /* Freed is freed, whatever type is expected (once the slot is reused its old type is
+   * unknown). */
+  EXPECT_STATUS(OXVDB_STATUS_FREED_HANDLE,
                 oxvdb_grid_f32_get((const oxvdb_grid_f32 *)(void *)d, xyz(0, 0, 0), &fv));
   CHECK_ERROR_MENTIONS("freed oxvdb_grid_f64");
   /* The last error is per thread and survives successful calls. */
@@ -613,7 +619,54 @@ static void suite_common(void) {
   OK(oxvdb_grid_f32_free(f));
 }
 
-int main(void) {
+/* Resident memory in KiB (Linux's /proc/self/statm); -1 where it cannot be read. */
+static long resident_kib(void) {
+  long size = 0, resident = -1;
+  FILE *f = fopen("/proc/self/statm", "r");
+  if (f == NULL) return -1;
+  if (fscanf(f, "%ld %ld", &size, &resident) != 2) resident = -1;
+  fclose(f);
+  return resident < 0 ? -1 : resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+/* Makes and frees n accessors, one read each (a grid and a value iterator with every
+ * 64th); with max_growth_kib >= 0, resident memory after the first 1% may grow by at
+ * most that much: freed handles' slots are reused. */
+static void suite_handles(long n, long max_growth_kib) {
+  oxvdb_grid_f32 *g = NULL, *g2 = NULL;
+  oxvdb_accessor_f32 *a = NULL;
+  oxvdb_value_iter_f32 *it = NULL;
+  long i, before = -1, after;
+  float v = 0.0f;
+  OK(oxvdb_grid_f32_new(0.0f, &g));
+  OK(oxvdb_grid_f32_set(g, xyz(1, 2, 3), 4.0f));
+  for (i = 0; i < n; i++) {
+    if (i == n / 100) before = resident_kib();
+    OK(oxvdb_accessor_f32_new(g, &a));
+    OK(oxvdb_accessor_f32_get(a, xyz(1, 2, 3), &v));
+    OK(oxvdb_accessor_f32_free(a));
+    if (i % 64 == 0) {
+      OK(oxvdb_value_iter_f32_new(g, OXVDB_VALUE_FILTER_ON, &it));
+      OK(oxvdb_grid_f32_new(1.0f, &g2));
+      OK(oxvdb_value_iter_f32_free(it));
+      OK(oxvdb_grid_f32_free(g2));
+    }
+  }
+  after = resident_kib();
+  CHECK(v == 4.0f);
+  EXPECT_STATUS(OXVDB_STATUS_FREED_HANDLE, oxvdb_accessor_f32_get(a, xyz(1, 2, 3), &v));
+  printf("test_api: %ld accessors made and freed; resident memory %ld KiB -> %ld KiB\n", n,
+         before, after);
+  if (max_growth_kib >= 0) {
+    CHECK(before > 0 && after > 0);
+    CHECK(after - before <= max_growth_kib);
+  }
+  OK(oxvdb_grid_f32_free(g));
+}
+
+int main(int argc, char **argv) {
+  long handles = argc > 1 ? atol(argv[1]) : 20000;
+  long max_growth_kib = argc > 2 ? atol(argv[2]) : -1;
   suite_common();
   suite_f32();
   suite_f64();
@@ -622,6 +675,7 @@ int main(void) {
   suite_bool();
   suite_vec3f();
   suite_mask();
+  suite_handles(handles, max_growth_kib);
   printf("test_api: %ld checks passed\n", checks_passed);
   return 0;
 }

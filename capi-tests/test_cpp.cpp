@@ -1,5 +1,6 @@
 // The header from C++17: extern "C" linkage, RAII ownership through unique_ptr with
-// the library's _free functions, and concurrent readers on std::thread.
+// the library's _free functions, concurrent readers on std::thread, and the header's
+// inline accessor calls.
 #include <cmath>
 #include <memory>
 #include <thread>
@@ -66,6 +67,11 @@ int main() {
         if (oxvdb_accessor_f32_probe(acc.get(), coords[i], &v, &on) != OXVDB_STATUS_OK ||
             v != values[i] || !on)
           failures[t]++;
+        // The inline read, a hit in the leaf the probe cached.
+        v = 0.0f;
+        if (oxvdb_accessor_f32_get_inline(acc.get(), coords[i], &v) != OXVDB_STATUS_OK ||
+            v != values[i])
+          failures[t]++;
       }
       float v = 0.0f;
       if (oxvdb_accessor_f32_get(acc.get(), at(1, 1, 1), &v) != OXVDB_STATUS_OK || v != -1.0f)
@@ -74,13 +80,36 @@ int main() {
   for (auto &r : readers) r.join();
   for (long f : failures) CHECK(f == 0);
 
-  // Accessors outliving their grid fail cleanly.
+  // Inline writes in the cached leaf, seen by the grid and by another accessor.
   oxvdb_accessor_f32 *raw = nullptr;
   OK(oxvdb_accessor_f32_new(grid.get(), &raw));
-  Accessor orphan(raw);
-  grid.reset();
+  Accessor writer(raw);
+  OK(oxvdb_accessor_f32_new(grid.get(), &raw));
+  Accessor reader(raw);
   float v = 0.0f;
+  OK(oxvdb_accessor_f32_get_inline(reader.get(), at(1, 2, 3), &v));
+  for (int i = 0; i < 8; ++i) OK(oxvdb_accessor_f32_set_inline(writer.get(), at(1, 2, i), 0.5f * i));
+  OK(oxvdb_accessor_f32_set_off_inline(writer.get(), at(1, 2, 7)));
+  for (int i = 0; i < 8; ++i) {
+    bool on = false;
+    OK(oxvdb_accessor_f32_get_inline(reader.get(), at(1, 2, i), &v));
+    CHECK(v == 0.5f * i);
+    OK(oxvdb_grid_f32_probe(grid.get(), at(1, 2, i), &v, &on));
+    CHECK(v == 0.5f * i && on == (i != 7));
+  }
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(writer.get(), OXVDB_VALUE_TYPE_F32);
+  CHECK(p != nullptr && p->writable != 0 && *p->grid_epoch == p->epoch);
+
+  // Accessors outliving their grid fail cleanly, inline too.
+  OK(oxvdb_accessor_f32_new(grid.get(), &raw));
+  Accessor orphan(raw);
+  OK(oxvdb_accessor_f32_get(orphan.get(), at(1, 2, 3), &v));
+  grid.reset();
   EXPECT_STATUS(OXVDB_STATUS_FREED_HANDLE, oxvdb_accessor_f32_get(orphan.get(), at(0, 0, 0), &v));
+  EXPECT_STATUS(OXVDB_STATUS_FREED_HANDLE,
+                oxvdb_accessor_f32_get_inline(orphan.get(), at(1, 2, 3), &v));
+  EXPECT_STATUS(OXVDB_STATUS_FREED_HANDLE,
+                oxvdb_accessor_f32_set_inline(writer.get(), at(1, 2, 3), 1.0f));
 
   // A vec3f grid and its leaf view in C++.
   oxvdb_grid_vec3f *vraw = nullptr;

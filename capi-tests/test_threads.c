@@ -1,6 +1,8 @@
 /* Many threads read one grid at once, each with its own accessor (the header's thread
- * rule 3), plus concurrent grid batch reads and a leaf cursor shared through _at.
- * Every value is checked against the analytic input it was built from. */
+ * rule 3) through the exported and the header-inline calls, plus concurrent grid batch
+ * reads and a leaf cursor shared through _at. Every value is checked against the
+ * analytic input it was built from. Then pairs of threads race to free one handle:
+ * exactly one of them frees it. */
 #include <math.h>
 #include <pthread.h>
 #include <stdint.h>
@@ -96,6 +98,14 @@ static void *reader(void *arg) {
         want = expected(x, y, z, &want_on);
         w->failures += (v != want || on != want_on);
         w->checked++;
+        /* The inline read of the neighbour along the row: mostly a hit in the leaf the
+         * probe just cached. */
+        if (oxvdb_accessor_f32_get_inline(acc, xyz(x, y, z + 1), &v) != OXVDB_STATUS_OK) {
+          w->failures++;
+          continue;
+        }
+        w->failures += v != expected(x, y, z + 1, &want_on);
+        w->checked++;
       }
   /* Rows of the slabs x = id mod THREADS through batched grid reads, and the tile box
    * through the accessor's batch. */
@@ -137,6 +147,33 @@ static void *reader(void *arg) {
   return NULL;
 }
 
+/* Frees the accessor `arg` points to; the status is left in *arg's pair. */
+struct race {
+  oxvdb_accessor_f32 *acc;
+  oxvdb_status status[2];
+};
+static struct race races[64];
+static void *free_racer(void *arg) {
+  long k = (long)(intptr_t)arg;
+  races[k / 2].status[k % 2] = oxvdb_accessor_f32_free(races[k / 2].acc);
+  return NULL;
+}
+
+/* 64 pairs of threads, each pair freeing one accessor at once. */
+static void free_races(void) {
+  pthread_t threads[2 * 64];
+  long k;
+  for (k = 0; k < 64; k++) OK(oxvdb_accessor_f32_new(grid, &races[k].acc));
+  for (k = 0; k < 2 * 64; k++)
+    CHECK(pthread_create(&threads[k], NULL, free_racer, (void *)(intptr_t)k) == 0);
+  for (k = 0; k < 2 * 64; k++) CHECK(pthread_join(threads[k], NULL) == 0);
+  for (k = 0; k < 64; k++) {
+    oxvdb_status a = races[k].status[0], b = races[k].status[1];
+    CHECK((a == OXVDB_STATUS_OK && b == OXVDB_STATUS_FREED_HANDLE) ||
+          (b == OXVDB_STATUS_OK && a == OXVDB_STATUS_FREED_HANDLE));
+  }
+}
+
 int main(void) {
   pthread_t threads[THREADS];
   struct work work[THREADS];
@@ -174,6 +211,7 @@ int main(void) {
   CHECK(active + tile_voxels == total_active);
   CHECK(fabs(sum - serial_sum) < 1e-6 * (fabs(serial_sum) + 1.0));
   OK(oxvdb_leaf_cursor_f32_free(cursor));
+  free_races();
   OK(oxvdb_grid_f32_free(grid));
   printf("test_threads: %ld checks passed (%d threads, %lu leaves)\n", checks_passed, THREADS,
          (unsigned long)leaf_total);

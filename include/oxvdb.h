@@ -29,11 +29,14 @@
  *   file writers are opaque handles: made by *_new (or *_clone, oxvdb_file_open,
  *   oxvdb_file_read_grid_*), owned by the caller, freed with the matching *_free.
  *   *_free(NULL) does nothing. A handle is never reused after *_free: a later
- *   call with it (including a second *_free) fails with OXVDB_STATUS_FREED_HANDLE,
- *   a handle of another type with OXVDB_STATUS_WRONG_HANDLE_TYPE, and a pointer
- *   that is no handle, where its memory is readable, with
- *   OXVDB_STATUS_INVALID_HANDLE. (Each handle keeps a 16-byte header allocated
- *   for the life of the process to make this possible.)
+ *   call with it (including a second *_free, also one racing the first on another
+ *   thread) fails with OXVDB_STATUS_FREED_HANDLE, a handle of another type with
+ *   OXVDB_STATUS_WRONG_HANDLE_TYPE, and a pointer that is no handle, where its
+ *   memory is readable, with OXVDB_STATUS_INVALID_HANDLE. (A handle points to a
+ *   16-byte slot that is reused for later handles under a new generation, which
+ *   the handle value carries in its top bits: see HEADER-INLINE ACCESSOR CALLS at
+ *   the end. Memory stays bounded by the handles alive at once; a slot retires
+ *   after 65,535 handles, so that no stale handle ever reaches a new object.)
  *   Accessors, iterators and cursors refer to their grid: once it is freed their
  *   calls fail with OXVDB_STATUS_FREED_HANDLE; free them with their own *_free.
  *   A file writer refers to the grids added to it in the same way (instances
@@ -1390,6 +1393,64 @@ typedef struct {
   double variance;
 } oxvdb_stats;
 
+/**
+ * The public prefix of an accessor, layout version 1 (OXVDB_ACCESSOR_PREFIX_VERSION):
+ * what the header's inline functions (`oxvdb_accessor_*_get_inline` ...) read, and write
+ * for a voxel of a leaf cached for writing. The library brings it up to date at the end
+ * of every accessor call. Not for direct use: call the inline functions.
+ */
+typedef struct {
+  /**
+   * The cached leaf's origin; (1, 1, 1), which no leaf has, while none is cached.
+   */
+  oxvdb_coord leaf_origin;
+  /**
+   * Nonzero if the cached leaf may be written in place (the cache holds only nodes
+   * found for writing).
+   */
+  uint32_t writable;
+  /**
+   * The cached leaf's 512 values in x-major order (bool grids: 8 words of bits, voxel i
+   * in bit i % 64 of word i / 64; mask grids: the value mask).
+   */
+  void *values;
+  /**
+   * The cached leaf's value mask: 8 words, voxel i in bit i % 64 of word i / 64.
+   */
+  uint64_t *value_mask;
+  /**
+   * The grid epoch the cache belongs to.
+   */
+  uint64_t epoch;
+  /**
+   * The grid's epoch, bumped by every change of its tree.
+   */
+  uint64_t *grid_epoch;
+  /**
+   * The state word of the grid handle's slot, readable as long as the process lives.
+   */
+  const uint64_t *grid_state;
+  /**
+   * `*grid_state` while the grid is live and not poisoned.
+   */
+  uint64_t grid_live;
+} oxvdb_accessor_prefix;
+
+/**
+ * A handle's slot as the header's inline functions read it (layout version 1). Not for
+ * direct use.
+ */
+typedef struct {
+  /**
+   * Layout version << 48 | generation << 32 | tag while the handle is live.
+   */
+  uint64_t state;
+  /**
+   * The object.
+   */
+  void *body;
+} oxvdb_handle_slot;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1559,9 +1620,11 @@ oxvdb_status oxvdb_accessor_f32_set_off_batch(oxvdb_accessor_f32 *accessor,
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other
- * than through this accessor are detected).
+ * than through this accessor are detected). Fails with OXVDB_STATUS_FREED_HANDLE
+ * once the grid is freed, as every other call on the accessor does.
  *
- * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
+ * Ownership: borrows `accessor` for the call. Threads: reads the grid; the
+ * accessor's thread only.
  */
 oxvdb_status oxvdb_accessor_f32_clear(oxvdb_accessor_f32 *accessor);
 
@@ -1721,9 +1784,11 @@ oxvdb_status oxvdb_accessor_f64_set_off_batch(oxvdb_accessor_f64 *accessor,
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other
- * than through this accessor are detected).
+ * than through this accessor are detected). Fails with OXVDB_STATUS_FREED_HANDLE
+ * once the grid is freed, as every other call on the accessor does.
  *
- * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
+ * Ownership: borrows `accessor` for the call. Threads: reads the grid; the
+ * accessor's thread only.
  */
 oxvdb_status oxvdb_accessor_f64_clear(oxvdb_accessor_f64 *accessor);
 
@@ -1883,9 +1948,11 @@ oxvdb_status oxvdb_accessor_i32_set_off_batch(oxvdb_accessor_i32 *accessor,
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other
- * than through this accessor are detected).
+ * than through this accessor are detected). Fails with OXVDB_STATUS_FREED_HANDLE
+ * once the grid is freed, as every other call on the accessor does.
  *
- * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
+ * Ownership: borrows `accessor` for the call. Threads: reads the grid; the
+ * accessor's thread only.
  */
 oxvdb_status oxvdb_accessor_i32_clear(oxvdb_accessor_i32 *accessor);
 
@@ -2045,9 +2112,11 @@ oxvdb_status oxvdb_accessor_i64_set_off_batch(oxvdb_accessor_i64 *accessor,
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other
- * than through this accessor are detected).
+ * than through this accessor are detected). Fails with OXVDB_STATUS_FREED_HANDLE
+ * once the grid is freed, as every other call on the accessor does.
  *
- * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
+ * Ownership: borrows `accessor` for the call. Threads: reads the grid; the
+ * accessor's thread only.
  */
 oxvdb_status oxvdb_accessor_i64_clear(oxvdb_accessor_i64 *accessor);
 
@@ -2207,9 +2276,11 @@ oxvdb_status oxvdb_accessor_bool_set_off_batch(oxvdb_accessor_bool *accessor,
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other
- * than through this accessor are detected).
+ * than through this accessor are detected). Fails with OXVDB_STATUS_FREED_HANDLE
+ * once the grid is freed, as every other call on the accessor does.
  *
- * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
+ * Ownership: borrows `accessor` for the call. Threads: reads the grid; the
+ * accessor's thread only.
  */
 oxvdb_status oxvdb_accessor_bool_clear(oxvdb_accessor_bool *accessor);
 
@@ -2371,9 +2442,11 @@ oxvdb_status oxvdb_accessor_vec3f_set_off_batch(oxvdb_accessor_vec3f *accessor,
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other
- * than through this accessor are detected).
+ * than through this accessor are detected). Fails with OXVDB_STATUS_FREED_HANDLE
+ * once the grid is freed, as every other call on the accessor does.
  *
- * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
+ * Ownership: borrows `accessor` for the call. Threads: reads the grid; the
+ * accessor's thread only.
  */
 oxvdb_status oxvdb_accessor_vec3f_clear(oxvdb_accessor_vec3f *accessor);
 
@@ -2533,9 +2606,11 @@ oxvdb_status oxvdb_accessor_mask_set_off_batch(oxvdb_accessor_mask *accessor,
 
 /**
  * Forgets the cached nodes (never needed for correctness: changes made other
- * than through this accessor are detected).
+ * than through this accessor are detected). Fails with OXVDB_STATUS_FREED_HANDLE
+ * once the grid is freed, as every other call on the accessor does.
  *
- * Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
+ * Ownership: borrows `accessor` for the call. Threads: reads the grid; the
+ * accessor's thread only.
  */
 oxvdb_status oxvdb_accessor_mask_clear(oxvdb_accessor_mask *accessor);
 
@@ -9021,3 +9096,330 @@ oxvdb_status oxvdb_grid_mask_topology_mask(oxvdb_grid_mask *a,
 #endif  // __cplusplus
 
 #endif  /* OXVDB_H */
+
+#ifndef OXVDB_INLINE_H
+#define OXVDB_INLINE_H
+/*
+ * HEADER-INLINE ACCESSOR CALLS
+ *
+ * oxvdb_accessor_<T>_get_inline, _set_inline and _set_off_inline (T = f32 ... mask)
+ * take the arguments of oxvdb_accessor_<T>_get, _set and _set_off and behave exactly
+ * as they do (values, statuses, epochs, the thread rules), but serve a voxel of the
+ * accessor's cached leaf without calling into the library: they read the accessor's
+ * public prefix (oxvdb_accessor_prefix) and call the exported function whenever the
+ * prefix cannot answer: another leaf, a grid changed since the accessor's last call
+ * (through the grid or another accessor), a freed or poisoned grid or accessor, a
+ * handle of another type, a NULL argument, and, for the setters, a leaf the accessor
+ * found for reading. Every status comes from the exported function.
+ *
+ * Layout. A handle value is the address of its slot (oxvdb_handle_slot) in its low
+ * OXVDB_HANDLE_ADDRESS_BITS bits and the slot's generation above them. The slot of a
+ * live, unpoisoned accessor of value type t (an oxvdb_value_type) holds the state
+ * OXVDB_ACCESSOR_PREFIX_VERSION << 48 | generation << 32 | OXVDB_ACCESSOR_TAG | t and
+ * points to the accessor, which starts with its prefix. The layout version is part of
+ * that state, set when the accessor is made, so functions compiled against a header of
+ * another layout version never match and always call the library.
+ */
+#define OXVDB_ACCESSOR_PREFIX_VERSION 1
+#define OXVDB_HANDLE_ADDRESS_BITS 48
+#define OXVDB_ACCESSOR_TAG 0x4F580200u
+
+/**
+ * The prefix of `accessor` if it is a live, unpoisoned accessor of value type `type`
+ * (an oxvdb_value_type) made by a library of this layout version; NULL otherwise.
+ */
+static inline oxvdb_accessor_prefix *oxvdb_accessor_prefix_of(const void *accessor, uint32_t type) {
+  uintptr_t h = (uintptr_t)accessor;
+  const oxvdb_handle_slot *slot =
+      (const oxvdb_handle_slot *)(h & (((uintptr_t)1 << OXVDB_HANDLE_ADDRESS_BITS) - 1));
+  uint64_t live = (uint64_t)OXVDB_ACCESSOR_PREFIX_VERSION << 48 |
+                  (uint64_t)(h >> OXVDB_HANDLE_ADDRESS_BITS) << 32 | OXVDB_ACCESSOR_TAG | type;
+  if (slot == NULL || (h & 7) != 0 || slot->state != live) {
+    return NULL;
+  }
+  return (oxvdb_accessor_prefix *)slot->body;
+}
+
+/**
+ * The offset of voxel `xyz` in the leaf cached in `p` if that leaf holds it and the
+ * grid is live, unpoisoned and unchanged since the accessor's last call; -1 otherwise.
+ */
+static inline int oxvdb_accessor_prefix_voxel(const oxvdb_accessor_prefix *p, oxvdb_coord xyz) {
+  if ((((xyz.x & ~7) ^ p->leaf_origin.x) | ((xyz.y & ~7) ^ p->leaf_origin.y) |
+       ((xyz.z & ~7) ^ p->leaf_origin.z)) != 0 ||
+      *p->grid_state != p->grid_live || *p->grid_epoch != p->epoch) {
+    return -1;
+  }
+  return (xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7);
+}
+
+/** oxvdb_accessor_f32_get, served from the cached leaf where it can be. */
+static inline oxvdb_status oxvdb_accessor_f32_get_inline(oxvdb_accessor_f32 *accessor, oxvdb_coord xyz,
+                                                      float *value_out) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
+  int i;
+  if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    *value_out = ((const float *)p->values)[i];
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_f32_get(accessor, xyz, value_out);
+}
+
+/** oxvdb_accessor_f32_set, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_f32_set_inline(oxvdb_accessor_f32 *accessor, oxvdb_coord xyz,
+                                                      float value) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    ((float *)p->values)[i] = value;
+    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_f32_set(accessor, xyz, value);
+}
+
+/** oxvdb_accessor_f32_set_off, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_f32_set_off_inline(oxvdb_accessor_f32 *accessor, oxvdb_coord xyz) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_f32_set_off(accessor, xyz);
+}
+
+/** oxvdb_accessor_f64_get, served from the cached leaf where it can be. */
+static inline oxvdb_status oxvdb_accessor_f64_get_inline(oxvdb_accessor_f64 *accessor, oxvdb_coord xyz,
+                                                      double *value_out) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
+  int i;
+  if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    *value_out = ((const double *)p->values)[i];
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_f64_get(accessor, xyz, value_out);
+}
+
+/** oxvdb_accessor_f64_set, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_f64_set_inline(oxvdb_accessor_f64 *accessor, oxvdb_coord xyz,
+                                                      double value) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    ((double *)p->values)[i] = value;
+    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_f64_set(accessor, xyz, value);
+}
+
+/** oxvdb_accessor_f64_set_off, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_f64_set_off_inline(oxvdb_accessor_f64 *accessor, oxvdb_coord xyz) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_f64_set_off(accessor, xyz);
+}
+
+/** oxvdb_accessor_i32_get, served from the cached leaf where it can be. */
+static inline oxvdb_status oxvdb_accessor_i32_get_inline(oxvdb_accessor_i32 *accessor, oxvdb_coord xyz,
+                                                      int32_t *value_out) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
+  int i;
+  if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    *value_out = ((const int32_t *)p->values)[i];
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_i32_get(accessor, xyz, value_out);
+}
+
+/** oxvdb_accessor_i32_set, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_i32_set_inline(oxvdb_accessor_i32 *accessor, oxvdb_coord xyz,
+                                                      int32_t value) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    ((int32_t *)p->values)[i] = value;
+    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_i32_set(accessor, xyz, value);
+}
+
+/** oxvdb_accessor_i32_set_off, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_i32_set_off_inline(oxvdb_accessor_i32 *accessor, oxvdb_coord xyz) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_i32_set_off(accessor, xyz);
+}
+
+/** oxvdb_accessor_i64_get, served from the cached leaf where it can be. */
+static inline oxvdb_status oxvdb_accessor_i64_get_inline(oxvdb_accessor_i64 *accessor, oxvdb_coord xyz,
+                                                      int64_t *value_out) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
+  int i;
+  if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    *value_out = ((const int64_t *)p->values)[i];
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_i64_get(accessor, xyz, value_out);
+}
+
+/** oxvdb_accessor_i64_set, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_i64_set_inline(oxvdb_accessor_i64 *accessor, oxvdb_coord xyz,
+                                                      int64_t value) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    ((int64_t *)p->values)[i] = value;
+    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_i64_set(accessor, xyz, value);
+}
+
+/** oxvdb_accessor_i64_set_off, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_i64_set_off_inline(oxvdb_accessor_i64 *accessor, oxvdb_coord xyz) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_i64_set_off(accessor, xyz);
+}
+
+/** oxvdb_accessor_bool_get, served from the cached leaf where it can be. */
+static inline oxvdb_status oxvdb_accessor_bool_get_inline(oxvdb_accessor_bool *accessor, oxvdb_coord xyz,
+                                                      bool *value_out) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
+  int i;
+  if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    *value_out = (((const uint64_t *)p->values)[i >> 6] >> (i & 63) & 1) != 0;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_bool_get(accessor, xyz, value_out);
+}
+
+/** oxvdb_accessor_bool_set, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_bool_set_inline(oxvdb_accessor_bool *accessor, oxvdb_coord xyz,
+                                                      bool value) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    if (value) {
+      ((uint64_t *)p->values)[i >> 6] |= (uint64_t)1 << (i & 63);
+    } else {
+      ((uint64_t *)p->values)[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    }
+    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_bool_set(accessor, xyz, value);
+}
+
+/** oxvdb_accessor_bool_set_off, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_bool_set_off_inline(oxvdb_accessor_bool *accessor, oxvdb_coord xyz) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_bool_set_off(accessor, xyz);
+}
+
+/** oxvdb_accessor_vec3f_get, served from the cached leaf where it can be. */
+static inline oxvdb_status oxvdb_accessor_vec3f_get_inline(oxvdb_accessor_vec3f *accessor, oxvdb_coord xyz,
+                                                      oxvdb_vec3f *value_out) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
+  int i;
+  if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    *value_out = ((const oxvdb_vec3f *)p->values)[i];
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_vec3f_get(accessor, xyz, value_out);
+}
+
+/** oxvdb_accessor_vec3f_set, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_vec3f_set_inline(oxvdb_accessor_vec3f *accessor, oxvdb_coord xyz,
+                                                      oxvdb_vec3f value) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    ((oxvdb_vec3f *)p->values)[i] = value;
+    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_vec3f_set(accessor, xyz, value);
+}
+
+/** oxvdb_accessor_vec3f_set_off, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_vec3f_set_off_inline(oxvdb_accessor_vec3f *accessor, oxvdb_coord xyz) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_vec3f_set_off(accessor, xyz);
+}
+
+/** oxvdb_accessor_mask_get (the active state), served from the cached leaf where it can be. */
+static inline oxvdb_status oxvdb_accessor_mask_get_inline(oxvdb_accessor_mask *accessor, oxvdb_coord xyz,
+                                                      bool *value_out) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
+  int i;
+  if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    *value_out = (((const uint64_t *)p->values)[i >> 6] >> (i & 63) & 1) != 0;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_mask_get(accessor, xyz, value_out);
+}
+
+/** oxvdb_accessor_mask_set, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_mask_set_inline(oxvdb_accessor_mask *accessor, oxvdb_coord xyz,
+                                                      bool value) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    (void)value;
+    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_mask_set(accessor, xyz, value);
+}
+
+/** oxvdb_accessor_mask_set_off, in place where the cached leaf was found for writing. */
+static inline oxvdb_status oxvdb_accessor_mask_set_off_inline(oxvdb_accessor_mask *accessor, oxvdb_coord xyz) {
+  oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
+  int i;
+  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->epoch = ++*p->grid_epoch;
+    return OXVDB_STATUS_OK;
+  }
+  return oxvdb_accessor_mask_set_off(accessor, xyz);
+}
+#endif /* OXVDB_INLINE_H */

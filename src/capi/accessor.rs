@@ -4,8 +4,9 @@
 //! cache ([`TreeCache`]) plus a link to its grid handle, and proves per call what the
 //! borrow proves in Rust:
 //!
-//! - The grid is alive: the link's header is never freed and its tag is checked before
-//!   the grid body (whose address the link keeps) is touched.
+//! - The grid is alive: the link's slot is never freed and its state (generation
+//!   included, so a slot reused by a new grid never passes) is checked before the grid
+//!   body (whose address the link keeps) is touched.
 //! - Nothing else changed the tree since the cache was filled: every change bumps the
 //!   grid's epoch; the accessor remembers the epoch after its own last call and empties
 //!   the cache ([`CacheChain::clear`]) when the grid moved on. A change through the grid
@@ -17,7 +18,16 @@
 //!   a root walk for reading filled it, and a write after such a walk empties it first.
 //! - Exclusivity: reads only read (many threads, one accessor each); writes need that
 //!   nothing else uses the grid meanwhile (the header's thread rules).
+//!
+//! Every call ends by showing the cached leaf, the epoch and the grid's slot in the
+//! accessor's public prefix ([`oxvdb_accessor_prefix`]), from which the header's inline
+//! functions serve a voxel of that leaf under the same checks, done in C: the slots'
+//! states, the epochs, and for a write a leaf found for writing (its pointers then come
+//! from the exclusive borrow of that call, made without references so that they keep its
+//! permissions). An inline write bumps the grid's epoch and takes the new one as the
+//! accessor's, as the exported write does.
 
+use std::ffi::c_void;
 use std::mem::MaybeUninit;
 
 use crate::tree::{CacheChain, Leaf3, RootNode, TreeCache, Upper};
@@ -28,13 +38,47 @@ use super::grid::GridBody;
 use super::handle::{Link, MutGuard, body_mut, free, live_body_mut, new_handle};
 use super::types::{CValue, for_each_value_type, oxvdb_coord, oxvdb_vec3f};
 
+/// The layout version of [`oxvdb_accessor_prefix`] and of the handle slot the header's
+/// inline functions read: the header's OXVDB_ACCESSOR_PREFIX_VERSION (a test checks that
+/// they agree). It is part of every accessor's slot state (`Kind::LAYOUT`), set when the
+/// accessor is made, so an inline function compiled against a header of another version
+/// never matches a slot and always calls the library.
+pub(crate) const PREFIX_VERSION: u16 = 1;
+
+/// The public prefix of an accessor, layout version 1 (OXVDB_ACCESSOR_PREFIX_VERSION):
+/// what the header's inline functions (`oxvdb_accessor_*_get_inline` ...) read, and write
+/// for a voxel of a leaf cached for writing. The library brings it up to date at the end
+/// of every accessor call. Not for direct use: call the inline functions.
+#[repr(C)]
+pub struct oxvdb_accessor_prefix {
+    /// The cached leaf's origin; (1, 1, 1), which no leaf has, while none is cached.
+    pub leaf_origin: oxvdb_coord,
+    /// Nonzero if the cached leaf may be written in place (the cache holds only nodes
+    /// found for writing).
+    pub writable: u32,
+    /// The cached leaf's 512 values in x-major order (bool grids: 8 words of bits, voxel i
+    /// in bit i % 64 of word i / 64; mask grids: the value mask).
+    pub values: *mut c_void,
+    /// The cached leaf's value mask: 8 words, voxel i in bit i % 64 of word i / 64.
+    pub value_mask: *mut u64,
+    /// The grid epoch the cache belongs to.
+    pub epoch: u64,
+    /// The grid's epoch, bumped by every change of its tree.
+    pub grid_epoch: *mut u64,
+    /// The state word of the grid handle's slot, readable as long as the process lives.
+    pub grid_state: *const u64,
+    /// `*grid_state` while the grid is live and not poisoned.
+    pub grid_live: u64,
+}
+
+/// The origin no leaf has: the prefix of an accessor without a cached leaf.
+const NO_LEAF: oxvdb_coord = oxvdb_coord { x: 1, y: 1, z: 1 };
+
 /// The engine's accessor cache for a standard tree, and whether it may serve writes.
 pub(crate) struct Cached<T: CValue> {
     cache: TreeCache<Upper<T>>,
     /// True while every recorded node was recorded for writing.
     writable: bool,
-    /// The grid epoch the cache was filled under.
-    epoch: u64,
 }
 
 impl<T: CValue> Default for Cached<T> {
@@ -42,21 +86,11 @@ impl<T: CValue> Default for Cached<T> {
         Cached {
             cache: TreeCache::<Upper<T>>::default(),
             writable: true,
-            epoch: 0,
         }
     }
 }
 
 impl<T: CValue> Cached<T> {
-    /// Empties the cache if the grid changed since it was filled.
-    #[inline(always)]
-    pub(crate) fn sync(&mut self, epoch: u64) {
-        if self.epoch != epoch {
-            self.forget();
-            self.epoch = epoch;
-        }
-    }
-
     /// Forgets every cached node.
     fn forget(&mut self) {
         self.cache.clear();
@@ -102,8 +136,7 @@ impl<T: CValue> Cached<T> {
         root.probe_cached(xyz, &mut self.cache)
     }
 
-    /// Applies `f` to the value and state at `xyz` of `grid`'s tree; the cache stays
-    /// valid for the grid's new epoch.
+    /// Applies `f` to the value and state at `xyz` of `grid`'s tree (one epoch bump).
     #[inline(always)]
     pub(crate) fn modify(
         &mut self,
@@ -113,11 +146,10 @@ impl<T: CValue> Cached<T> {
     ) {
         let root = self.begin_write(grid);
         self.write(root, xyz, f);
-        self.epoch = grid.epoch;
     }
 
     /// Applies each `f` at its `xyz`, in order, as one change of the grid (one epoch
-    /// bump); the cache stays valid for the grid's new epoch.
+    /// bump).
     #[inline(always)]
     fn modify_all<F: FnOnce(&mut T, &mut bool)>(
         &mut self,
@@ -128,7 +160,6 @@ impl<T: CValue> Cached<T> {
         for (xyz, f) in ops {
             self.write(root, xyz, f);
         }
-        self.epoch = grid.epoch;
     }
 
     /// The root of `grid` for writes through this cache (which then holds only nodes
@@ -228,23 +259,89 @@ impl<T: CValue> Cached<T> {
 /// value and state at the point if a cached node holds it.
 type FastProbe<'g, T> = (&'g GridBody<T>, Option<(T, bool)>);
 
-/// What an accessor handle owns: its cache and the link to its grid.
+/// What an accessor handle owns: the public prefix, its cache and the link to its grid.
+#[repr(C)]
 pub(crate) struct AccessorBody<T: CValue> {
+    /// First, so that the body's address is the prefix's (the inline functions find it
+    /// through the handle's slot).
+    prefix: oxvdb_accessor_prefix,
     grid: Link<GridBody<T>>,
     cached: Cached<T>,
 }
 
 impl<T: CValue> AccessorBody<T> {
-    /// The grid, shared, with the cache synchronised to it.
+    /// An accessor of `g`, the body of the live grid `grid` links to, with an empty cache.
+    fn new(grid: Link<GridBody<T>>, g: &GridBody<T>) -> Self {
+        let (grid_state, grid_live) = grid.slot_state();
+        AccessorBody {
+            prefix: oxvdb_accessor_prefix {
+                leaf_origin: NO_LEAF,
+                writable: 0,
+                values: std::ptr::null_mut(),
+                value_mask: std::ptr::null_mut(),
+                epoch: g.epoch,
+                // SAFETY: a field projection of the live grid body (no reference made, so
+                // the pointer keeps the body's permissions for the inline writes).
+                grid_epoch: unsafe { &raw mut (*grid.body_ptr()).epoch },
+                grid_state,
+                grid_live,
+            },
+            grid,
+            cached: Cached::default(),
+        }
+    }
+
+    /// Empties the cache if the grid's tree changed since it was filled (`epoch` is the
+    /// grid's).
+    #[inline(always)]
+    fn sync(&mut self, epoch: u64) {
+        if self.prefix.epoch != epoch {
+            self.cached.forget();
+            self.prefix.epoch = epoch;
+        }
+    }
+
+    /// Shows the cached leaf to the inline functions; `exclusive`: the call holds the
+    /// grid exclusively, so a leaf found for writing may be written in place until the
+    /// next call. Nothing in it can fail or panic.
+    #[inline(always)]
+    fn publish(&mut self, exclusive: bool) {
+        let p = &mut self.prefix;
+        match self.cached.cache.below().below().cached() {
+            Some((origin, leaf)) => {
+                // SAFETY: the cached leaf is alive (as in `Cached::probe_cache`).
+                let (buffer, mask) = unsafe { Leaf3::<T>::raw_parts(leaf) };
+                p.leaf_origin = origin.into();
+                p.values = T::leaf_values_raw(buffer, mask).cast();
+                p.value_mask = mask;
+                p.writable = u32::from(exclusive && self.cached.writable);
+            }
+            None => {
+                p.leaf_origin = NO_LEAF;
+                p.writable = 0;
+            }
+        }
+    }
+
+    /// `f` on the grid, shared, with the cache synchronised to it; the cache is shown to
+    /// the inline functions afterwards.
     ///
     /// # Safety
     /// The header's rules: the grid is not freed or written concurrently.
     #[inline(always)]
-    unsafe fn read(&mut self) -> Result<(&GridBody<T>, &mut Cached<T>), Error> {
+    unsafe fn read<'g, R>(
+        &mut self,
+        f: impl FnOnce(&'g GridBody<T>, &mut Cached<T>) -> R,
+    ) -> Result<R, Error>
+    where
+        T: 'g,
+    {
         // SAFETY: forwarded from the caller.
         let g = unsafe { self.grid.body()? };
-        self.cached.sync(g.epoch);
-        Ok((g, &mut self.cached))
+        self.sync(g.epoch);
+        let r = f(g, &mut self.cached);
+        self.publish(false);
+        Ok(r)
     }
 
     /// The grid, if it is alive, with the cache synchronised to it, and the value and
@@ -260,20 +357,30 @@ impl<T: CValue> AccessorBody<T> {
     {
         // SAFETY: forwarded from the caller.
         let g = unsafe { self.grid.live_body()? };
-        self.cached.sync(g.epoch);
-        Some((g, self.cached.probe_cache(xyz)))
+        self.sync(g.epoch);
+        let hit = self.cached.probe_cache(xyz);
+        self.publish(false);
+        Some((g, hit))
     }
 
-    /// The grid, exclusive, with the cache synchronised to it.
+    /// `f` on the grid, exclusive, with the cache synchronised to it; the accessor then
+    /// takes the grid's new epoch (its own change keeps its cache) and shows the cache to
+    /// the inline functions.
     ///
     /// # Safety
     /// The header's rules: nothing else uses the grid during the call.
     #[inline(always)]
-    unsafe fn write(&mut self) -> Result<(MutGuard<'_, GridBody<T>>, &mut Cached<T>), Error> {
+    unsafe fn write<R>(
+        &mut self,
+        f: impl FnOnce(&mut GridBody<T>, &mut Cached<T>) -> R,
+    ) -> Result<R, Error> {
         // SAFETY: forwarded from the caller.
-        let g = unsafe { self.grid.body_mut()? };
-        self.cached.sync(g.epoch);
-        Ok((g, &mut self.cached))
+        let mut g: MutGuard<'_, GridBody<T>> = unsafe { self.grid.body_mut()? };
+        self.sync(g.epoch);
+        let r = f(&mut g, &mut self.cached);
+        self.prefix.epoch = g.epoch;
+        self.publish(true);
+        Ok(r)
     }
 }
 
@@ -292,6 +399,7 @@ macro_rules! accessor_api {
         impl super::handle::Kind for [<oxvdb_accessor_ $s>] {
             type Body = AccessorBody<$t>;
             const TAG: u32 = super::handle::tag(super::handle::ACCESSOR, <$t as CValue>::INDEX);
+            const LAYOUT: u16 = PREFIX_VERSION;
         }
 
         /// Makes an accessor of `grid`. It reads and writes `grid` until freed; if the grid
@@ -312,9 +420,7 @@ macro_rules! accessor_api {
                 let (g, out) = unsafe {
                     (super::handle::body_ref(grid.cast_const(), "grid")?, Out::new(accessor_out, "accessor_out")?)
                 };
-                let mut cached = Cached::<$t>::default();
-                cached.sync(g.epoch);
-                out.write(new_handle(AccessorBody { grid: Link::new(grid.cast_const()), cached }));
+                out.write(new_handle(AccessorBody::new(Link::new(grid.cast_const()), g)));
                 Ok(())
             })
         }
@@ -357,7 +463,7 @@ macro_rules! accessor_api {
                             return OXVDB_STATUS_OK;
                         }
                         // SAFETY: as above.
-                        Some((g, None)) => return unsafe { [<accessor_ $s _get_miss_full>](&mut a.cached, g, xyz, value_out) },
+                        Some((g, None)) => return unsafe { [<accessor_ $s _get_miss_full>](a, g, xyz, value_out) },
                         None => {}
                     }
                 }
@@ -367,22 +473,23 @@ macro_rules! accessor_api {
         }
 
         /// `_get` after its fast path found no cached node holding `xyz`: a walk from the
-        /// root of `g`, the grid the fast path checked and synchronised `c` to, which
+        /// root of `g`, the grid the fast path checked and synchronised `a` to, which
         /// refills the cache. Not cold: scattered lookups take it every time. A read only
-        /// records nodes, one per level, so a panic (none is known) leaves `c` consistent
+        /// records nodes, one per level, so a panic (none is known) leaves `a` consistent
         /// and the accessor need not be poisoned.
         ///
         /// # Safety
         /// As for `_get`; `value_out` is not NULL.
         #[inline(never)]
         unsafe fn [<accessor_ $s _get_miss_full>](
-            c: &mut Cached<$t>,
+            a: &mut AccessorBody<$t>,
             g: &GridBody<$t>,
             xyz: oxvdb_coord,
             value_out: *mut $v,
         ) -> oxvdb_status {
             boundary(|| {
-                let (v, on) = c.probe_from_root(g.grid.tree.root(), xyz.into());
+                let (v, on) = a.cached.probe_from_root(g.grid.tree.root(), xyz.into());
+                a.publish(false);
                 // SAFETY: non-NULL and valid for writes (header rule 1).
                 unsafe { value_out.write(v.to_c(on)) };
                 Ok(())
@@ -404,8 +511,7 @@ macro_rules! accessor_api {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let (mut a, out) = unsafe { (body_mut(accessor, "accessor")?, Out::new(value_out, "value_out")?) };
                 // SAFETY: header rule 2: the grid is only read meanwhile.
-                let (g, c) = unsafe { a.read()? };
-                let (v, on) = c.probe(g.grid.tree.root(), xyz.into());
+                let (v, on) = unsafe { a.read(|g, c| c.probe(g.grid.tree.root(), xyz.into()))? };
                 out.write(v.to_c(on));
                 Ok(())
             })
@@ -428,8 +534,7 @@ macro_rules! accessor_api {
                     (body_mut(accessor, "accessor")?, Out::new(value_out, "value_out")?, Out::new(active_out, "active_out")?)
                 };
                 // SAFETY: header rule 2: the grid is only read meanwhile.
-                let (g, c) = unsafe { a.read()? };
-                let (v, on) = c.probe(g.grid.tree.root(), xyz.into());
+                let (v, on) = unsafe { a.read(|g, c| c.probe(g.grid.tree.root(), xyz.into()))? };
                 out.write(v.to_c(on));
                 active.write(on);
                 Ok(())
@@ -450,8 +555,7 @@ macro_rules! accessor_api {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let (mut a, out) = unsafe { (body_mut(accessor, "accessor")?, Out::new(active_out, "active_out")?) };
                 // SAFETY: header rule 2: the grid is only read meanwhile.
-                let (g, c) = unsafe { a.read()? };
-                out.write(c.probe(g.grid.tree.root(), xyz.into()).1);
+                out.write(unsafe { a.read(|g, c| c.probe(g.grid.tree.root(), xyz.into()).1)? });
                 Ok(())
             })
         }
@@ -469,10 +573,9 @@ macro_rules! accessor_api {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut a = unsafe { body_mut(accessor, "accessor")? };
-                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
-                let (mut g, c) = unsafe { a.write()? };
                 let value = <$t>::from_c(value);
-                c.modify(&mut g, xyz.into(), |v, on| (*v, *on) = (value, true));
+                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
+                unsafe { a.write(|g, c| c.modify(g, xyz.into(), |v, on| (*v, *on) = (value, true)))? };
                 Ok(())
             })
         }
@@ -490,8 +593,7 @@ macro_rules! accessor_api {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut a = unsafe { body_mut(accessor, "accessor")? };
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
-                let (mut g, c) = unsafe { a.write()? };
-                c.modify(&mut g, xyz.into(), |_, on| *on = false);
+                unsafe { a.write(|g, c| c.modify(g, xyz.into(), |_, on| *on = false))? };
                 Ok(())
             })
         }
@@ -510,10 +612,9 @@ macro_rules! accessor_api {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut a = unsafe { body_mut(accessor, "accessor")? };
-                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
-                let (mut g, c) = unsafe { a.write()? };
                 let value = <$t>::from_c(value);
-                c.modify(&mut g, xyz.into(), |v, _| *v = value);
+                // SAFETY: header rule 2: nothing else uses the grid meanwhile.
+                unsafe { a.write(|g, c| c.modify(g, xyz.into(), |v, _| *v = value))? };
                 Ok(())
             })
         }
@@ -533,8 +634,7 @@ macro_rules! accessor_api {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut a = unsafe { body_mut(accessor, "accessor")? };
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
-                let (mut g, c) = unsafe { a.write()? };
-                c.modify(&mut g, xyz.into(), |_, on| *on = active);
+                unsafe { a.write(|g, c| c.modify(g, xyz.into(), |_, on| *on = active))? };
                 Ok(())
             })
         }
@@ -559,8 +659,7 @@ macro_rules! accessor_api {
                     (body_mut(accessor, "accessor")?, Out::new(leaf_out, "leaf_out")?, Out::new(found_out, "found_out")?)
                 };
                 // SAFETY: header rule 2: the grid is only read meanwhile.
-                let (g, c) = unsafe { a.read()? };
-                let leaf = c.probe_leaf(g.grid.tree.root(), xyz.into());
+                let leaf = unsafe { a.read(|g, c| c.probe_leaf(g.grid.tree.root(), xyz.into()))? };
                 found.write(leaf.is_some());
                 if let Some(leaf) = leaf {
                     out.write(leaf.into());
@@ -587,8 +686,7 @@ macro_rules! accessor_api {
                     (body_mut(accessor, "accessor")?, slice(coords, n, "coords")?, slice_out(values_out, n, "values_out")?)
                 };
                 // SAFETY: header rule 2: the grid is only read meanwhile.
-                let (g, c) = unsafe { a.read()? };
-                c.get_batch(g.grid.tree.root(), coords, out);
+                unsafe { a.read(|g, c| c.get_batch(g.grid.tree.root(), coords, out))? };
                 Ok(())
             })
         }
@@ -615,8 +713,7 @@ macro_rules! accessor_api {
                     (body_mut(accessor, "accessor")?, slice(offsets, n, "offsets")?, slice_out(values_out, n, "values_out")?)
                 };
                 // SAFETY: header rule 2: the grid is only read meanwhile.
-                let (g, c) = unsafe { a.read()? };
-                c.get_stencil(g.grid.tree.root(), center.into(), offsets, out);
+                unsafe { a.read(|g, c| c.get_stencil(g.grid.tree.root(), center.into(), offsets, out))? };
                 Ok(())
             })
         }
@@ -639,8 +736,7 @@ macro_rules! accessor_api {
                     (body_mut(accessor, "accessor")?, slice(coords, n, "coords")?, slice(values, n, "values")?)
                 };
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
-                let (mut g, c) = unsafe { a.write()? };
-                c.set_batch(&mut g, coords, values);
+                unsafe { a.write(|g, c| c.set_batch(g, coords, values))? };
                 Ok(())
             })
         }
@@ -660,16 +756,17 @@ macro_rules! accessor_api {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let (mut a, coords) = unsafe { (body_mut(accessor, "accessor")?, slice(coords, n, "coords")?) };
                 // SAFETY: header rule 2: nothing else uses the grid meanwhile.
-                let (mut g, c) = unsafe { a.write()? };
-                c.set_off_batch(&mut g, coords);
+                unsafe { a.write(|g, c| c.set_off_batch(g, coords))? };
                 Ok(())
             })
         }
 
         /// Forgets the cached nodes (never needed for correctness: changes made other
-        /// than through this accessor are detected).
+        /// than through this accessor are detected). Fails with OXVDB_STATUS_FREED_HANDLE
+        /// once the grid is freed, as every other call on the accessor does.
         ///
-        /// Ownership: borrows `accessor` for the call. Threads: the accessor's thread.
+        /// Ownership: borrows `accessor` for the call. Threads: reads the grid; the
+        /// accessor's thread only.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn [<oxvdb_accessor_ $s _clear>](
             accessor: *mut [<oxvdb_accessor_ $s>],
@@ -677,7 +774,8 @@ macro_rules! accessor_api {
             boundary(|| {
                 // SAFETY: header rules 1 and 2: valid pointers, handles checked.
                 let mut a = unsafe { body_mut(accessor, "accessor")? };
-                a.cached.forget();
+                // SAFETY: header rule 2: the grid is only read meanwhile.
+                unsafe { a.read(|_, c| c.forget())? };
                 Ok(())
             })
         }

@@ -1,5 +1,5 @@
-//! Tests of the C layer from Rust: the boundary rule, handle checks, poisoning and the
-//! accessor's epoch check. The C and C++ programs in capi-tests/ test the installed
+//! Tests of the C layer from Rust: the boundary rule, handle checks and reuse, poisoning,
+//! the accessor's epoch check and its public prefix. The C and C++ programs in capi-tests/ test the installed
 //! library end to end.
 
 use std::ffi::CStr;
@@ -9,7 +9,7 @@ use super::accessor::*;
 use super::boundary::boundary;
 use super::error::*;
 use super::grid::*;
-use super::handle::body_mut;
+use super::handle::{ACCESSOR, ADDRESS_BITS, body_mut, oxvdb_handle_slot, tag};
 use super::iter::*;
 use super::leaf_cursor::*;
 use super::types::*;
@@ -177,11 +177,12 @@ fn handle_checks() {
         );
         assert_eq!(oxvdb_grid_f64_free(d), OXVDB_STATUS_OK);
         assert_eq!(oxvdb_grid_f64_free(d), OXVDB_STATUS_FREED_HANDLE);
+        // Freed whatever type is expected (tests on other threads may reuse the slot).
         assert_eq!(
             oxvdb_grid_f32_leaf_count(d.cast(), &mut n),
-            OXVDB_STATUS_WRONG_HANDLE_TYPE
+            OXVDB_STATUS_FREED_HANDLE
         );
-        assert!(last_error().contains("got a freed oxvdb_grid_f64"));
+        assert!(last_error().contains("freed"));
         assert_eq!(oxvdb_grid_f32_free(ptr::null_mut()), OXVDB_STATUS_OK);
         assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
         assert_eq!(
@@ -476,4 +477,185 @@ fn fast_paths_agree_with_the_full_paths() {
         }
         assert_eq!(oxvdb_accessor_f32_free(acc), OXVDB_STATUS_OK);
     }
+}
+
+/// The header's layout macros agree with the library's.
+#[test]
+fn header_layout_matches_the_library() {
+    let header = include_str!("../../include/oxvdb.h");
+    for line in [
+        format!("#define OXVDB_ACCESSOR_PREFIX_VERSION {PREFIX_VERSION}\n"),
+        format!("#define OXVDB_HANDLE_ADDRESS_BITS {ADDRESS_BITS}\n"),
+        format!("#define OXVDB_ACCESSOR_TAG {:#X}u\n", tag(ACCESSOR, 0)),
+    ] {
+        assert!(
+            header.contains(&line),
+            "header lacks {line:?}: update cbindgen.toml"
+        );
+    }
+}
+
+/// The prefix of accessor `a` as the header's `oxvdb_accessor_prefix_of` finds it: through
+/// the slot, if the slot's state is that of a live accessor of type `index`.
+///
+/// # Safety
+/// `a` is a handle of this library.
+unsafe fn prefix_of<'a>(
+    a: *mut oxvdb_accessor_f32,
+    index: u32,
+) -> Option<&'a mut oxvdb_accessor_prefix> {
+    let slot = a
+        .map_addr(|h| h & ((1 << ADDRESS_BITS) - 1))
+        .cast::<oxvdb_handle_slot>();
+    let live = u64::from(PREFIX_VERSION) << 48
+        | ((a.addr() >> ADDRESS_BITS) as u64) << 32
+        | u64::from(tag(ACCESSOR, index));
+    // SAFETY: slots are never freed; the body of a live accessor starts with its prefix.
+    unsafe { ((*slot).state == live).then(|| &mut *(*slot).body.cast::<oxvdb_accessor_prefix>()) }
+}
+
+/// The offset of `xyz` in the prefix's leaf if the header's inline functions would serve it
+/// (the leaf holds it, the grid is live and unchanged).
+///
+/// # Safety
+/// `p` is the prefix of a live accessor.
+unsafe fn prefix_voxel(p: &oxvdb_accessor_prefix, xyz: oxvdb_coord) -> Option<usize> {
+    let o = p.leaf_origin;
+    // SAFETY: the grid's slot is never freed; its body is read only while it is live.
+    let fresh = unsafe { *p.grid_state == p.grid_live && *p.grid_epoch == p.epoch };
+    ((xyz.x & !7, xyz.y & !7, xyz.z & !7) == (o.x, o.y, o.z) && fresh)
+        .then_some(((xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7)) as usize)
+}
+
+/// What the header's inline functions do, done from Rust so that Miri checks that the
+/// prefix's pointers may be read and written as they do: hits, writes in place with their
+/// epoch bump, a write through another accessor, a freed grid and a stale accessor whose
+/// slot holds a new one.
+#[test]
+fn prefix_serves_what_the_inline_functions_do() {
+    let g = new_grid(-1.0);
+    // SAFETY: live handles and valid pointers throughout; each freed once; one thread.
+    unsafe {
+        let (mut a, mut b) = (ptr::null_mut(), ptr::null_mut());
+        assert_eq!(oxvdb_accessor_f32_new(g, &mut a), OXVDB_STATUS_OK);
+        assert_eq!(oxvdb_accessor_f32_new(g, &mut b), OXVDB_STATUS_OK);
+        assert!(prefix_of(a, 1).is_none() && prefix_of(g.cast(), 0).is_none());
+        let p = prefix_of(a, 0).expect("a live accessor's prefix");
+        assert!(prefix_voxel(p, c(1, 2, 3)).is_none());
+        assert_eq!(oxvdb_accessor_f32_set(a, c(1, 2, 3), 5.0), OXVDB_STATUS_OK);
+        assert_eq!(p.writable, 1);
+        // An inline write: the value, the mask bit and the epoch.
+        let i = prefix_voxel(p, c(1, 2, 4)).expect("a hit");
+        *p.values.cast::<f32>().add(i) = 6.0;
+        *p.value_mask.add(i >> 6) |= 1 << (i & 63);
+        *p.grid_epoch += 1;
+        p.epoch = *p.grid_epoch;
+        // The library's calls see it and keep the cache.
+        assert_eq!(get(a, c(1, 2, 4)), 6.0);
+        assert_eq!(get(b, c(1, 2, 4)), 6.0);
+        let i = prefix_voxel(p, c(1, 2, 3)).expect("a hit after the accessor's own read");
+        assert_eq!(*p.values.cast::<f32>().add(i), 5.0);
+        assert_eq!(p.writable, 0);
+        // A write through another accessor: the prefix no longer answers, the call does.
+        assert_eq!(oxvdb_accessor_f32_set(b, c(1, 2, 3), 7.0), OXVDB_STATUS_OK);
+        assert!(prefix_voxel(p, c(1, 2, 3)).is_none());
+        assert_eq!(get(a, c(1, 2, 3)), 7.0);
+        let i = prefix_voxel(p, c(1, 2, 3)).expect("a hit again");
+        assert_eq!(*p.values.cast::<f32>().add(i), 7.0);
+        // A freed grid: no answer, and every call (clear too) fails.
+        assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+        assert!(prefix_voxel(p, c(1, 2, 3)).is_none());
+        assert_eq!(oxvdb_accessor_f32_clear(a), OXVDB_STATUS_FREED_HANDLE);
+        // A freed accessor: its slot refuses it, also once another handle reuses it.
+        assert_eq!(oxvdb_accessor_f32_free(a), OXVDB_STATUS_OK);
+        assert!(prefix_of(a, 0).is_none());
+        let g2 = new_grid(0.0);
+        let mut a2 = ptr::null_mut();
+        assert_eq!(oxvdb_accessor_f32_new(g2, &mut a2), OXVDB_STATUS_OK);
+        assert_ne!(a2, a);
+        assert!(prefix_of(a, 0).is_none());
+        let mut v = 0.0;
+        assert_eq!(
+            oxvdb_accessor_f32_get(a, c(0, 0, 0), &mut v),
+            OXVDB_STATUS_FREED_HANDLE
+        );
+        assert_eq!(oxvdb_accessor_f32_free(a), OXVDB_STATUS_FREED_HANDLE);
+        assert_eq!(get(a2, c(0, 0, 0)), 0.0);
+        for h in [a2, b] {
+            assert_eq!(oxvdb_accessor_f32_free(h), OXVDB_STATUS_OK);
+        }
+        assert_eq!(oxvdb_grid_f32_free(g2), OXVDB_STATUS_OK);
+    }
+}
+
+/// A handle sent to another thread.
+#[derive(Clone, Copy)]
+struct Shared(*mut oxvdb_accessor_f32);
+// SAFETY: handles may move between threads (the header's rule 3).
+unsafe impl Send for Shared {}
+
+/// Freed slots are reused under a new generation: a stale handle, and an accessor's link
+/// to a freed grid, fail with FREED_HANDLE whoever holds the slot now, and two frees of
+/// one handle racing on two threads free it once.
+#[test]
+fn slots_are_reused_under_a_new_generation() {
+    let handles: Vec<usize> = (0..if cfg!(miri) { 8 } else { 64 })
+        .map(|_| {
+            let g = new_grid(0.0);
+            let mut a = ptr::null_mut();
+            // SAFETY: a live grid, valid pointers; the handles are freed once.
+            unsafe {
+                assert_eq!(oxvdb_accessor_f32_new(g, &mut a), OXVDB_STATUS_OK);
+                assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+                // The grid's slot is reused now or soon; the link sees the generation.
+                let g2 = new_grid(1.0);
+                let mut v = 0.0;
+                assert_eq!(
+                    oxvdb_accessor_f32_get(a, c(0, 0, 0), &mut v),
+                    OXVDB_STATUS_FREED_HANDLE
+                );
+                assert_eq!(oxvdb_grid_f32_free(g2), OXVDB_STATUS_OK);
+                assert_eq!(oxvdb_accessor_f32_free(a), OXVDB_STATUS_OK);
+            }
+            a.addr()
+        })
+        .collect();
+    // Slots were reused (each iteration frees what it made): far fewer slots than handles.
+    let mut slots: Vec<usize> = handles
+        .iter()
+        .map(|h| h & ((1 << ADDRESS_BITS) - 1))
+        .collect();
+    slots.sort_unstable();
+    slots.dedup();
+    assert!(
+        slots.len() < handles.len() / 2,
+        "{} slots for {} handles",
+        slots.len(),
+        handles.len()
+    );
+    let g = new_grid(0.0);
+    for _ in 0..if cfg!(miri) { 2 } else { 50 } {
+        let mut a = ptr::null_mut();
+        // SAFETY: a live grid, valid pointers.
+        let status = unsafe { oxvdb_accessor_f32_new(g, &mut a) };
+        assert_eq!(status, OXVDB_STATUS_OK);
+        let a = Shared(a);
+        let statuses: Vec<oxvdb_status> = std::thread::scope(|s| {
+            let frees: Vec<_> = (0..2)
+                .map(|_| {
+                    s.spawn(move || {
+                        let a = a;
+                        // SAFETY: a handle of this library; only frees race on it.
+                        unsafe { oxvdb_accessor_f32_free(a.0) }
+                    })
+                })
+                .collect();
+            frees.into_iter().map(|t| t.join().unwrap()).collect()
+        });
+        let mut statuses = statuses;
+        statuses.sort_unstable_by_key(|s| *s as u32);
+        assert_eq!(statuses, [OXVDB_STATUS_OK, OXVDB_STATUS_FREED_HANDLE]);
+    }
+    // SAFETY: a live grid.
+    assert_eq!(unsafe { oxvdb_grid_f32_free(g) }, OXVDB_STATUS_OK);
 }

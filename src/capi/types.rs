@@ -155,6 +155,15 @@ pub(crate) trait CValue: crate::tree::Value {
     fn from_c(c: Self::C) -> Self;
     /// The start of a leaf's values as exposed to C: 512 elements, or 8 bit words.
     fn leaf_values(leaf: &Leaf3<Self>) -> *const Self::Elem;
+    /// [`CValue::leaf_values`] from the raw parts of a leaf (`Leaf3::raw_parts`), keeping
+    /// their permissions: the value buffer, except for mask leaves, whose values are the
+    /// mask words.
+    fn leaf_values_raw(
+        buffer: *mut <Self as crate::tree::Value>::Buffer<512, 8>,
+        _mask: *mut u64,
+    ) -> *mut Self::Elem {
+        buffer.cast()
+    }
 }
 
 macro_rules! plain_value {
@@ -235,6 +244,9 @@ impl CValue for ValueMask {
     }
     fn leaf_values(leaf: &Leaf3<ValueMask>) -> *const u64 {
         leaf.value_mask().words().as_ptr()
+    }
+    fn leaf_values_raw(_buffer: *mut [ValueMask; 512], mask: *mut u64) -> *mut u64 {
+        mask
     }
 }
 

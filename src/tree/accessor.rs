@@ -149,6 +149,19 @@ impl<N: Node, B> Level<N, B> {
     pub(crate) fn below_mut(&mut self) -> &mut B {
         &mut self.below
     }
+
+    /// The cache of the levels below, shared.
+    #[inline(always)]
+    pub(crate) fn below(&self) -> &B {
+        &self.below
+    }
+
+    /// The cached node's origin and pointer, if one is recorded (the C API shows its
+    /// cached leaf to the header's inline functions).
+    #[inline(always)]
+    pub(crate) fn cached(&self) -> Option<(Coord, NonNull<N>)> {
+        (self.key != Coord::splat(1)).then_some((self.key, self.node))
+    }
 }
 
 impl<N: Node> CacheChain for Level<N, N::Below> {

@@ -1,5 +1,7 @@
 //! Leaf nodes: a dense `(1 << LOG2)^3` block of voxel values and their `value_mask`.
 
+use std::ptr::NonNull;
+
 use crate::math::{Coord, CoordBBox};
 
 use super::accessor::CacheEnd;
@@ -41,6 +43,19 @@ impl<T: Value, const LOG2: u32, const SIZE: usize, const WORDS: usize>
     #[inline]
     pub fn value_mask_mut(&mut self) -> &mut Mask<WORDS> {
         &mut self.value_mask
+    }
+
+    /// The value buffer and the value mask's words of the leaf at `leaf`, made without a
+    /// reference, so that they keep `leaf`'s permissions (the C API's inline functions
+    /// read, and for a leaf found for writing write, through them).
+    ///
+    /// # Safety
+    /// `leaf` points to a live leaf.
+    pub(crate) unsafe fn raw_parts(leaf: NonNull<Self>) -> (*mut T::Buffer<SIZE, WORDS>, *mut u64) {
+        let p = leaf.as_ptr();
+        // SAFETY: field projections of a pointer to a live leaf (the caller's guarantee);
+        // no reference is made. `Mask` is a transparent `[u64; WORDS]`.
+        unsafe { (&raw mut (*p).buffer, (&raw mut (*p).value_mask).cast()) }
     }
 
     /// The value buffer.
