@@ -94,6 +94,32 @@ int main(void) {
     float v;
     t0 = now();
     for (sum = 0, i = 0; i < ncoords; i++) {
+      oxvdb_accessor_f32_get_inline(acc, coords[i], &v);
+      sum += v;
+    }
+    sink = sum;
+    best = fmin(best, now() - t0);
+  }
+  report("accessor get_inline (header), per voxel", best, ncoords);
+
+  for (best = 1e9, r = 0; r < REPEAT; r++) {
+    t0 = now();
+    for (i = 0; i < ncoords; i++) oxvdb_accessor_f32_set(acc, coords[i], values[i]);
+    best = fmin(best, now() - t0);
+  }
+  report("accessor set again, one call per voxel", best, ncoords);
+
+  for (best = 1e9, r = 0; r < REPEAT; r++) {
+    t0 = now();
+    for (i = 0; i < ncoords; i++) oxvdb_accessor_f32_set_inline(acc, coords[i], values[i]);
+    best = fmin(best, now() - t0);
+  }
+  report("accessor set_inline (header) again, per voxel", best, ncoords);
+
+  for (best = 1e9, r = 0; r < REPEAT; r++) {
+    float v;
+    t0 = now();
+    for (sum = 0, i = 0; i < ncoords; i++) {
       oxvdb_grid_f32_get(grid, coords[i], &v);
       sum += v;
     }
