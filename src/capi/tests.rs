@@ -659,3 +659,52 @@ fn slots_are_reused_under_a_new_generation() {
     // SAFETY: a live grid.
     assert_eq!(unsafe { oxvdb_grid_f32_free(g) }, OXVDB_STATUS_OK);
 }
+
+/// A poisoned grid or accessor: the prefix no longer answers (the slots' states carry
+/// the poison bit), and the calls report POISONED.
+#[test]
+fn poison_stops_the_prefix() {
+    let g = new_grid(0.0);
+    let (mut a, mut b) = (ptr::null_mut(), ptr::null_mut());
+    // SAFETY: live handles and valid pointers throughout; one thread; each freed once.
+    unsafe {
+        assert_eq!(oxvdb_accessor_f32_new(g, &mut a), OXVDB_STATUS_OK);
+        assert_eq!(oxvdb_accessor_f32_new(g, &mut b), OXVDB_STATUS_OK);
+        for acc in [a, b] {
+            assert_eq!(
+                oxvdb_accessor_f32_set(acc, c(1, 1, 1), 2.0),
+                OXVDB_STATUS_OK
+            );
+        }
+        assert!(prefix_voxel(prefix_of(b, 0).unwrap(), c(1, 1, 2)).is_some());
+        // A panic while `a` is borrowed for writing poisons `a` only.
+        let status: oxvdb_status = boundary(|| {
+            let _body = body_mut(a, "accessor")?;
+            panic!("injected failure");
+        });
+        assert_eq!(status, OXVDB_STATUS_PANIC);
+        assert!(prefix_of(a, 0).is_none());
+        let mut v = 0.0;
+        assert_eq!(
+            oxvdb_accessor_f32_get(a, c(1, 1, 1), &mut v),
+            OXVDB_STATUS_POISONED
+        );
+        let p = prefix_of(b, 0).unwrap();
+        assert!(prefix_voxel(p, c(1, 1, 2)).is_some());
+        // A panic while the grid is borrowed for writing poisons the grid.
+        let status: oxvdb_status = boundary(|| {
+            let _body = body_mut(g, "grid")?;
+            panic!("injected failure");
+        });
+        assert_eq!(status, OXVDB_STATUS_PANIC);
+        assert!(prefix_voxel(p, c(1, 1, 2)).is_none());
+        assert_eq!(
+            oxvdb_accessor_f32_get(b, c(1, 1, 1), &mut v),
+            OXVDB_STATUS_POISONED
+        );
+        for acc in [a, b] {
+            assert_eq!(oxvdb_accessor_f32_free(acc), OXVDB_STATUS_OK);
+        }
+        assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
+    }
+}
