@@ -9124,20 +9124,30 @@ oxvdb_status oxvdb_grid_mask_topology_mask(oxvdb_grid_mask *a,
 #define OXVDB_HANDLE_ADDRESS_BITS 48
 #define OXVDB_ACCESSOR_TAG 0x4F580200u
 
+/** Casts in the inline functions: C++'s named casts in C++ (clean under -Wold-style-cast). */
+#ifdef __cplusplus
+#define OXVDB_PTR_CAST(T, e) reinterpret_cast<T>(e)
+#define OXVDB_INT_CAST(T, e) static_cast<T>(e)
+#else
+#define OXVDB_PTR_CAST(T, e) ((T)(e))
+#define OXVDB_INT_CAST(T, e) ((T)(e))
+#endif
+
 /**
  * The prefix of `accessor` if it is a live, unpoisoned accessor of value type `type`
  * (an oxvdb_value_type) made by a library of this layout version; NULL otherwise.
  */
 static inline oxvdb_accessor_prefix *oxvdb_accessor_prefix_of(const void *accessor, uint32_t type) {
-  uintptr_t h = (uintptr_t)accessor;
-  const oxvdb_handle_slot *slot =
-      (const oxvdb_handle_slot *)(h & (((uintptr_t)1 << OXVDB_HANDLE_ADDRESS_BITS) - 1));
-  uint64_t live = (uint64_t)OXVDB_ACCESSOR_PREFIX_VERSION << 48 |
-                  (uint64_t)(h >> OXVDB_HANDLE_ADDRESS_BITS) << 32 | OXVDB_ACCESSOR_TAG | type;
+  uintptr_t h = OXVDB_PTR_CAST(uintptr_t, accessor);
+  const oxvdb_handle_slot *slot = OXVDB_PTR_CAST(
+      const oxvdb_handle_slot *, h & ((OXVDB_INT_CAST(uintptr_t, 1) << OXVDB_HANDLE_ADDRESS_BITS) - 1));
+  uint64_t live = OXVDB_INT_CAST(uint64_t, OXVDB_ACCESSOR_PREFIX_VERSION) << 48 |
+                  OXVDB_INT_CAST(uint64_t, h >> OXVDB_HANDLE_ADDRESS_BITS) << 32 | OXVDB_ACCESSOR_TAG |
+                  type;
   if (slot == NULL || (h & 7) != 0 || slot->state != live) {
     return NULL;
   }
-  return (oxvdb_accessor_prefix *)slot->body;
+  return OXVDB_PTR_CAST(oxvdb_accessor_prefix *, slot->body);
 }
 
 /**
@@ -9159,7 +9169,7 @@ static inline oxvdb_status oxvdb_accessor_f32_get_inline(oxvdb_accessor_f32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = ((const float *)p->values)[i];
+    *value_out = OXVDB_PTR_CAST(const float *, p->values)[i];
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_f32_get(accessor, xyz, value_out);
@@ -9171,8 +9181,8 @@ static inline oxvdb_status oxvdb_accessor_f32_set_inline(oxvdb_accessor_f32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    ((float *)p->values)[i] = value;
-    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    OXVDB_PTR_CAST(float *, p->values)[i] = value;
+    p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9184,7 +9194,7 @@ static inline oxvdb_status oxvdb_accessor_f32_set_off_inline(oxvdb_accessor_f32 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9197,7 +9207,7 @@ static inline oxvdb_status oxvdb_accessor_f64_get_inline(oxvdb_accessor_f64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = ((const double *)p->values)[i];
+    *value_out = OXVDB_PTR_CAST(const double *, p->values)[i];
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_f64_get(accessor, xyz, value_out);
@@ -9209,8 +9219,8 @@ static inline oxvdb_status oxvdb_accessor_f64_set_inline(oxvdb_accessor_f64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    ((double *)p->values)[i] = value;
-    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    OXVDB_PTR_CAST(double *, p->values)[i] = value;
+    p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9222,7 +9232,7 @@ static inline oxvdb_status oxvdb_accessor_f64_set_off_inline(oxvdb_accessor_f64 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9235,7 +9245,7 @@ static inline oxvdb_status oxvdb_accessor_i32_get_inline(oxvdb_accessor_i32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = ((const int32_t *)p->values)[i];
+    *value_out = OXVDB_PTR_CAST(const int32_t *, p->values)[i];
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_i32_get(accessor, xyz, value_out);
@@ -9247,8 +9257,8 @@ static inline oxvdb_status oxvdb_accessor_i32_set_inline(oxvdb_accessor_i32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    ((int32_t *)p->values)[i] = value;
-    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    OXVDB_PTR_CAST(int32_t *, p->values)[i] = value;
+    p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9260,7 +9270,7 @@ static inline oxvdb_status oxvdb_accessor_i32_set_off_inline(oxvdb_accessor_i32 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9273,7 +9283,7 @@ static inline oxvdb_status oxvdb_accessor_i64_get_inline(oxvdb_accessor_i64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = ((const int64_t *)p->values)[i];
+    *value_out = OXVDB_PTR_CAST(const int64_t *, p->values)[i];
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_i64_get(accessor, xyz, value_out);
@@ -9285,8 +9295,8 @@ static inline oxvdb_status oxvdb_accessor_i64_set_inline(oxvdb_accessor_i64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    ((int64_t *)p->values)[i] = value;
-    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    OXVDB_PTR_CAST(int64_t *, p->values)[i] = value;
+    p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9298,7 +9308,7 @@ static inline oxvdb_status oxvdb_accessor_i64_set_off_inline(oxvdb_accessor_i64 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9311,7 +9321,7 @@ static inline oxvdb_status oxvdb_accessor_bool_get_inline(oxvdb_accessor_bool *a
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = (((const uint64_t *)p->values)[i >> 6] >> (i & 63) & 1) != 0;
+    *value_out = (OXVDB_PTR_CAST(const uint64_t *, p->values)[i >> 6] >> (i & 63) & 1) != 0;
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_bool_get(accessor, xyz, value_out);
@@ -9324,11 +9334,11 @@ static inline oxvdb_status oxvdb_accessor_bool_set_inline(oxvdb_accessor_bool *a
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
     if (value) {
-      ((uint64_t *)p->values)[i >> 6] |= (uint64_t)1 << (i & 63);
+      OXVDB_PTR_CAST(uint64_t *, p->values)[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     } else {
-      ((uint64_t *)p->values)[i >> 6] &= ~((uint64_t)1 << (i & 63));
+      OXVDB_PTR_CAST(uint64_t *, p->values)[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     }
-    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9340,7 +9350,7 @@ static inline oxvdb_status oxvdb_accessor_bool_set_off_inline(oxvdb_accessor_boo
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9353,7 +9363,7 @@ static inline oxvdb_status oxvdb_accessor_vec3f_get_inline(oxvdb_accessor_vec3f 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = ((const oxvdb_vec3f *)p->values)[i];
+    *value_out = OXVDB_PTR_CAST(const oxvdb_vec3f *, p->values)[i];
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_vec3f_get(accessor, xyz, value_out);
@@ -9365,8 +9375,8 @@ static inline oxvdb_status oxvdb_accessor_vec3f_set_inline(oxvdb_accessor_vec3f 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    ((oxvdb_vec3f *)p->values)[i] = value;
-    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    OXVDB_PTR_CAST(oxvdb_vec3f *, p->values)[i] = value;
+    p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9378,7 +9388,7 @@ static inline oxvdb_status oxvdb_accessor_vec3f_set_off_inline(oxvdb_accessor_ve
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9391,7 +9401,7 @@ static inline oxvdb_status oxvdb_accessor_mask_get_inline(oxvdb_accessor_mask *a
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = (((const uint64_t *)p->values)[i >> 6] >> (i & 63) & 1) != 0;
+    *value_out = (OXVDB_PTR_CAST(const uint64_t *, p->values)[i >> 6] >> (i & 63) & 1) != 0;
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_mask_get(accessor, xyz, value_out);
@@ -9404,7 +9414,7 @@ static inline oxvdb_status oxvdb_accessor_mask_set_inline(oxvdb_accessor_mask *a
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
     (void)value;
-    p->value_mask[i >> 6] |= (uint64_t)1 << (i & 63);
+    p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
@@ -9416,7 +9426,7 @@ static inline oxvdb_status oxvdb_accessor_mask_set_off_inline(oxvdb_accessor_mas
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
   int i;
   if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    p->value_mask[i >> 6] &= ~((uint64_t)1 << (i & 63));
+    p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
   }
