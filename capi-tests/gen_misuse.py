@@ -91,11 +91,7 @@ SKIP = {}
 
 # Known failures: (function pattern, misuse) -> reason. A listed case is expected to
 # fail; once it passes, test_misuse fails until the entry is removed.
-KNOWN = {
-    (r"oxvdb_accessor_\w+_clear", "PARENT_FREED"):
-        "known bug: _clear on an accessor whose grid was freed returns OK, not "
-        "FREED_HANDLE (issue 19, point 10); remove this entry once fixed",
-}
+KNOWN = {}
 
 
 def fail(msg):
