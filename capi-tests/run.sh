@@ -46,6 +46,11 @@ memcheck() {
     --show-leak-kinds=definite,indirect,possible \
     --errors-for-leak-kinds=definite,indirect,possible "$@"
 }
+# The threaded test's races under helgrind, at a small size (helgrind runs it about 100x
+# slower; make tsan runs the full size under ThreadSanitizer). Helgrind sees pthread and
+# glibc synchronisation but not Rust's atomics or std's futex locks: helgrind.supp lists
+# what that hides and why; nothing else is suppressed.
+helgrind() { valgrind -q --tool=helgrind --error-exitcode=98 --suppressions=helgrind.supp "$@"; }
 
 step symbols symbols
 step header_c99_cpp17 test -f "$B/header_c99.o" -a -f "$B/header_cpp17.o"
@@ -56,6 +61,7 @@ step test_tools_asan asan "$B/test_tools_asan"
 step test_cpp_asan asan "$B/test_cpp_asan"
 step test_api_valgrind memcheck "$B/test_api"
 step test_threads_valgrind memcheck "$B/test_threads"
+step test_threads_helgrind helgrind "$B/test_threads" 12
 step test_file_valgrind memcheck "$B/test_file" "$B"
 step test_tools_valgrind memcheck "$B/test_tools"
 step test_cpp_valgrind memcheck "$B/test_cpp"

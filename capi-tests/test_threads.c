@@ -1,6 +1,9 @@
 /* Many threads read one grid at once, each with its own accessor (the header's thread
  * rule 3), plus concurrent grid batch reads and a leaf cursor shared through _at.
- * Every value is checked against the analytic input it was built from. */
+ * Every value is checked against the analytic input it was built from.
+ * `test_threads [EXTENT]` checks the region [-EXTENT, EXTENT]^3 (default 34, at most
+ * MAX_EXTENT) around a sphere of radius EXTENT - 4: run.sh passes a small one under
+ * helgrind, which runs the program about 100 times slower. */
 #include <math.h>
 #include <pthread.h>
 #include <stdint.h>
@@ -8,13 +11,15 @@
 #include "check.h"
 
 #define THREADS 4
-#define RADIUS 30.0
 #define HALF_WIDTH 3.0
-#define EXTENT 34 /* checked region: [-EXTENT, EXTENT]^3 */
+#define MAX_EXTENT 60
+#define ROW_MAX (2 * MAX_EXTENT + 1)
 #define BOX_LO 1000
 #define BOX_HI 1127 /* a filled box of active tiles */
 #define TILE_VALUE 7.0f
 
+static int extent = 34; /* checked region: [-extent, extent]^3 */
+static double radius;
 static oxvdb_grid_f32 *grid;
 static oxvdb_leaf_cursor_f32 *cursor;
 static size_t leaf_total;
@@ -34,26 +39,33 @@ static float expected(int x, int y, int z, bool *on) {
     *on = true;
     return TILE_VALUE;
   }
-  d = sqrt((double)x * x + (double)y * y + (double)z * z) - RADIUS;
+  d = sqrt((double)x * x + (double)y * y + (double)z * z) - radius;
   *on = fabs(d) < HALF_WIDTH;
   return *on ? (float)d : 0.0f;
 }
 
-static void build(void) {
+/* Builds the grid; returns the number of leaves its active voxels outside the box
+ * (every one within the region) must fall in. */
+static size_t build(void) {
   enum { CAP = 4096 };
   static oxvdb_coord coords[CAP];
   static float values[CAP];
-  size_t n = 0;
+  /* Leaf (8^3) keys of the region, shifted to be non-negative. */
+  static bool leaf_seen[ROW_MAX / 8 + 2][ROW_MAX / 8 + 2][ROW_MAX / 8 + 2];
+  size_t n = 0, leaves = 0;
   int x, y, z;
   bool on;
   oxvdb_bbox box;
 
   OK(oxvdb_grid_f32_new(0.0f, &grid));
-  for (x = -EXTENT; x <= EXTENT; x++)
-    for (y = -EXTENT; y <= EXTENT; y++)
-      for (z = -EXTENT; z <= EXTENT; z++) {
+  for (x = -extent; x <= extent; x++)
+    for (y = -extent; y <= extent; y++)
+      for (z = -extent; z <= extent; z++) {
         float v = expected(x, y, z, &on);
+        bool *seen = &leaf_seen[(x + 64) / 8][(y + 64) / 8][(z + 64) / 8];
         if (!on) continue;
+        leaves += !*seen;
+        *seen = true;
         coords[n] = xyz(x, y, z);
         values[n++] = v;
         if (n == CAP) {
@@ -65,6 +77,7 @@ static void build(void) {
   box.min = xyz(BOX_LO, BOX_LO, BOX_LO);
   box.max = xyz(BOX_HI, BOX_HI, BOX_HI);
   OK(oxvdb_grid_f32_fill(grid, box, TILE_VALUE, true));
+  return leaves;
 }
 
 struct work {
@@ -78,8 +91,9 @@ struct work {
 static void *reader(void *arg) {
   struct work *w = (struct work *)arg;
   oxvdb_accessor_f32 *acc = NULL;
-  oxvdb_coord row[2 * EXTENT + 1];
-  float got[2 * EXTENT + 1];
+  oxvdb_coord row[ROW_MAX];
+  float got[ROW_MAX];
+  size_t len = (size_t)(2 * extent + 1);
   oxvdb_leaf_f32 leaf;
   int a, b, c, i;
   size_t l;
@@ -92,9 +106,9 @@ static void *reader(void *arg) {
   }
   /* Every voxel of the region through this thread's accessor, in a thread-specific
    * order (odd threads walk backwards along z-major rows). */
-  for (a = -EXTENT; a <= EXTENT; a++)
-    for (b = -EXTENT; b <= EXTENT; b++)
-      for (c = -EXTENT; c <= EXTENT; c++) {
+  for (a = -extent; a <= extent; a++)
+    for (b = -extent; b <= extent; b++)
+      for (c = -extent; c <= extent; c++) {
         int x = w->id % 2 ? -c : a, y = b, z = w->id % 2 ? -a : c;
         if (oxvdb_accessor_f32_probe(acc, xyz(x, y, z), &v, &on) != OXVDB_STATUS_OK) {
           w->failures++;
@@ -106,24 +120,24 @@ static void *reader(void *arg) {
       }
   /* Rows of the slabs x = id mod THREADS through batched grid reads, and the tile box
    * through the accessor's batch. */
-  for (a = -EXTENT + w->id; a <= EXTENT; a += THREADS)
-    for (b = -EXTENT; b <= EXTENT; b++) {
-      for (i = 0; i <= 2 * EXTENT; i++) row[i] = xyz(a, b, i - EXTENT);
-      if (oxvdb_grid_f32_get_batch(grid, row, 2 * EXTENT + 1, got) != OXVDB_STATUS_OK) {
+  for (a = -extent + w->id; a <= extent; a += THREADS)
+    for (b = -extent; b <= extent; b++) {
+      for (i = 0; i <= 2 * extent; i++) row[i] = xyz(a, b, i - extent);
+      if (oxvdb_grid_f32_get_batch(grid, row, len, got) != OXVDB_STATUS_OK) {
         w->failures++;
         continue;
       }
-      for (i = 0; i <= 2 * EXTENT; i++) {
-        want = expected(a, b, i - EXTENT, &want_on);
+      for (i = 0; i <= 2 * extent; i++) {
+        want = expected(a, b, i - extent, &want_on);
         w->failures += got[i] != want;
         w->checked++;
       }
-      for (i = 0; i <= 2 * EXTENT; i++) row[i] = xyz(BOX_LO + a + EXTENT, BOX_HI - b - EXTENT, BOX_LO + i);
-      if (oxvdb_accessor_f32_get_batch(acc, row, 2 * EXTENT + 1, got) != OXVDB_STATUS_OK) {
+      for (i = 0; i <= 2 * extent; i++) row[i] = xyz(BOX_LO + a + extent, BOX_HI - b - extent, BOX_LO + i);
+      if (oxvdb_accessor_f32_get_batch(acc, row, len, got) != OXVDB_STATUS_OK) {
         w->failures++;
         continue;
       }
-      for (i = 0; i <= 2 * EXTENT; i++) {
+      for (i = 0; i <= 2 * extent; i++) {
         w->failures += got[i] != TILE_VALUE;
         w->checked++;
       }
@@ -144,7 +158,7 @@ static void *reader(void *arg) {
   return NULL;
 }
 
-int main(void) {
+int main(int argc, char **argv) {
   pthread_t threads[THREADS];
   struct work work[THREADS];
   double sum = 0.0, serial_sum = 0.0;
@@ -152,11 +166,20 @@ int main(void) {
   oxvdb_leaf_f32 leaf;
   bool found;
   int t, i;
+  long side, slabs;
+  size_t leaves_want;
 
-  build();
+  if (argc > 1) extent = atoi(argv[1]);
+  if (extent < 8 || extent > MAX_EXTENT) {
+    fprintf(stderr, "usage: %s [EXTENT], 8 <= EXTENT <= %d\n", argv[0], MAX_EXTENT);
+    return 2;
+  }
+  radius = extent - 4.0;
+  side = 2 * extent + 1;
+  leaves_want = build();
   OK(oxvdb_leaf_cursor_f32_new(grid, &cursor));
   OK(oxvdb_leaf_cursor_f32_count(cursor, &leaf_total));
-  CHECK(leaf_total > 100);
+  CHECK(leaf_total == leaves_want);
   for (t = 0; t < THREADS; t++) {
     memset(&work[t], 0, sizeof work[t]);
     work[t].id = t;
@@ -165,7 +188,9 @@ int main(void) {
   for (t = 0; t < THREADS; t++) {
     CHECK(pthread_join(threads[t], NULL) == 0);
     CHECK(work[t].failures == 0);
-    CHECK(work[t].checked > 300000);
+    /* Every voxel of the region, then two rows per (slab, row) pair. */
+    slabs = (side - t + THREADS - 1) / THREADS;
+    CHECK(work[t].checked == side * side * side + slabs * side * 2 * side);
     sum += work[t].leaf_sum;
     active += work[t].leaf_active;
   }
@@ -182,7 +207,7 @@ int main(void) {
   CHECK(fabs(sum - serial_sum) < 1e-6 * (fabs(serial_sum) + 1.0));
   OK(oxvdb_leaf_cursor_f32_free(cursor));
   OK(oxvdb_grid_f32_free(grid));
-  printf("test_threads: %ld checks passed (%d threads, %lu leaves)\n", checks_passed, THREADS,
-         (unsigned long)leaf_total);
+  printf("test_threads: %ld checks passed (%d threads, extent %d, %lu leaves)\n", checks_passed,
+         THREADS, extent, (unsigned long)leaf_total);
   return 0;
 }
