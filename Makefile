@@ -73,3 +73,4 @@ rust-test:
 include mk/openvdb.mk
 include mk/io.mk
 include mk/tools.mk
+include mk/fuzz.mk

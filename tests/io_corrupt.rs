@@ -1,7 +1,7 @@
 //! Bad `.vdb` input gives a clear error, never a panic, a hang or a huge allocation:
 //! truncation, wrong magic and versions, hostile counts and offsets, bad compressed
-//! chunks, unknown grid types and maps, random corruption, and a replay of the fuzz
-//! target's corpus (`fuzz/corpus/reader`).
+//! chunks, unknown grid types and maps, random corruption. The fuzz target's inputs
+//! are replayed by tests/fuzz_corpus.rs.
 
 mod io_common;
 
@@ -355,19 +355,6 @@ fn random_corruption_never_panics() {
         start.elapsed().as_secs() < 120,
         "corrupt input must not be slow"
     );
-}
-
-#[test]
-fn fuzz_corpus_replays() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/reader");
-    let mut n = 0;
-    for entry in std::fs::read_dir(&dir).expect("fuzz/corpus/reader") {
-        let path = entry.unwrap().path();
-        let bytes = std::fs::read(&path).unwrap();
-        let _ = validate(&bytes);
-        n += 1;
-    }
-    assert!(n >= 5, "the seed corpus has {n} files");
 }
 
 /// Regenerates oxvdb's own seeds in `fuzz/corpus/reader` (the others come from
