@@ -25,9 +25,10 @@ all:
 release:
 	$(CARGO) build --release --lib
 
-# Every test: lint, Rust unit/property tests, the header check, the C API tests, then
-# the operation-by-operation comparison with Debian's OpenVDB and the .vdb round trips.
-test: lint rust-test header-check capi-test openvdb-test io-test tools-test
+# Every test: lint, Rust unit/property tests, a short fuzz campaign of the .vdb reader,
+# the header check, the C API tests, then the operation-by-operation comparison with
+# Debian's OpenVDB and the .vdb round trips.
+test: lint rust-test fuzz-smoke header-check capi-test openvdb-test io-test tools-test
 
 # Regenerates include/oxvdb.h from src/capi.
 header:
@@ -74,3 +75,4 @@ include mk/openvdb.mk
 include mk/io.mk
 include mk/tools.mk
 include mk/sanitize.mk
+include mk/fuzz.mk
