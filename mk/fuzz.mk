@@ -41,5 +41,6 @@ fuzz: fuzz-build
 		-max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
 		-artifact_prefix=$(FUZZ_WORK)/artifacts/ $(FUZZ_LIMITS) $(FUZZ_ARGS)
 
+# A fixed seed, so that CI's campaign mutates the same way on every run.
 fuzz-smoke:
-	$(MAKE) fuzz FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS)
+	$(MAKE) fuzz FUZZ_SECONDS=$(FUZZ_SMOKE_SECONDS) FUZZ_ARGS="-seed=20261222 $(FUZZ_ARGS)"
