@@ -1,11 +1,13 @@
 /* The header-inline accessor calls (oxvdb_accessor_*_get_inline, _set_inline,
  * _set_off_inline), once per value type: hits served from the accessor's public
- * prefix, misses, writes through another accessor and through the grid, a freed grid,
+ * prefix (a voxel of the cached leaf, or of the tile or background region the last _get
+ * found), misses, writes through another accessor and through the grid, a freed grid,
  * a freed accessor whose slot was reused, wrong handle types and NULLs, each checked
  * against the exported calls; then a random mix of inline and exported calls against
  * the grid's own reads. Built as C99 with -Wall -Wextra -Werror -pedantic and run under
  * ASan+UBSan and valgrind. */
 #include <stdint.h>
+#include <string.h>
 
 #include "check.h"
 #include "values.h"
@@ -114,6 +116,49 @@ static const oxvdb_handle_slot *slot_of(const void *handle) {
     OK(oxvdb_accessor_##S##_get_inline(b, xyz(-8, -3, -5), &v));                              \
     CHECK(eq_##S(v, expect_##S(true, make_##S(17))));                                         \
                                                                                               \
+    /* Tiles and background: a _get that no leaf answers shows the region of one value    \
+     * it found (a leaf-sized tile, a 128^3 tile, a root-level region), and _get_inline   \
+     * then answers the region from the prefix; writes there go to the library. */        \
+    OK(oxvdb_grid_##S##_add_tile(g, 1, xyz(64, 0, 0), make_##S(21), true));               \
+    OK(oxvdb_grid_##S##_add_tile(g, 2, xyz(256, 0, 0), make_##S(22), false));             \
+    OK(oxvdb_accessor_##S##_get(a, xyz(65, 1, 2), &v));                                   \
+    CHECK(eq_##S(v, expect_##S(true, make_##S(21))));                                     \
+    CHECK(p->tile_mask == ~7 && p->tile_origin.x == 64 && p->tile_origin.y == 0 &&        \
+          p->tile_origin.z == 0);                                                         \
+    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(71, 7, 7)) == OXVDB_PREFIX_TILE);            \
+    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(72, 7, 7)) == -1);                           \
+    { /* served from the prefix: change its value for one call */                         \
+      V w = expect_##S(false, make_##S(23));                                              \
+      oxvdb_tile_value saved = p->tile_value;                                             \
+      memcpy(&p->tile_value, &w, sizeof w);                                               \
+      OK(oxvdb_accessor_##S##_get_inline(a, xyz(70, 3, 3), &v));                          \
+      p->tile_value = saved;                                                              \
+      CHECK(eq_##S(v, w));                                                                \
+    }                                                                                     \
+    OK(oxvdb_accessor_##S##_get_inline(a, xyz(70, 3, 3), &v));                            \
+    CHECK(eq_##S(v, expect_##S(true, make_##S(21))));                                     \
+    OK(oxvdb_accessor_##S##_get_inline(a, xyz(300, 10, 10), &v));                         \
+    CHECK(eq_##S(v, expect_##S(false, make_##S(22))));                                    \
+    CHECK(p->tile_mask == ~127 && p->tile_origin.x == 256 && p->tile_origin.y == 0);      \
+    OK(oxvdb_accessor_##S##_get_inline(a, xyz(383, 127, 0), &v));                         \
+    CHECK(eq_##S(v, expect_##S(false, make_##S(22))));                                    \
+    OK(oxvdb_accessor_##S##_get_inline(a, xyz(5000, -5000, 5000), &v));                   \
+    CHECK(eq_##S(v, expect_##S(false, bg)));                                              \
+    CHECK(p->tile_mask == ~4095 && p->tile_origin.x == 4096 && p->tile_origin.y == -8192 &&\
+          p->tile_origin.z == 4096);                                                      \
+    OK(oxvdb_accessor_##S##_get_inline(a, xyz(4096, -4097, 8191), &v));                   \
+    CHECK(eq_##S(v, expect_##S(false, bg)));                                              \
+    OK(oxvdb_accessor_##S##_set_inline(a, xyz(5000, -5000, 5000), make_##S(24)));         \
+    CHECK(p->tile_origin.x == 1); /* a write shows no region */                           \
+    OK(oxvdb_accessor_##S##_get_inline(a, xyz(5000, -5000, 5000), &v));                   \
+    CHECK(eq_##S(v, expect_##S(true, make_##S(24))));                                     \
+    OK(oxvdb_accessor_##S##_get(a, xyz(301, 10, 10), &v));                                \
+    OK(oxvdb_grid_##S##_set(g, xyz(300, 10, 10), make_##S(25))); /* the grid changes */   \
+    OK(oxvdb_accessor_##S##_get_inline(a, xyz(300, 10, 10), &v));                         \
+    CHECK(eq_##S(v, expect_##S(true, make_##S(25))));                                     \
+    OK(oxvdb_accessor_##S##_get_inline(a, xyz(301, 10, 10), &v));                         \
+    CHECK(eq_##S(v, expect_##S(false, make_##S(22))));                                    \
+                                                                                          \
     /* NULLs and handles of another type: the library's statuses. */                          \
     EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER,                                                  \
                   oxvdb_accessor_##S##_get_inline(a, xyz(-1, -1, -1), NULL));                 \

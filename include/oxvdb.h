@@ -1394,7 +1394,23 @@ typedef struct {
 } oxvdb_stats;
 
 /**
- * The public prefix of an accessor, layout version 1 (OXVDB_ACCESSOR_PREFIX_VERSION):
+ * One value of any type, as `_get` answers it: the region value of
+ * [`oxvdb_accessor_prefix`].
+ */
+typedef union {
+  float as_f32;
+  double as_f64;
+  int32_t as_i32;
+  int64_t as_i64;
+  /**
+   * bool and mask grids.
+   */
+  bool as_bool;
+  oxvdb_vec3f as_vec3f;
+} oxvdb_tile_value;
+
+/**
+ * The public prefix of an accessor, layout version 2 (OXVDB_ACCESSOR_PREFIX_VERSION):
  * what the header's inline functions (`oxvdb_accessor_*_get_inline` ...) read, and write
  * for a voxel of a leaf cached for writing. The library brings it up to date at the end
  * of every accessor call. Not for direct use: call the inline functions.
@@ -1434,10 +1450,25 @@ typedef struct {
    * `*grid_state` while the grid is live and not poisoned.
    */
   uint64_t grid_live;
+  /**
+   * The region of the accessor's last `_get` when no leaf holds it: a tile (of an
+   * internal node or the root) or background, one value and state throughout. Its
+   * origin; (1, 1, 1), which no region has, while none is shown.
+   */
+  oxvdb_coord tile_origin;
+  /**
+   * `~(side - 1)` for the region's side (8, 128 or 4096 voxels): `xyz` is in the region
+   * if `(xyz.x & tile_mask) == tile_origin.x` and the same for y and z.
+   */
+  int32_t tile_mask;
+  /**
+   * What `_get` answers for every voxel of the region.
+   */
+  oxvdb_tile_value tile_value;
 } oxvdb_accessor_prefix;
 
 /**
- * A handle's slot as the header's inline functions read it (layout version 1). Not for
+ * A handle's slot as the header's inline functions read it (layout version 2). Not for
  * direct use.
  */
 typedef struct {
@@ -9105,9 +9136,11 @@ oxvdb_status oxvdb_grid_mask_topology_mask(oxvdb_grid_mask *a,
  * oxvdb_accessor_<T>_get_inline, _set_inline and _set_off_inline (T = f32 ... mask)
  * take the arguments of oxvdb_accessor_<T>_get, _set and _set_off and behave exactly
  * as they do (values, statuses, epochs, the thread rules), but serve a voxel of the
- * accessor's cached leaf without calling into the library: they read the accessor's
- * public prefix (oxvdb_accessor_prefix) and call the exported function whenever the
- * prefix cannot answer: another leaf, a grid changed since the accessor's last call
+ * accessor's cached leaf (and _get_inline also a voxel of the tile or background region
+ * the accessor's last _get found with no leaf: one value throughout) without calling
+ * into the library: they read the accessor's public prefix (oxvdb_accessor_prefix) and
+ * call the exported function whenever the prefix cannot answer: another leaf or
+ * region, a grid changed since the accessor's last call
  * (through the grid or another accessor), a freed or poisoned grid or accessor, a
  * handle of another type, a NULL argument, and, for the setters, a leaf the accessor
  * found for reading. Every status comes from the exported function.
@@ -9120,7 +9153,9 @@ oxvdb_status oxvdb_grid_mask_topology_mask(oxvdb_grid_mask *a,
  * that state, set when the accessor is made, so functions compiled against a header of
  * another layout version never match and always call the library.
  */
-#define OXVDB_ACCESSOR_PREFIX_VERSION 1
+#define OXVDB_ACCESSOR_PREFIX_VERSION 2
+/** What oxvdb_accessor_prefix_voxel returns for a voxel of the prefix's tile region. */
+#define OXVDB_PREFIX_TILE 512
 #define OXVDB_HANDLE_ADDRESS_BITS 48
 #define OXVDB_ACCESSOR_TAG 0x4F580200u
 
@@ -9151,16 +9186,19 @@ static inline oxvdb_accessor_prefix *oxvdb_accessor_prefix_of(const void *access
 }
 
 /**
- * The offset of voxel `xyz` in the leaf cached in `p` if that leaf holds it and the
- * grid is live, unpoisoned and unchanged since the accessor's last call; -1 otherwise.
+ * The offset of voxel `xyz` in the leaf cached in `p` if that leaf holds it,
+ * OXVDB_PREFIX_TILE if the prefix's tile region holds it, and -1 otherwise or if the
+ * grid is freed, poisoned or changed since the accessor's last call.
  */
 static inline int oxvdb_accessor_prefix_voxel(const oxvdb_accessor_prefix *p, oxvdb_coord xyz) {
-  if ((((xyz.x & ~7) ^ p->leaf_origin.x) | ((xyz.y & ~7) ^ p->leaf_origin.y) |
-       ((xyz.z & ~7) ^ p->leaf_origin.z)) != 0 ||
+  int leaf = (((xyz.x & ~7) ^ p->leaf_origin.x) | ((xyz.y & ~7) ^ p->leaf_origin.y) |
+              ((xyz.z & ~7) ^ p->leaf_origin.z)) == 0;
+  if ((!leaf && (((xyz.x & p->tile_mask) ^ p->tile_origin.x) | ((xyz.y & p->tile_mask) ^ p->tile_origin.y) |
+                 ((xyz.z & p->tile_mask) ^ p->tile_origin.z)) != 0) ||
       *p->grid_state != p->grid_live || *p->grid_epoch != p->epoch) {
     return -1;
   }
-  return (xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7);
+  return leaf ? (xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7) : OXVDB_PREFIX_TILE;
 }
 
 /** oxvdb_accessor_f32_get, served from the cached leaf where it can be. */
@@ -9169,7 +9207,11 @@ static inline oxvdb_status oxvdb_accessor_f32_get_inline(oxvdb_accessor_f32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = OXVDB_PTR_CAST(const float *, p->values)[i];
+    if (i == OXVDB_PREFIX_TILE) {
+      *value_out = p->tile_value.as_f32;
+    } else {
+      *value_out = OXVDB_PTR_CAST(const float *, p->values)[i];
+    }
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_f32_get(accessor, xyz, value_out);
@@ -9180,7 +9222,8 @@ static inline oxvdb_status oxvdb_accessor_f32_set_inline(oxvdb_accessor_f32 *acc
                                                       float value) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(float *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9193,7 +9236,8 @@ static inline oxvdb_status oxvdb_accessor_f32_set_inline(oxvdb_accessor_f32 *acc
 static inline oxvdb_status oxvdb_accessor_f32_set_off_inline(oxvdb_accessor_f32 *accessor, oxvdb_coord xyz) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9207,7 +9251,11 @@ static inline oxvdb_status oxvdb_accessor_f64_get_inline(oxvdb_accessor_f64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = OXVDB_PTR_CAST(const double *, p->values)[i];
+    if (i == OXVDB_PREFIX_TILE) {
+      *value_out = p->tile_value.as_f64;
+    } else {
+      *value_out = OXVDB_PTR_CAST(const double *, p->values)[i];
+    }
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_f64_get(accessor, xyz, value_out);
@@ -9218,7 +9266,8 @@ static inline oxvdb_status oxvdb_accessor_f64_set_inline(oxvdb_accessor_f64 *acc
                                                       double value) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(double *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9231,7 +9280,8 @@ static inline oxvdb_status oxvdb_accessor_f64_set_inline(oxvdb_accessor_f64 *acc
 static inline oxvdb_status oxvdb_accessor_f64_set_off_inline(oxvdb_accessor_f64 *accessor, oxvdb_coord xyz) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9245,7 +9295,11 @@ static inline oxvdb_status oxvdb_accessor_i32_get_inline(oxvdb_accessor_i32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = OXVDB_PTR_CAST(const int32_t *, p->values)[i];
+    if (i == OXVDB_PREFIX_TILE) {
+      *value_out = p->tile_value.as_i32;
+    } else {
+      *value_out = OXVDB_PTR_CAST(const int32_t *, p->values)[i];
+    }
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_i32_get(accessor, xyz, value_out);
@@ -9256,7 +9310,8 @@ static inline oxvdb_status oxvdb_accessor_i32_set_inline(oxvdb_accessor_i32 *acc
                                                       int32_t value) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(int32_t *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9269,7 +9324,8 @@ static inline oxvdb_status oxvdb_accessor_i32_set_inline(oxvdb_accessor_i32 *acc
 static inline oxvdb_status oxvdb_accessor_i32_set_off_inline(oxvdb_accessor_i32 *accessor, oxvdb_coord xyz) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9283,7 +9339,11 @@ static inline oxvdb_status oxvdb_accessor_i64_get_inline(oxvdb_accessor_i64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = OXVDB_PTR_CAST(const int64_t *, p->values)[i];
+    if (i == OXVDB_PREFIX_TILE) {
+      *value_out = p->tile_value.as_i64;
+    } else {
+      *value_out = OXVDB_PTR_CAST(const int64_t *, p->values)[i];
+    }
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_i64_get(accessor, xyz, value_out);
@@ -9294,7 +9354,8 @@ static inline oxvdb_status oxvdb_accessor_i64_set_inline(oxvdb_accessor_i64 *acc
                                                       int64_t value) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(int64_t *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9307,7 +9368,8 @@ static inline oxvdb_status oxvdb_accessor_i64_set_inline(oxvdb_accessor_i64 *acc
 static inline oxvdb_status oxvdb_accessor_i64_set_off_inline(oxvdb_accessor_i64 *accessor, oxvdb_coord xyz) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9321,7 +9383,11 @@ static inline oxvdb_status oxvdb_accessor_bool_get_inline(oxvdb_accessor_bool *a
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = (OXVDB_PTR_CAST(const uint64_t *, p->values)[i >> 6] >> (i & 63) & 1) != 0;
+    if (i == OXVDB_PREFIX_TILE) {
+      *value_out = p->tile_value.as_bool;
+    } else {
+      *value_out = (OXVDB_PTR_CAST(const uint64_t *, p->values)[i >> 6] >> (i & 63) & 1) != 0;
+    }
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_bool_get(accessor, xyz, value_out);
@@ -9332,7 +9398,8 @@ static inline oxvdb_status oxvdb_accessor_bool_set_inline(oxvdb_accessor_bool *a
                                                       bool value) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     if (value) {
       OXVDB_PTR_CAST(uint64_t *, p->values)[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     } else {
@@ -9349,7 +9416,8 @@ static inline oxvdb_status oxvdb_accessor_bool_set_inline(oxvdb_accessor_bool *a
 static inline oxvdb_status oxvdb_accessor_bool_set_off_inline(oxvdb_accessor_bool *accessor, oxvdb_coord xyz) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9363,7 +9431,11 @@ static inline oxvdb_status oxvdb_accessor_vec3f_get_inline(oxvdb_accessor_vec3f 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = OXVDB_PTR_CAST(const oxvdb_vec3f *, p->values)[i];
+    if (i == OXVDB_PREFIX_TILE) {
+      *value_out = p->tile_value.as_vec3f;
+    } else {
+      *value_out = OXVDB_PTR_CAST(const oxvdb_vec3f *, p->values)[i];
+    }
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_vec3f_get(accessor, xyz, value_out);
@@ -9374,7 +9446,8 @@ static inline oxvdb_status oxvdb_accessor_vec3f_set_inline(oxvdb_accessor_vec3f 
                                                       oxvdb_vec3f value) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(oxvdb_vec3f *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9387,7 +9460,8 @@ static inline oxvdb_status oxvdb_accessor_vec3f_set_inline(oxvdb_accessor_vec3f 
 static inline oxvdb_status oxvdb_accessor_vec3f_set_off_inline(oxvdb_accessor_vec3f *accessor, oxvdb_coord xyz) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9401,7 +9475,11 @@ static inline oxvdb_status oxvdb_accessor_mask_get_inline(oxvdb_accessor_mask *a
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    *value_out = (OXVDB_PTR_CAST(const uint64_t *, p->values)[i >> 6] >> (i & 63) & 1) != 0;
+    if (i == OXVDB_PREFIX_TILE) {
+      *value_out = p->tile_value.as_bool;
+    } else {
+      *value_out = (OXVDB_PTR_CAST(const uint64_t *, p->values)[i >> 6] >> (i & 63) & 1) != 0;
+    }
     return OXVDB_STATUS_OK;
   }
   return oxvdb_accessor_mask_get(accessor, xyz, value_out);
@@ -9412,7 +9490,8 @@ static inline oxvdb_status oxvdb_accessor_mask_set_inline(oxvdb_accessor_mask *a
                                                       bool value) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     (void)value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9425,7 +9504,8 @@ static inline oxvdb_status oxvdb_accessor_mask_set_inline(oxvdb_accessor_mask *a
 static inline oxvdb_status oxvdb_accessor_mask_set_off_inline(oxvdb_accessor_mask *accessor, oxvdb_coord xyz) {
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
   int i;
-  if (p != NULL && p->writable != 0 && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
+  if (p != NULL && p->writable != 0 &&
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;

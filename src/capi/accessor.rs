@@ -30,7 +30,7 @@
 use std::ffi::c_void;
 use std::mem::MaybeUninit;
 
-use crate::tree::{CacheChain, Leaf3, RootNode, TreeCache, Upper};
+use crate::tree::{CacheChain, Leaf3, Lower, Node, RootNode, TreeCache, Upper};
 
 use super::boundary::{Out, boundary, slice, slice_out};
 use super::error::{Error, OXVDB_STATUS_OK, oxvdb_status};
@@ -43,9 +43,9 @@ use super::types::{CValue, for_each_value_type, oxvdb_coord, oxvdb_vec3f};
 /// they agree). It is part of every accessor's slot state (`Kind::LAYOUT`), set when the
 /// accessor is made, so an inline function compiled against a header of another version
 /// never matches a slot and always calls the library.
-pub(crate) const PREFIX_VERSION: u16 = 1;
+pub(crate) const PREFIX_VERSION: u16 = 2;
 
-/// The public prefix of an accessor, layout version 1 (OXVDB_ACCESSOR_PREFIX_VERSION):
+/// The public prefix of an accessor, layout version 2 (OXVDB_ACCESSOR_PREFIX_VERSION):
 /// what the header's inline functions (`oxvdb_accessor_*_get_inline` ...) read, and write
 /// for a voxel of a leaf cached for writing. The library brings it up to date at the end
 /// of every accessor call. Not for direct use: call the inline functions.
@@ -69,9 +69,33 @@ pub struct oxvdb_accessor_prefix {
     pub grid_state: *const u64,
     /// `*grid_state` while the grid is live and not poisoned.
     pub grid_live: u64,
+    /// The region of the accessor's last `_get` when no leaf holds it: a tile (of an
+    /// internal node or the root) or background, one value and state throughout. Its
+    /// origin; (1, 1, 1), which no region has, while none is shown.
+    pub tile_origin: oxvdb_coord,
+    /// `~(side - 1)` for the region's side (8, 128 or 4096 voxels): `xyz` is in the region
+    /// if `(xyz.x & tile_mask) == tile_origin.x` and the same for y and z.
+    pub tile_mask: i32,
+    /// What `_get` answers for every voxel of the region.
+    pub tile_value: oxvdb_tile_value,
 }
 
-/// The origin no leaf has: the prefix of an accessor without a cached leaf.
+/// One value of any type, as `_get` answers it: the region value of
+/// [`oxvdb_accessor_prefix`].
+#[repr(C)]
+#[derive(Clone, Copy)]
+pub union oxvdb_tile_value {
+    pub as_f32: f32,
+    pub as_f64: f64,
+    pub as_i32: i32,
+    pub as_i64: i64,
+    /// bool and mask grids.
+    pub as_bool: bool,
+    pub as_vec3f: oxvdb_vec3f,
+}
+
+/// The origin no leaf or tile region has: the prefix of an accessor without a cached leaf
+/// or region.
 const NO_LEAF: oxvdb_coord = oxvdb_coord { x: 1, y: 1, z: 1 };
 
 /// The engine's accessor cache for a standard tree, and whether it may serve writes.
@@ -285,6 +309,9 @@ impl<T: CValue> AccessorBody<T> {
                 grid_epoch: unsafe { &raw mut (*grid.body_ptr()).epoch },
                 grid_state,
                 grid_live,
+                tile_origin: NO_LEAF,
+                tile_mask: !7,
+                tile_value: oxvdb_tile_value { as_f64: 0.0 },
             },
             grid,
             cached: Cached::default(),
@@ -321,6 +348,39 @@ impl<T: CValue> AccessorBody<T> {
                 p.writable = 0;
             }
         }
+        p.tile_origin = NO_LEAF;
+    }
+
+    /// After a `_get` of `xyz` answered `c` (and published): shows the region of `xyz`
+    /// that one node's tile or the background covers, if no leaf holds `xyz`. The cache
+    /// tells which: a walk records the node at each level it passes, so the deepest
+    /// cached node holding `xyz` answered from a tile, and with none it was the root.
+    #[inline(always)]
+    fn show_tile(&mut self, xyz: oxvdb_coord, c: T::C) {
+        const { assert!(size_of::<T::C>() <= size_of::<oxvdb_tile_value>()) };
+        let p = &mut self.prefix;
+        let (x, y, z) = (xyz.x & !7, xyz.y & !7, xyz.z & !7);
+        if (x, y, z) == (p.leaf_origin.x, p.leaf_origin.y, p.leaf_origin.z) {
+            return;
+        }
+        let upper = &self.cached.cache;
+        let log2 = if upper.below().hit(xyz.into()) {
+            Leaf3::<T>::TOTAL_LOG2
+        } else if upper.hit(xyz.into()) {
+            <Lower<T> as Node>::TOTAL_LOG2
+        } else {
+            <Upper<T> as Node>::TOTAL_LOG2
+        };
+        let mask = !((1i32 << log2) - 1);
+        p.tile_origin = oxvdb_coord {
+            x: xyz.x & mask,
+            y: xyz.y & mask,
+            z: xyz.z & mask,
+        };
+        p.tile_mask = mask;
+        // SAFETY: the union is at least as large as `T::C` (asserted above) and aligned
+        // for every member; a write of plain data.
+        unsafe { (&raw mut p.tile_value).cast::<T::C>().write(c) };
     }
 
     /// `f` on the grid, shared, with the cache synchronised to it; the cache is shown to
@@ -458,8 +518,10 @@ macro_rules! accessor_api {
                     // SAFETY: as above.
                     match unsafe { a.probe_fast(xyz.into()) } {
                         Some((_, Some((v, on)))) => {
+                            let c = v.to_c(on);
+                            a.show_tile(xyz, c);
                             // SAFETY: non-NULL and valid for writes (header rule 1).
-                            unsafe { value_out.write(v.to_c(on)) };
+                            unsafe { value_out.write(c) };
                             return OXVDB_STATUS_OK;
                         }
                         // SAFETY: as above.
@@ -490,8 +552,10 @@ macro_rules! accessor_api {
             boundary(|| {
                 let (v, on) = a.cached.probe_from_root(g.grid.tree.root(), xyz.into());
                 a.publish(false);
+                let c = v.to_c(on);
+                a.show_tile(xyz, c);
                 // SAFETY: non-NULL and valid for writes (header rule 1).
-                unsafe { value_out.write(v.to_c(on)) };
+                unsafe { value_out.write(c) };
                 Ok(())
             })
         }
@@ -512,7 +576,9 @@ macro_rules! accessor_api {
                 let (mut a, out) = unsafe { (body_mut(accessor, "accessor")?, Out::new(value_out, "value_out")?) };
                 // SAFETY: header rule 2: the grid is only read meanwhile.
                 let (v, on) = unsafe { a.read(|g, c| c.probe(g.grid.tree.root(), xyz.into()))? };
-                out.write(v.to_c(on));
+                let c = v.to_c(on);
+                a.show_tile(xyz, c);
+                out.write(c);
                 Ok(())
             })
         }

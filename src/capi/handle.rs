@@ -115,7 +115,7 @@ pub(crate) struct Handle<B> {
     body: AtomicPtr<B>,
 }
 
-/// A handle's slot as the header's inline functions read it (layout version 1). Not for
+/// A handle's slot as the header's inline functions read it (layout version 2). Not for
 /// direct use.
 // The same layout as `Handle`, checked below.
 #[repr(C)]

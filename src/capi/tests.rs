@@ -515,16 +515,76 @@ unsafe fn prefix_of<'a>(
 }
 
 /// The offset of `xyz` in the prefix's leaf if the header's inline functions would serve it
-/// (the leaf holds it, the grid is live and unchanged).
+/// from there, [`PREFIX_TILE`] if from the prefix's tile region (the leaf or region holds
+/// it, the grid is live and unchanged).
 ///
 /// # Safety
 /// `p` is the prefix of a live accessor.
 unsafe fn prefix_voxel(p: &oxvdb_accessor_prefix, xyz: oxvdb_coord) -> Option<usize> {
-    let o = p.leaf_origin;
+    let (o, t, m) = (p.leaf_origin, p.tile_origin, p.tile_mask);
+    let leaf = (xyz.x & !7, xyz.y & !7, xyz.z & !7) == (o.x, o.y, o.z);
+    let tile = (xyz.x & m, xyz.y & m, xyz.z & m) == (t.x, t.y, t.z);
     // SAFETY: the grid's slot is never freed; its body is read only while it is live.
     let fresh = unsafe { *p.grid_state == p.grid_live && *p.grid_epoch == p.epoch };
-    ((xyz.x & !7, xyz.y & !7, xyz.z & !7) == (o.x, o.y, o.z) && fresh)
-        .then_some(((xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7)) as usize)
+    match (fresh, leaf, tile) {
+        (true, true, _) => Some(((xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7)) as usize),
+        (true, false, true) => Some(PREFIX_TILE),
+        _ => None,
+    }
+}
+
+/// The header's OXVDB_PREFIX_TILE.
+const PREFIX_TILE: usize = 512;
+
+/// A `_get` that no leaf answers shows its region in the prefix: a leaf-sized tile, a
+/// 128^3 tile or a root-level region of the background, with the value `_get` gave; a
+/// write or a change of the grid takes it away.
+#[test]
+fn prefix_shows_the_tile_region_of_a_get() {
+    let g = new_grid(-1.0);
+    // SAFETY: live handles and valid pointers throughout; each freed once; one thread.
+    unsafe {
+        let mut a = ptr::null_mut();
+        assert_eq!(oxvdb_accessor_f32_new(g, &mut a), OXVDB_STATUS_OK);
+        let p = prefix_of(a, 0).expect("a live accessor's prefix");
+        assert_eq!(
+            oxvdb_grid_f32_add_tile(g, 1, c(64, 0, 0), 2.0, true),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(
+            oxvdb_grid_f32_add_tile(g, 2, c(256, 0, 0), 3.0, false),
+            OXVDB_STATUS_OK
+        );
+        for (xyz, value, origin, side) in [
+            (c(65, 1, 2), 2.0, c(64, 0, 0), 8),
+            (c(300, 10, 10), 3.0, c(256, 0, 0), 128),
+            (c(5000, -5000, 5000), -1.0, c(4096, -8192, 4096), 4096),
+        ] {
+            assert_eq!(get(a, xyz), value);
+            let (t, m) = (p.tile_origin, p.tile_mask);
+            assert_eq!(
+                ((t.x, t.y, t.z), m),
+                ((origin.x, origin.y, origin.z), !(side - 1))
+            );
+            assert_eq!(p.tile_value.as_f32, value);
+            let far = c(origin.x + side - 1, origin.y, origin.z + side - 1);
+            assert_eq!(prefix_voxel(p, far), Some(PREFIX_TILE));
+            assert_eq!(
+                prefix_voxel(p, c(origin.x + side, origin.y, origin.z)),
+                None
+            );
+        }
+        assert_eq!(
+            oxvdb_grid_f32_set(g, c(5000, -5000, 5000), 4.0),
+            OXVDB_STATUS_OK
+        );
+        assert_eq!(prefix_voxel(p, c(5001, -5000, 5000)), None);
+        assert_eq!(oxvdb_accessor_f32_set(a, c(70, 0, 0), 5.0), OXVDB_STATUS_OK);
+        assert_eq!(p.tile_origin.x, 1);
+        assert_eq!(oxvdb_accessor_f32_free(a), OXVDB_STATUS_OK);
+    }
+    // SAFETY: a live grid handle.
+    assert_eq!(unsafe { oxvdb_grid_f32_free(g) }, OXVDB_STATUS_OK);
 }
 
 /// What the header's inline functions do, done from Rust so that Miri checks that the

@@ -124,7 +124,7 @@ impl<N: Node, B: Default> Default for Level<N, B> {
 impl<N: Node, B> Level<N, B> {
     /// True if the cached node contains `xyz` (false while empty).
     #[inline(always)]
-    fn hit(&self, xyz: Coord) -> bool {
+    pub(crate) fn hit(&self, xyz: Coord) -> bool {
         // One branch for the three axes (the empty key is unaligned, so never equal).
         let (a, k) = (xyz.aligned(N::TOTAL_LOG2), self.key);
         ((a.x ^ k.x) | (a.y ^ k.y) | (a.z ^ k.z)) == 0
