@@ -67,9 +67,9 @@ lint:
 	$(CARGO) fmt --check
 	$(CARGO) clippy --all-targets -- -D warnings
 
+# The benches are not built here: lint's clippy --all-targets already checks them.
 rust-test:
 	$(CARGO) test
-	$(CARGO) bench --no-run
 
 include mk/openvdb.mk
 include mk/io.mk
