@@ -1,7 +1,7 @@
 /* The header-inline accessor calls (oxvdb_accessor_*_get_inline, _set_inline,
  * _set_off_inline), once per value type: hits served from the accessor's public
- * prefix (a voxel of the cached leaf, or of the tile or background region the last _get
- * found), misses, writes through another accessor and through the grid, a freed grid,
+ * prefix (a voxel of the cached leaf, a tile of the cached lower node, or of the tile or
+ * background region the last _get found above it), misses, writes through another accessor and through the grid, a freed grid,
  * a freed accessor whose slot was reused, wrong handle types and NULLs, each checked
  * against the exported calls; then a random mix of inline and exported calls against
  * the grid's own reads. Built as C99 with -Wall -Wextra -Werror -pedantic and run under
@@ -70,7 +70,8 @@ static const oxvdb_handle_slot *slot_of(const void *handle) {
     OK(oxvdb_accessor_##S##_set_inline(a, xyz(4, 5, 6), make_##S(7)));                        \
                                                                                               \
     CHECK(oxvdb_accessor_prefix_voxel(p, xyz(4, 5, 6)) == (4 << 6 | 5 << 3 | 6));              \
-    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(8, 5, 6)) == -1);                                \
+    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(8, 5, 6)) == OXVDB_PREFIX_NODE + (1 << 8));       \
+    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(128, 5, 6)) == -1);                              \
                                                                                               \
     /* Hits are read from the prefix: point it at another buffer for one call. */             \
     OK(oxvdb_accessor_##S##_get_inline(a, xyz(4, 5, 6), &v));                                 \
@@ -123,15 +124,19 @@ static const oxvdb_handle_slot *slot_of(const void *handle) {
     OK(oxvdb_grid_##S##_add_tile(g, 2, xyz(256, 0, 0), make_##S(22), false));             \
     OK(oxvdb_accessor_##S##_get(a, xyz(65, 1, 2), &v));                                   \
     CHECK(eq_##S(v, expect_##S(true, make_##S(21))));                                     \
-    CHECK(p->tile_mask == ~7 && p->tile_origin.x == 64 && p->tile_origin.y == 0 &&        \
-          p->tile_origin.z == 0);                                                         \
-    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(71, 7, 7)) == OXVDB_PREFIX_TILE);            \
-    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(72, 7, 7)) == -1);                           \
-    { /* served from the prefix: change its value for one call */                         \
+    /* the cached lower node answers its tiles (slot 8 << 8 here) */                      \
+    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(71, 7, 7)) == OXVDB_PREFIX_NODE + (8 << 8)); \
+    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(72, 7, 7)) == OXVDB_PREFIX_NODE + (9 << 8)); \
+    CHECK(oxvdb_accessor_prefix_voxel(p, xyz(128, 0, 0)) == -1);                          \
+    OK(oxvdb_accessor_##S##_get_inline(a, xyz(72, 7, 7), &v));                            \
+    CHECK(eq_##S(v, expect_##S(false, bg)));                                              \
+    OK(oxvdb_accessor_##S##_get(a, xyz(300, 10, 10), &v));                                \
+    CHECK(p->tile_mask == ~127 && p->tile_origin.x == 256 && p->tile_origin.y == 0);      \
+    { /* served from the prefix: change its region's value for one call */                \
       V w = expect_##S(false, make_##S(23));                                              \
       oxvdb_tile_value saved = p->tile_value;                                             \
       memcpy(&p->tile_value, &w, sizeof w);                                               \
-      OK(oxvdb_accessor_##S##_get_inline(a, xyz(70, 3, 3), &v));                          \
+      OK(oxvdb_accessor_##S##_get_inline(a, xyz(301, 3, 3), &v));                         \
       p->tile_value = saved;                                                              \
       CHECK(eq_##S(v, w));                                                                \
     }                                                                                     \

@@ -1451,13 +1451,33 @@ typedef struct {
    */
   uint64_t grid_live;
   /**
-   * The region of the accessor's last `_get` when no leaf holds it: a tile (of an
-   * internal node or the root) or background, one value and state throughout. Its
-   * origin; (1, 1, 1), which no region has, while none is shown.
+   * The cached lower internal node (16^3 slots of 8^3 voxels, 128^3 in all): its
+   * origin; (1, 1, 1), which no node has, while none is cached.
+   */
+  oxvdb_coord node_origin;
+  /**
+   * Its child mask: 64 words, slot `s` in bit `s % 64` of word `s / 64`, where
+   * `s = ((x & 127) >> 3) << 8 | ((y & 127) >> 3) << 4 | ((z & 127) >> 3)`; a slot
+   * without a child is a tile.
+   */
+  const uint64_t *node_child_mask;
+  /**
+   * Its tiles' active states, in the same layout (mask grids: the tiles' values).
+   */
+  const uint64_t *node_value_mask;
+  /**
+   * Its 4096 tile values in slot order (bool grids: one `bool` each; mask grids: none,
+   * the value mask is the value).
+   */
+  const void *node_tiles;
+  /**
+   * The region of the accessor's last `_get` when neither the leaf nor the node holds
+   * it: a tile of an upper node or the root, or background, one value and state
+   * throughout. Its origin; (1, 1, 1), which no region has, while none is shown.
    */
   oxvdb_coord tile_origin;
   /**
-   * `~(side - 1)` for the region's side (8, 128 or 4096 voxels): `xyz` is in the region
+   * `~(side - 1)` for the region's side (128 or 4096 voxels): `xyz` is in the region
    * if `(xyz.x & tile_mask) == tile_origin.x` and the same for y and z.
    */
   int32_t tile_mask;
@@ -9136,8 +9156,9 @@ oxvdb_status oxvdb_grid_mask_topology_mask(oxvdb_grid_mask *a,
  * oxvdb_accessor_<T>_get_inline, _set_inline and _set_off_inline (T = f32 ... mask)
  * take the arguments of oxvdb_accessor_<T>_get, _set and _set_off and behave exactly
  * as they do (values, statuses, epochs, the thread rules), but serve a voxel of the
- * accessor's cached leaf (and _get_inline also a voxel of the tile or background region
- * the accessor's last _get found with no leaf: one value throughout) without calling
+ * accessor's cached leaf (and _get_inline also a tile of the cached lower internal
+ * node, and the tile or background region the accessor's last _get found above it:
+ * one value throughout) without calling
  * into the library: they read the accessor's public prefix (oxvdb_accessor_prefix) and
  * call the exported function whenever the prefix cannot answer: another leaf or
  * region, a grid changed since the accessor's last call
@@ -9156,6 +9177,9 @@ oxvdb_status oxvdb_grid_mask_topology_mask(oxvdb_grid_mask *a,
 #define OXVDB_ACCESSOR_PREFIX_VERSION 2
 /** What oxvdb_accessor_prefix_voxel returns for a voxel of the prefix's tile region. */
 #define OXVDB_PREFIX_TILE 512
+/** oxvdb_accessor_prefix_voxel returns OXVDB_PREFIX_NODE + s for a voxel of tile slot s
+ * of the prefix's lower node. */
+#define OXVDB_PREFIX_NODE 1024
 #define OXVDB_HANDLE_ADDRESS_BITS 48
 #define OXVDB_ACCESSOR_TAG 0x4F580200u
 
@@ -9185,20 +9209,36 @@ static inline oxvdb_accessor_prefix *oxvdb_accessor_prefix_of(const void *access
   return OXVDB_PTR_CAST(oxvdb_accessor_prefix *, slot->body);
 }
 
+/** Nonzero while the grid of `p` is live, unpoisoned and unchanged since its last call. */
+static inline int oxvdb_accessor_prefix_fresh(const oxvdb_accessor_prefix *p) {
+  return *p->grid_state == p->grid_live && *p->grid_epoch == p->epoch;
+}
+
 /**
- * The offset of voxel `xyz` in the leaf cached in `p` if that leaf holds it,
- * OXVDB_PREFIX_TILE if the prefix's tile region holds it, and -1 otherwise or if the
- * grid is freed, poisoned or changed since the accessor's last call.
+ * Where the prefix `p` answers voxel `xyz` from: its offset in the cached leaf (0-511),
+ * OXVDB_PREFIX_NODE + its slot in the cached lower node if that slot is a tile,
+ * OXVDB_PREFIX_TILE in the prefix's tile region; -1 if none of them holds it or the grid
+ * is freed, poisoned or changed since the accessor's last call.
  */
 static inline int oxvdb_accessor_prefix_voxel(const oxvdb_accessor_prefix *p, oxvdb_coord xyz) {
-  int leaf = (((xyz.x & ~7) ^ p->leaf_origin.x) | ((xyz.y & ~7) ^ p->leaf_origin.y) |
-              ((xyz.z & ~7) ^ p->leaf_origin.z)) == 0;
-  if ((!leaf && (((xyz.x & p->tile_mask) ^ p->tile_origin.x) | ((xyz.y & p->tile_mask) ^ p->tile_origin.y) |
-                 ((xyz.z & p->tile_mask) ^ p->tile_origin.z)) != 0) ||
-      *p->grid_state != p->grid_live || *p->grid_epoch != p->epoch) {
-    return -1;
+  int s;
+  if ((((xyz.x & ~7) ^ p->leaf_origin.x) | ((xyz.y & ~7) ^ p->leaf_origin.y) |
+       ((xyz.z & ~7) ^ p->leaf_origin.z)) == 0) {
+    return oxvdb_accessor_prefix_fresh(p) ? (xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7) : -1;
   }
-  return leaf ? (xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7) : OXVDB_PREFIX_TILE;
+  if ((((xyz.x & ~127) ^ p->node_origin.x) | ((xyz.y & ~127) ^ p->node_origin.y) |
+       ((xyz.z & ~127) ^ p->node_origin.z)) == 0) {
+    if (!oxvdb_accessor_prefix_fresh(p)) {
+      return -1;
+    }
+    s = (xyz.x & 127) >> 3 << 8 | (xyz.y & 127) >> 3 << 4 | (xyz.z & 127) >> 3;
+    return (p->node_child_mask[s >> 6] >> (s & 63) & 1) != 0 ? -1 : OXVDB_PREFIX_NODE + s;
+  }
+  if ((((xyz.x & p->tile_mask) ^ p->tile_origin.x) | ((xyz.y & p->tile_mask) ^ p->tile_origin.y) |
+       ((xyz.z & p->tile_mask) ^ p->tile_origin.z)) == 0) {
+    return oxvdb_accessor_prefix_fresh(p) ? OXVDB_PREFIX_TILE : -1;
+  }
+  return -1;
 }
 
 /** oxvdb_accessor_f32_get, served from the cached leaf where it can be. */
@@ -9207,7 +9247,9 @@ static inline oxvdb_status oxvdb_accessor_f32_get_inline(oxvdb_accessor_f32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    if (i == OXVDB_PREFIX_TILE) {
+    if (i >= OXVDB_PREFIX_NODE) {
+      *value_out = OXVDB_PTR_CAST(const float *, p->node_tiles)[i - OXVDB_PREFIX_NODE];
+    } else if (i == OXVDB_PREFIX_TILE) {
       *value_out = p->tile_value.as_f32;
     } else {
       *value_out = OXVDB_PTR_CAST(const float *, p->values)[i];
@@ -9223,7 +9265,7 @@ static inline oxvdb_status oxvdb_accessor_f32_set_inline(oxvdb_accessor_f32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(float *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9237,7 +9279,7 @@ static inline oxvdb_status oxvdb_accessor_f32_set_off_inline(oxvdb_accessor_f32 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F32);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9251,7 +9293,9 @@ static inline oxvdb_status oxvdb_accessor_f64_get_inline(oxvdb_accessor_f64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    if (i == OXVDB_PREFIX_TILE) {
+    if (i >= OXVDB_PREFIX_NODE) {
+      *value_out = OXVDB_PTR_CAST(const double *, p->node_tiles)[i - OXVDB_PREFIX_NODE];
+    } else if (i == OXVDB_PREFIX_TILE) {
       *value_out = p->tile_value.as_f64;
     } else {
       *value_out = OXVDB_PTR_CAST(const double *, p->values)[i];
@@ -9267,7 +9311,7 @@ static inline oxvdb_status oxvdb_accessor_f64_set_inline(oxvdb_accessor_f64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(double *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9281,7 +9325,7 @@ static inline oxvdb_status oxvdb_accessor_f64_set_off_inline(oxvdb_accessor_f64 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_F64);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9295,7 +9339,9 @@ static inline oxvdb_status oxvdb_accessor_i32_get_inline(oxvdb_accessor_i32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    if (i == OXVDB_PREFIX_TILE) {
+    if (i >= OXVDB_PREFIX_NODE) {
+      *value_out = OXVDB_PTR_CAST(const int32_t *, p->node_tiles)[i - OXVDB_PREFIX_NODE];
+    } else if (i == OXVDB_PREFIX_TILE) {
       *value_out = p->tile_value.as_i32;
     } else {
       *value_out = OXVDB_PTR_CAST(const int32_t *, p->values)[i];
@@ -9311,7 +9357,7 @@ static inline oxvdb_status oxvdb_accessor_i32_set_inline(oxvdb_accessor_i32 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(int32_t *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9325,7 +9371,7 @@ static inline oxvdb_status oxvdb_accessor_i32_set_off_inline(oxvdb_accessor_i32 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I32);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9339,7 +9385,9 @@ static inline oxvdb_status oxvdb_accessor_i64_get_inline(oxvdb_accessor_i64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    if (i == OXVDB_PREFIX_TILE) {
+    if (i >= OXVDB_PREFIX_NODE) {
+      *value_out = OXVDB_PTR_CAST(const int64_t *, p->node_tiles)[i - OXVDB_PREFIX_NODE];
+    } else if (i == OXVDB_PREFIX_TILE) {
       *value_out = p->tile_value.as_i64;
     } else {
       *value_out = OXVDB_PTR_CAST(const int64_t *, p->values)[i];
@@ -9355,7 +9403,7 @@ static inline oxvdb_status oxvdb_accessor_i64_set_inline(oxvdb_accessor_i64 *acc
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(int64_t *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9369,7 +9417,7 @@ static inline oxvdb_status oxvdb_accessor_i64_set_off_inline(oxvdb_accessor_i64 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_I64);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9383,7 +9431,9 @@ static inline oxvdb_status oxvdb_accessor_bool_get_inline(oxvdb_accessor_bool *a
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    if (i == OXVDB_PREFIX_TILE) {
+    if (i >= OXVDB_PREFIX_NODE) {
+      *value_out = OXVDB_PTR_CAST(const bool *, p->node_tiles)[i - OXVDB_PREFIX_NODE];
+    } else if (i == OXVDB_PREFIX_TILE) {
       *value_out = p->tile_value.as_bool;
     } else {
       *value_out = (OXVDB_PTR_CAST(const uint64_t *, p->values)[i >> 6] >> (i & 63) & 1) != 0;
@@ -9399,7 +9449,7 @@ static inline oxvdb_status oxvdb_accessor_bool_set_inline(oxvdb_accessor_bool *a
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     if (value) {
       OXVDB_PTR_CAST(uint64_t *, p->values)[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     } else {
@@ -9417,7 +9467,7 @@ static inline oxvdb_status oxvdb_accessor_bool_set_off_inline(oxvdb_accessor_boo
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_BOOL);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9431,7 +9481,9 @@ static inline oxvdb_status oxvdb_accessor_vec3f_get_inline(oxvdb_accessor_vec3f 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    if (i == OXVDB_PREFIX_TILE) {
+    if (i >= OXVDB_PREFIX_NODE) {
+      *value_out = OXVDB_PTR_CAST(const oxvdb_vec3f *, p->node_tiles)[i - OXVDB_PREFIX_NODE];
+    } else if (i == OXVDB_PREFIX_TILE) {
       *value_out = p->tile_value.as_vec3f;
     } else {
       *value_out = OXVDB_PTR_CAST(const oxvdb_vec3f *, p->values)[i];
@@ -9447,7 +9499,7 @@ static inline oxvdb_status oxvdb_accessor_vec3f_set_inline(oxvdb_accessor_vec3f 
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     OXVDB_PTR_CAST(oxvdb_vec3f *, p->values)[i] = value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9461,7 +9513,7 @@ static inline oxvdb_status oxvdb_accessor_vec3f_set_off_inline(oxvdb_accessor_ve
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_VEC3F);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;
@@ -9475,7 +9527,9 @@ static inline oxvdb_status oxvdb_accessor_mask_get_inline(oxvdb_accessor_mask *a
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
   int i;
   if (p != NULL && value_out != NULL && (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0) {
-    if (i == OXVDB_PREFIX_TILE) {
+    if (i >= OXVDB_PREFIX_NODE) {
+      *value_out = (p->node_value_mask[(i - OXVDB_PREFIX_NODE) >> 6] >> ((i - OXVDB_PREFIX_NODE) & 63) & 1) != 0;
+    } else if (i == OXVDB_PREFIX_TILE) {
       *value_out = p->tile_value.as_bool;
     } else {
       *value_out = (OXVDB_PTR_CAST(const uint64_t *, p->values)[i >> 6] >> (i & 63) & 1) != 0;
@@ -9491,7 +9545,7 @@ static inline oxvdb_status oxvdb_accessor_mask_set_inline(oxvdb_accessor_mask *a
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     (void)value;
     p->value_mask[i >> 6] |= OXVDB_INT_CAST(uint64_t, 1) << (i & 63);
     p->epoch = ++*p->grid_epoch;
@@ -9505,7 +9559,7 @@ static inline oxvdb_status oxvdb_accessor_mask_set_off_inline(oxvdb_accessor_mas
   oxvdb_accessor_prefix *p = oxvdb_accessor_prefix_of(accessor, OXVDB_VALUE_TYPE_MASK);
   int i;
   if (p != NULL && p->writable != 0 &&
-      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i != OXVDB_PREFIX_TILE) {
+      (i = oxvdb_accessor_prefix_voxel(p, xyz)) >= 0 && i < OXVDB_PREFIX_TILE) {
     p->value_mask[i >> 6] &= ~(OXVDB_INT_CAST(uint64_t, 1) << (i & 63));
     p->epoch = ++*p->grid_epoch;
     return OXVDB_STATUS_OK;

@@ -69,11 +69,23 @@ pub struct oxvdb_accessor_prefix {
     pub grid_state: *const u64,
     /// `*grid_state` while the grid is live and not poisoned.
     pub grid_live: u64,
-    /// The region of the accessor's last `_get` when no leaf holds it: a tile (of an
-    /// internal node or the root) or background, one value and state throughout. Its
-    /// origin; (1, 1, 1), which no region has, while none is shown.
+    /// The cached lower internal node (16^3 slots of 8^3 voxels, 128^3 in all): its
+    /// origin; (1, 1, 1), which no node has, while none is cached.
+    pub node_origin: oxvdb_coord,
+    /// Its child mask: 64 words, slot `s` in bit `s % 64` of word `s / 64`, where
+    /// `s = ((x & 127) >> 3) << 8 | ((y & 127) >> 3) << 4 | ((z & 127) >> 3)`; a slot
+    /// without a child is a tile.
+    pub node_child_mask: *const u64,
+    /// Its tiles' active states, in the same layout (mask grids: the tiles' values).
+    pub node_value_mask: *const u64,
+    /// Its 4096 tile values in slot order (bool grids: one `bool` each; mask grids: none,
+    /// the value mask is the value).
+    pub node_tiles: *const c_void,
+    /// The region of the accessor's last `_get` when neither the leaf nor the node holds
+    /// it: a tile of an upper node or the root, or background, one value and state
+    /// throughout. Its origin; (1, 1, 1), which no region has, while none is shown.
     pub tile_origin: oxvdb_coord,
-    /// `~(side - 1)` for the region's side (8, 128 or 4096 voxels): `xyz` is in the region
+    /// `~(side - 1)` for the region's side (128 or 4096 voxels): `xyz` is in the region
     /// if `(xyz.x & tile_mask) == tile_origin.x` and the same for y and z.
     pub tile_mask: i32,
     /// What `_get` answers for every voxel of the region.
@@ -309,6 +321,10 @@ impl<T: CValue> AccessorBody<T> {
                 grid_epoch: unsafe { &raw mut (*grid.body_ptr()).epoch },
                 grid_state,
                 grid_live,
+                node_origin: NO_LEAF,
+                node_child_mask: std::ptr::null(),
+                node_value_mask: std::ptr::null(),
+                node_tiles: std::ptr::null(),
                 tile_origin: NO_LEAF,
                 tile_mask: !7,
                 tile_value: oxvdb_tile_value { as_f64: 0.0 },
@@ -348,25 +364,34 @@ impl<T: CValue> AccessorBody<T> {
                 p.writable = 0;
             }
         }
+        match self.cached.cache.below().cached() {
+            Some((origin, node)) => {
+                // SAFETY: the cached node is alive (as in `Cached::probe_cache`).
+                let (children, active, tiles) = unsafe { Lower::<T>::raw_parts(node) };
+                p.node_origin = origin.into();
+                p.node_child_mask = children;
+                p.node_value_mask = active;
+                p.node_tiles = tiles.cast();
+            }
+            None => p.node_origin = NO_LEAF,
+        }
         p.tile_origin = NO_LEAF;
     }
 
     /// After a `_get` of `xyz` answered `c` (and published): shows the region of `xyz`
-    /// that one node's tile or the background covers, if no leaf holds `xyz`. The cache
-    /// tells which: a walk records the node at each level it passes, so the deepest
-    /// cached node holding `xyz` answered from a tile, and with none it was the root.
+    /// that an upper node's tile or the root covers, if neither the cached leaf nor the
+    /// cached lower node holds `xyz`. The cache tells which: a walk records the node at
+    /// each level it passes, so a cached upper node holding `xyz` answered from a tile,
+    /// and with none it was the root (a root tile, or background).
     #[inline(always)]
     fn show_tile(&mut self, xyz: oxvdb_coord, c: T::C) {
         const { assert!(size_of::<T::C>() <= size_of::<oxvdb_tile_value>()) };
         let p = &mut self.prefix;
-        let (x, y, z) = (xyz.x & !7, xyz.y & !7, xyz.z & !7);
-        if (x, y, z) == (p.leaf_origin.x, p.leaf_origin.y, p.leaf_origin.z) {
+        let upper = &self.cached.cache;
+        if upper.below().hit(xyz.into()) {
             return;
         }
-        let upper = &self.cached.cache;
-        let log2 = if upper.below().hit(xyz.into()) {
-            Leaf3::<T>::TOTAL_LOG2
-        } else if upper.hit(xyz.into()) {
+        let log2 = if upper.hit(xyz.into()) {
             <Lower<T> as Node>::TOTAL_LOG2
         } else {
             <Upper<T> as Node>::TOTAL_LOG2

@@ -514,33 +514,39 @@ unsafe fn prefix_of<'a>(
     unsafe { ((*slot).state == live).then(|| &mut *(*slot).body.cast::<oxvdb_accessor_prefix>()) }
 }
 
-/// The offset of `xyz` in the prefix's leaf if the header's inline functions would serve it
-/// from there, [`PREFIX_TILE`] if from the prefix's tile region (the leaf or region holds
-/// it, the grid is live and unchanged).
+/// Where the header's inline functions would serve `xyz` from (as
+/// `oxvdb_accessor_prefix_voxel`): its offset in the prefix's leaf, [`PREFIX_NODE`] + its
+/// slot in the prefix's lower node if that slot is a tile, [`PREFIX_TILE`] in the
+/// prefix's tile region; `None` if none holds it or the grid is freed or changed.
 ///
 /// # Safety
 /// `p` is the prefix of a live accessor.
 unsafe fn prefix_voxel(p: &oxvdb_accessor_prefix, xyz: oxvdb_coord) -> Option<usize> {
-    let (o, t, m) = (p.leaf_origin, p.tile_origin, p.tile_mask);
-    let leaf = (xyz.x & !7, xyz.y & !7, xyz.z & !7) == (o.x, o.y, o.z);
-    let tile = (xyz.x & m, xyz.y & m, xyz.z & m) == (t.x, t.y, t.z);
+    let within = |o: oxvdb_coord, m: i32| (xyz.x & m, xyz.y & m, xyz.z & m) == (o.x, o.y, o.z);
     // SAFETY: the grid's slot is never freed; its body is read only while it is live.
     let fresh = unsafe { *p.grid_state == p.grid_live && *p.grid_epoch == p.epoch };
-    match (fresh, leaf, tile) {
-        (true, true, _) => Some(((xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7)) as usize),
-        (true, false, true) => Some(PREFIX_TILE),
-        _ => None,
+    if within(p.leaf_origin, !7) {
+        fresh.then_some(((xyz.x & 7) << 6 | (xyz.y & 7) << 3 | (xyz.z & 7)) as usize)
+    } else if within(p.node_origin, !127) {
+        let s = ((xyz.x & 127) >> 3 << 8 | (xyz.y & 127) >> 3 << 4 | (xyz.z & 127) >> 3) as usize;
+        // SAFETY: the node pointers of a fresh prefix point to the cached node's masks.
+        (fresh && unsafe { *p.node_child_mask.add(s >> 6) } >> (s & 63) & 1 == 0)
+            .then_some(PREFIX_NODE + s)
+    } else {
+        (fresh && within(p.tile_origin, p.tile_mask)).then_some(PREFIX_TILE)
     }
 }
 
-/// The header's OXVDB_PREFIX_TILE.
+/// The header's OXVDB_PREFIX_TILE and OXVDB_PREFIX_NODE.
 const PREFIX_TILE: usize = 512;
+const PREFIX_NODE: usize = 1024;
 
-/// A `_get` that no leaf answers shows its region in the prefix: a leaf-sized tile, a
-/// 128^3 tile or a root-level region of the background, with the value `_get` gave; a
-/// write or a change of the grid takes it away.
+/// A `_get` that no leaf answers is answered inline from there on: a tile of the cached
+/// lower node from the node's own tile values, an upper node's tile or the root's
+/// background from the region the prefix shows with the value `_get` gave; a write or a
+/// change of the grid takes them away.
 #[test]
-fn prefix_shows_the_tile_region_of_a_get() {
+fn prefix_shows_the_tiles_around_a_get() {
     let g = new_grid(-1.0);
     // SAFETY: live handles and valid pointers throughout; each freed once; one thread.
     unsafe {
@@ -555,8 +561,14 @@ fn prefix_shows_the_tile_region_of_a_get() {
             oxvdb_grid_f32_add_tile(g, 2, c(256, 0, 0), 3.0, false),
             OXVDB_STATUS_OK
         );
+        assert_eq!(get(a, c(65, 1, 2)), 2.0);
+        let s = (64 >> 3) << 8;
+        assert_eq!(prefix_voxel(p, c(71, 7, 7)), Some(PREFIX_NODE + s));
+        assert_eq!(*p.node_tiles.cast::<f32>().add(s), 2.0);
+        assert_eq!(*p.node_value_mask.add(s >> 6) >> (s & 63) & 1, 1);
+        assert_eq!(prefix_voxel(p, c(72, 7, 7)), Some(PREFIX_NODE + s + 256));
+        assert_eq!(*p.node_tiles.cast::<f32>().add(s + 256), -1.0);
         for (xyz, value, origin, side) in [
-            (c(65, 1, 2), 2.0, c(64, 0, 0), 8),
             (c(300, 10, 10), 3.0, c(256, 0, 0), 128),
             (c(5000, -5000, 5000), -1.0, c(4096, -8192, 4096), 4096),
         ] {

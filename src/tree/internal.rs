@@ -2,6 +2,7 @@
 //! `child_mask` (slot holds a child) and a `value_mask` (slot holds an active tile).
 
 use std::ops::{Index, IndexMut};
+use std::ptr::NonNull;
 
 use rayon::prelude::*;
 
@@ -110,6 +111,27 @@ impl<C: Node, const LOG2: u32, const WORDS: usize> InternalNode<C, LOG2, WORDS> 
         let iy = (((i >> LOG2) & m) << c) as i32;
         let iz = ((i & m) << c) as i32;
         self.origin.offset(ix, iy, iz)
+    }
+
+    /// The child mask's words, the value mask's words and the tile values (in slot
+    /// order) of `node`, as raw pointers for reading (the C API shows a cached node to the
+    /// header's inline functions).
+    ///
+    /// # Safety
+    /// `node` points to a live node.
+    pub(crate) unsafe fn raw_parts(
+        node: NonNull<Self>,
+    ) -> (*const u64, *const u64, *const C::Value) {
+        let p = node.as_ptr();
+        // SAFETY: field projections of a pointer to a live node (the caller's guarantee);
+        // `Mask` is a transparent `[u64; WORDS]`, and the tiles are one boxed array.
+        unsafe {
+            (
+                (&raw const (*p).child_mask).cast(),
+                (&raw const (*p).value_mask).cast(),
+                (*p).tiles.0.as_ptr().cast(),
+            )
+        }
     }
 
     /// Which slots hold a child.
