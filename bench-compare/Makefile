@@ -26,10 +26,17 @@ NATIVE_LINK = $(NATIVE_OBJ) -ldl -lm
 NATIVE_DEP  = $(NATIVE_OBJ)
 endif
 
+# OpenVDB's level-set tools compiled here with CXXFLAGS (openvdb_local.cpp), for the tool
+# rows' "compiled here" column: Debian's libopenvdb.so holds them pre-instantiated for
+# generic x86-64. Several minutes of compile, so built once and kept under build/ (it
+# depends only on its sources and the flags). The version script keeps only ovl_* global,
+# so its template copies and the library's never replace each other.
+OVL_LIB = build/libovlocal.so
+
 # The PNG bar chart of the ratios (plot/, a small Rust binary; shares native's target dir).
 PLOT    = native/target/release/bench-plot
 
-.PHONY: all run full build install-lib native-lib plot-bin clean
+.PHONY: all run full build install-lib native-lib plot-bin clean FORCE
 all: run
 
 install-lib:
@@ -54,11 +61,21 @@ $(NATIVE_OBJ): native-lib
 	objcopy -w --keep-global-symbol='oxbn_*' build/oxbn_part.o $@
 	rm -f build/oxbn_part.o
 
-$(BIN): bench_compare.cpp install-lib $(NATIVE_DEP)
+build/ovl_flags: FORCE
+	@mkdir -p build
+	@echo '$(CXX) $(CXXFLAGS)' | cmp -s - $@ || echo '$(CXX) $(CXXFLAGS)' > $@
+
+$(OVL_LIB): openvdb_local.cpp openvdb_local.h openvdb_local.map build/ovl_flags
+	$(CXX) $(CXXFLAGS) -fPIC -shared openvdb_local.cpp -o $@ \
+	  -Wl,-soname,libovlocal.so -Wl,--version-script=openvdb_local.map -Wl,-Bsymbolic \
+	  -lopenvdb -ltbb
+
+$(BIN): bench_compare.cpp openvdb_local.h install-lib $(NATIVE_DEP) $(OVL_LIB)
 	@mkdir -p build
 	$(CXX) $(CXXFLAGS) $(NATIVE_DEFS) -DBENCH_CXXFLAGS='"$(CXX) $(CXXFLAGS)"' \
 	  -DBENCH_RUSTFLAGS='"RUSTFLAGS=$(BENCH_RUSTFLAGS)"' $(OX_CFLAGS) \
-	  bench_compare.cpp -o $@ $(OX_LIBS) -Wl,-rpath,$(PREFIX)/lib -lopenvdb -ltbb $(NATIVE_LINK) -lpthread
+	  bench_compare.cpp -o $@ $(OX_LIBS) -Wl,-rpath,$(PREFIX)/lib $(OVL_LIB) \
+	  -Wl,-rpath,$(abspath build) -lopenvdb -ltbb $(NATIVE_LINK) -lpthread
 	@if readelf -sW $@ | awk '$$5!="LOCAL" && $$7!="UND" && $$8 ~ /^oxvdb_/' | grep -q .; then \
 	  echo "error: $@ defines oxvdb_* itself instead of using liboxvdb.so"; exit 1; fi
 

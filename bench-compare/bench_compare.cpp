@@ -18,6 +18,8 @@
 #include <openvdb/tools/SignedFloodFill.h>
 #include <tbb/global_control.h>
 
+#include "openvdb_local.h"
+
 extern "C" {
 #include <oxvdb.h>
 }
@@ -56,11 +58,13 @@ Bn* oxbn_clone(const Bn*);
 double oxbn_set_off_prune(Bn*, const oxvdb_coord*, size_t);
 double oxbn_grad_cd(const Bn*);
 double oxbn_weno_norm(const Bn*);
-double oxbn_file_write(const Bn*, const char* path, uint32_t codec);
-double oxbn_file_read(const char* path);
+struct BnPool;
+double oxbn_file_write(const BnPool*, const Bn*, const char* path, uint32_t codec);
+double oxbn_file_read(const BnPool*, const char* path);
+double oxbn_fill_root_tiles(const oxvdb_coord*, const float* values, size_t, Bn**);
+double oxbn_bits_active(const Bn*);
 uint32_t oxbn_threads();
 // tool rows (each tool inside a rayon pool of the row's thread count)
-struct BnPool;
 struct BnVec;
 BnPool* oxbn_pool_new(uint32_t threads);
 void oxbn_pool_free(BnPool*);
@@ -108,22 +112,35 @@ static volatile double g_sink = 0;
 // (16 KB) stay in L1 between the call that writes them and the loop that reads them.
 static constexpr size_t kBatch = 1024;
 
-// The sum a batched row's caller takes of a returned batch. Four partial sums: one running
-// sum is a chain of dependent adds (about 4 cycles each) that, in a loop of its own, nothing
-// overlaps, while the per-item loops of the other rows hide it behind their lookups. So
-// the harness's own reduction does not count as library time.
-static double batch_sum(const float* v, size_t m) {
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    size_t i = 0;
-    for (; i + 4 <= m; i += 4) {
-        s0 += v[i];
-        s1 += v[i + 1];
-        s2 += v[i + 2];
-        s3 += v[i + 3];
+// The checksum of every row whose results are values read unchanged (lookups, iteration,
+// inserts): the sum of the floats' bit patterns, modulo 2^52 so that it is exact in a
+// double. Both sides must agree exactly: one wrong value changes it. Integer adds take a
+// cycle, so the harness's own reduction costs the rows next to nothing, and batched rows
+// sum a returned batch in one loop the compiler vectorises.
+struct Bits {
+    uint64_t s = 0;
+    inline void add(float v) {
+        uint32_t u;
+        std::memcpy(&u, &v, sizeof u);
+        s += u;
     }
-    for (; i < m; ++i) s0 += v[i];
-    return (s0 + s1) + (s2 + s3);
-}
+    inline void add(const float* v, size_t m) {
+        for (size_t i = 0; i < m; ++i) add(v[i]);
+    }
+    // A value standing for `voxels` voxels (a tile).
+    inline void add(float v, uint64_t voxels) {
+        uint32_t u;
+        std::memcpy(&u, &v, sizeof u);
+        s += (uint64_t)u * voxels;
+    }
+    double get() const { return (double)(s & ((1ull << 52) - 1)); }
+};
+// Exact integers in a double (voxel counts of tiled grids exceed 2^53 otherwise).
+static double exact_count(uint64_t n) { return (double)(n & ((1ull << 52) - 1)); }
+// The tolerance, in absolute units, of rows whose results each side computes in float
+// arithmetic of its own (stencils, operators): per result, about 8 float ulps of a value of
+// the stencils' size; a row's checksum sums `n` results.
+static constexpr double kPerResultTol = 1e-6;
 
 // ---------------------------------------------------------------- sphere --
 // The analytic narrow-band loop of src/tools/sphere.rs, producing coordinate/value
@@ -174,9 +191,9 @@ static Stat stat_of(std::vector<double> v) {
 using Clock = std::chrono::steady_clock;
 
 // A side of a workload: optional untimed setup, a timed body returning a checksum,
-// optional untimed teardown. With `verify` (the tool rows), the checksum is what it
+// optional untimed teardown. With `verify` (tools, inserts), the checksum is what it
 // returns instead: (active voxel count, value checksum) of the result, computed after
-// the warm-up run, untimed.
+// every run, untimed, before the teardown.
 struct Side {
     std::function<void()> setup;
     std::function<double()> body;
@@ -191,33 +208,36 @@ static bool g_settle = false;
 // The thread count the stderr progress line shows (0: none).
 static int g_threads_label = 0;
 
-static double run_once(Side& s, double* checksum, double* count = nullptr) {
+// One run of a side: its time in ns, and what it computed (checksum, and with `verify` the
+// active voxel count; -1 without).
+struct Run {
+    double ns, checksum, count = -1;
+};
+static Run run_once(Side& s) {
     if (s.setup) s.setup();
     if (g_settle) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     auto t0 = Clock::now();
     double c = s.body();
     auto t1 = Clock::now();
     g_sink = g_sink + c;
-    if (checksum) {
-        *checksum = c;
-        if (s.verify) {
-            auto v = s.verify();
-            if (count) *count = v.first;
-            *checksum = v.second;
-        }
-    }
+    Run r{std::chrono::duration<double, std::nano>(t1 - t0).count(), c};
+    if (s.verify) std::tie(r.count, r.checksum) = s.verify();
     if (s.teardown) s.teardown();
-    return std::chrono::duration<double, std::nano>(t1 - t0).count();
+    return r;
 }
 
 struct Row {
     std::string workload, mode;
     double ov_ns, ox_ns;
     Stat ov, ox;
+    // OpenVDB's tools compiled in the harness (openvdb_local.cpp); ovl_ns < 0: no such side.
+    double ovl_ns = -1;
+    Stat ovl{};
     double ov_bytes = -1, ox_bytes = -1;
     // file rows: the sizes of the files each side wrote (also in the *_bytes columns)
     double ov_file = -1, ox_file = -1;
-    int threads = 1;
+    // oxvdb's threads, and OpenVDB's where they differ (-1: the same)
+    int threads = 1, ov_threads = -1;
     std::string check;
 };
 
@@ -226,11 +246,15 @@ static int g_mismatches = 0;
 // --only SUBSTR: run only the workloads whose name contains SUBSTR (profiling).
 static std::string g_only;
 
-// `rel_tol`: how far the checksums may differ, relative to the larger (at least 1);
-// sides with `verify` must also agree exactly on the active voxel count. `repeats`:
-// timed runs per side (default --repeats).
+// Times OpenVDB (`a`; `local`, if given, is OpenVDB's tools compiled here) against oxvdb
+// (`b`): a warm-up of each, then `repeats` rounds (default --repeats), each running every
+// side once, the first side rotating from round to round. Every run is checked, the
+// warm-up and each timed one: a side must compute exactly what its warm-up computed (the
+// workloads are deterministic), and the sides must agree with OpenVDB's: the active voxel
+// counts exactly, the checksums within `tol`, in the checksum's own absolute units (0:
+// exactly; rows of values read unchanged use exact Bits sums).
 static Row compare(const std::string& workload, const std::string& mode, double nops, Side a,
-                   Side b, double rel_tol = 1e-4, int repeats = 0) {
+                   Side b, double tol = 0, int repeats = 0, Side* local = nullptr) {
     Row r;
     r.workload = workload;
     r.mode = mode;
@@ -238,33 +262,52 @@ static Row compare(const std::string& workload, const std::string& mode, double 
         r.check = "skipped";
         return r;
     }
-    double ca = 0, cb = 0, na = -1, nb = -1;
-    run_once(a, &ca, &na);  // warm-up
-    run_once(b, &cb, &nb);
-    if (na != nb) {
-        std::fprintf(stderr, "error: %s/%s active voxel counts differ: openvdb %.0f oxvdb %.0f\n",
-                     workload.c_str(), mode.c_str(), na, nb);
-        r.check = "MISMATCH";
-        g_mismatches++;
-    }
-    std::vector<double> ta, tb;
-    for (int i = 0; i < (repeats > 0 ? repeats : g_repeats); ++i) {
-        ta.push_back(run_once(a, nullptr) / nops);
-        tb.push_back(run_once(b, nullptr) / nops);
-    }
-    r.ov = stat_of(ta);
-    r.ox = stat_of(tb);
+    std::vector<Side*> sides = {&a};
+    if (local) sides.push_back(local);
+    sides.push_back(&b);
+    const size_t n = sides.size();
+    const char* names[3] = {"openvdb", local ? "openvdb(local)" : "oxvdb", "oxvdb"};
+    std::vector<Run> ref(n);
+    for (size_t k = 0; k < n; ++k) ref[k] = run_once(*sides[k]);  // warm-up
+    int bad = 0;
+    for (size_t k = 1; k < n; ++k)
+        if (ref[k].count != ref[0].count || !(std::fabs(ref[k].checksum - ref[0].checksum) <= tol)) {
+            std::fprintf(stderr,
+                         "error: %s/%s: %s computed (count %.0f, checksum %.9g), openvdb (count "
+                         "%.0f, checksum %.9g), tolerance %.3g\n",
+                         workload.c_str(), mode.c_str(), names[k], ref[k].count, ref[k].checksum,
+                         ref[0].count, ref[0].checksum, tol);
+            bad++;
+        }
+    std::vector<std::vector<double>> t(n);
+    for (int i = 0; i < (repeats > 0 ? repeats : g_repeats); ++i)
+        for (size_t j = 0; j < n; ++j) {
+            const size_t k = (i + j) % n;
+            Run run = run_once(*sides[k]);
+            t[k].push_back(run.ns / nops);
+            if (run.count != ref[k].count || run.checksum != ref[k].checksum) {
+                std::fprintf(stderr,
+                             "error: %s/%s: %s's repeat %d computed (count %.0f, checksum %.9g), "
+                             "its warm-up (%.0f, %.9g)\n",
+                             workload.c_str(), mode.c_str(), names[k], i + 1, run.count,
+                             run.checksum, ref[k].count, ref[k].checksum);
+                bad++;
+            }
+        }
+    r.ov = stat_of(t[0]);
+    r.ox = stat_of(t[n - 1]);
     r.ov_ns = r.ov.med;
     r.ox_ns = r.ox.med;
-    double tol = rel_tol * std::max(1.0, std::max(std::fabs(ca), std::fabs(cb)));
-    if (r.check.empty()) r.check = std::fabs(ca - cb) <= tol ? "ok" : "MISMATCH";
-    if (r.check != "ok" && na == nb) {
-        std::fprintf(stderr, "error: %s/%s checksums differ: openvdb %.6f oxvdb %.6f\n",
-                     workload.c_str(), mode.c_str(), ca, cb);
-        g_mismatches++;
+    if (local) {
+        r.ovl = stat_of(t[1]);
+        r.ovl_ns = r.ovl.med;
     }
-    std::fprintf(stderr, "  %-28s %-8s openvdb %9.2f ns/op  oxvdb %9.2f ns/op  x%.2f%s\n",
-                 workload.c_str(), mode.c_str(), r.ov_ns, r.ox_ns, r.ox_ns / r.ov_ns,
+    r.check = bad ? "MISMATCH" : "ok";
+    g_mismatches += bad;
+    std::string lo = local ? " (compiled here " + std::to_string(r.ovl_ns).substr(0, 8) + ")" : "";
+    std::fprintf(stderr, "  %-28s %-8s openvdb %9.2f ns/op%s  oxvdb %9.2f ns/op  x%.2f%s\n",
+                 workload.c_str(), mode.c_str(), r.ov_ns, lo.c_str(), r.ox_ns,
+                 r.ox_ns / (local ? r.ovl_ns : r.ov_ns),
                  g_threads_label > 0 ? (" threads " + std::to_string(g_threads_label)).c_str() : "");
     return r;
 }
@@ -340,6 +383,21 @@ struct LeafNbhd {
             }
         }
     }
+    // The same from an OpenVDB leaf and accessor: the batched rows' OpenVDB side does the
+    // same leaf-local work over its own leaf buffers.
+    void load(const FloatGrid::ConstAccessor& acc, const FloatTree::LeafNodeType& leaf) {
+        c = leaf.buffer().data();
+        for (int k = 0; k < 6; ++k) {
+            Coord o = leaf.origin();
+            o[k / 2] += (k & 1) ? 8 : -8;
+            if (const auto* nl = acc.probeConstLeaf(o)) {
+                n[k] = nl->buffer().data();
+            } else {
+                std::fill(constant[k], constant[k] + 512, acc.getValue(o));
+                n[k] = constant[k];
+            }
+        }
+    }
     // The value d voxels along axis a from voxel offset i, whose coordinate along a is l.
     inline float at(int i, int a, int l, int d) const {
         const int stride = a == 0 ? 64 : a == 1 ? 8 : 1;
@@ -401,6 +459,30 @@ static double stencil_sum(oxvdb_grid_f32* g, const int (*off)[3], bool batched, 
     return s;
 }
 
+// stencil_sum's batched loop on OpenVDB: its leaves in order, the same LeafNbhd gather
+// and arithmetic, so both sides do the same leaf-local work.
+template <int K, class F>
+static double ov_stencil_sum_leaves(const FloatGrid& g, const int (*off)[3], F f) {
+    auto acc = g.getConstAccessor();
+    static LeafNbhd nb;
+    double s = 0;
+    float v[K];
+    for (auto it = g.tree().cbeginLeaf(); it; ++it) {
+        nb.load(acc, *it);
+        const auto& mask = it->getValueMask();
+        for (int w = 0; w < 8; ++w) {
+            uint64_t bits = mask.template getWord<uint64_t>(w);
+            while (bits) {
+                const int i = w * 64 + ctz64(bits);
+                bits &= bits - 1;
+                nb.gather<K>(i, off, v);
+                s += f(v);
+            }
+        }
+    }
+    return s;
+}
+
 static std::string machine_desc() {
     std::string model = "unknown cpu";
     std::ifstream f("/proc/cpuinfo");
@@ -458,6 +540,8 @@ int main(int argc, char** argv) {
     const size_t n_scan_cap = full ? 16000000 : 4000000;
     const size_t n_insert = full ? 10000000 : 1000000;
     const size_t n_setoff_cap = full ? 1000000 : 200000;
+    // The root rows: points and root tiles uniform over [-2^30, 2^30)^3.
+    const size_t kRootPoints = 20000, kRootTiles = 5000;
     const float half_width = 3.0f;
 
     openvdb::initialize();
@@ -501,6 +585,9 @@ int main(int argc, char** argv) {
         return 3;
     }
     const double nb_mem = (double)oxbn_mem_usage(nb);
+    // rayon pools of 1 and 2 threads: the file rows and the native tool rows run in them.
+    BnPool* pools[3] = {nullptr, oxbn_pool_new(1), oxbn_pool_new(2)};
+    if (!pools[1] || !pools[2]) return 2;
 #endif
     const int lo = -radius - 3, hi = radius + 3;  // bbox of the band (inclusive)
     std::vector<Row> rows;
@@ -521,74 +608,91 @@ int main(int argc, char** argv) {
         std::uniform_int_distribution<int> d(lo, hi);
         for (auto& c : rnd) c = {d(rng), d(rng), d(rng)};
     }
-    auto ov_acc_lookup = [&](const std::vector<oxvdb_coord>& cs) {
-        return [&, p = &cs]() {
-            auto acc = ovg->getConstAccessor();
-            double s = 0;
-            for (auto& c : *p) s += acc.getValue(Coord(c.x, c.y, c.z));
-            return s;
+    // Lookups through an accessor: OpenVDB's ConstAccessor, oxvdb's _get and _get_batch.
+    auto ov_acc_lookup = [](const FloatGrid& grid, const std::vector<oxvdb_coord>& cs) {
+        return [&grid, p = &cs]() {
+            auto acc = grid.getConstAccessor();
+            Bits s;
+            for (auto& c : *p) s.add(acc.getValue(Coord(c.x, c.y, c.z)));
+            return s.get();
         };
     };
-    auto ox_acc_lookup_pc = [&](const std::vector<oxvdb_coord>& cs) {
-        return [&, p = &cs]() {
+    auto ox_acc_lookup_pc = [](oxvdb_grid_f32* grid, const std::vector<oxvdb_coord>& cs) {
+        return [grid, p = &cs]() {
             oxvdb_accessor_f32* acc;
-            CK(oxvdb_accessor_f32_new(oxg, &acc));
-            double s = 0;
+            CK(oxvdb_accessor_f32_new(grid, &acc));
+            Bits s;
             for (auto& c : *p) {
                 float v;
-                if (oxvdb_accessor_f32_get(acc, c, &v)) ck(OXVDB_STATUS_PANIC, "get");
-                s += v;
+                if (oxvdb_accessor_f32_get_inline(acc, c, &v)) ck(OXVDB_STATUS_PANIC, "get");
+                s.add(v);
             }
             oxvdb_accessor_f32_free(acc);
-            return s;
+            return s.get();
         };
     };
-    auto ox_acc_lookup_b = [&](const std::vector<oxvdb_coord>& cs) {
-        return [&, p = &cs]() {
+    auto ox_acc_lookup_b = [&outbuf](oxvdb_grid_f32* grid, const std::vector<oxvdb_coord>& cs) {
+        return [grid, p = &cs, &outbuf]() {
             oxvdb_accessor_f32* acc;
-            CK(oxvdb_accessor_f32_new(oxg, &acc));
+            CK(oxvdb_accessor_f32_new(grid, &acc));
             // In chunks that stay in L1, as a caller streaming its points would.
-            double s = 0;
+            Bits s;
             for (size_t k = 0; k < p->size(); k += kBatch) {
                 size_t m = std::min(kBatch, p->size() - k);
                 CK(oxvdb_accessor_f32_get_batch(acc, p->data() + k, m, outbuf.data()));
-                s += batch_sum(outbuf.data(), m);
+                s.add(outbuf.data(), m);
             }
             oxvdb_accessor_f32_free(acc);
-            return s;
+            return s.get();
         };
     };
+    // Lookups without an accessor: OpenVDB's tree.getValue, oxvdb's grid _get and _get_batch.
+    auto ov_tree_lookup = [](const FloatGrid& grid, const std::vector<oxvdb_coord>& cs) {
+        return Side{{}, [&grid, p = &cs]() {
+                        const FloatTree& t = grid.tree();
+                        Bits s;
+                        for (auto& c : *p) s.add(t.getValue(Coord(c.x, c.y, c.z)));
+                        return s.get();
+                    }, {}};
+    };
+    auto ox_tree_lookup_pc = [](const oxvdb_grid_f32* grid, const std::vector<oxvdb_coord>& cs) {
+        return Side{{}, [grid, p = &cs]() {
+                        Bits s;
+                        for (auto& c : *p) {
+                            float v;
+                            if (oxvdb_grid_f32_get(grid, c, &v)) ck(OXVDB_STATUS_PANIC, "get");
+                            s.add(v);
+                        }
+                        return s.get();
+                    }, {}};
+    };
+    auto ox_tree_lookup_b = [&outbuf](const oxvdb_grid_f32* grid,
+                                      const std::vector<oxvdb_coord>& cs) {
+        return Side{{}, [grid, p = &cs, &outbuf]() {
+                        Bits s;
+                        for (size_t k = 0; k < p->size(); k += kBatch) {
+                            size_t m = std::min(kBatch, p->size() - k);
+                            CK(oxvdb_grid_f32_get_batch(grid, p->data() + k, m, outbuf.data()));
+                            s.add(outbuf.data(), m);
+                        }
+                        return s.get();
+                    }, {}};
+    };
     std::fprintf(stderr, "workloads (%d repeats + warm-up each):\n", g_repeats);
-    add(compare("random_lookup_accessor", "per_call", n_lookup, {{}, ov_acc_lookup(rnd), {}},
-                {{}, ox_acc_lookup_pc(rnd), {}}),
+    add(compare("random_lookup_accessor", "per_call", n_lookup, {{}, ov_acc_lookup(*ovg, rnd), {}},
+                {{}, ox_acc_lookup_pc(oxg, rnd), {}}),
         true);
-    add(compare("random_lookup_accessor", "batched", n_lookup, {{}, ov_acc_lookup(rnd), {}},
-                {{}, ox_acc_lookup_b(rnd), {}}),
+    add(compare("random_lookup_accessor", "batched", n_lookup, {{}, ov_acc_lookup(*ovg, rnd), {}},
+                {{}, ox_acc_lookup_b(oxg, rnd), {}}),
         true);
-    NATIVE(add(compare("random_lookup_accessor", "native", n_lookup, {{}, ov_acc_lookup(rnd), {}},
+    NATIVE(add(compare("random_lookup_accessor", "native", n_lookup, {{}, ov_acc_lookup(*ovg, rnd), {}},
                        {{}, [&]() { return oxbn_lookup_accessor(nb, rnd.data(), rnd.size()); }, {}}),
                true);)
     {
-        Side a{{}, [&]() {
-                   const FloatTree& t = ovg->tree();
-                   double s = 0;
-                   for (auto& c : rnd) s += t.getValue(Coord(c.x, c.y, c.z));
-                   return s;
-               }, {}};
-        Side b{{}, [&]() {
-                   double s = 0;
-                   for (auto& c : rnd) {
-                       float v;
-                       if (oxvdb_grid_f32_get(oxg, c, &v)) ck(OXVDB_STATUS_PANIC, "get");
-                       s += v;
-                   }
-                   return s;
-               }, {}};
+        Side a = ov_tree_lookup(*ovg, rnd);
+        Side b = ox_tree_lookup_pc(oxg, rnd);
         add(compare("random_lookup_no_accessor", "per_call", n_lookup, a, b), true);
-        Side bb{{}, [&]() {
-                    CK(oxvdb_grid_f32_get_batch(oxg, rnd.data(), rnd.size(), outbuf.data()));
-                    return batch_sum(outbuf.data(), rnd.size());
-                }, {}};
+        Side bb = ox_tree_lookup_b(oxg, rnd);
         add(compare("random_lookup_no_accessor", "batched", n_lookup, a, bb), true);
         NATIVE(add(compare("random_lookup_no_accessor", "native", n_lookup, a,
                            {{}, [&]() { return oxbn_lookup_tree(nb, rnd.data(), rnd.size()); }, {}}),
@@ -607,13 +711,13 @@ int main(int argc, char** argv) {
             c = {p[0], p[1], p[2]};
         }
     }
-    add(compare("coherent_walk_accessor", "per_call", n_walk, {{}, ov_acc_lookup(walk), {}},
-                {{}, ox_acc_lookup_pc(walk), {}}),
+    add(compare("coherent_walk_accessor", "per_call", n_walk, {{}, ov_acc_lookup(*ovg, walk), {}},
+                {{}, ox_acc_lookup_pc(oxg, walk), {}}),
         true);
-    add(compare("coherent_walk_accessor", "batched", n_walk, {{}, ov_acc_lookup(walk), {}},
-                {{}, ox_acc_lookup_b(walk), {}}),
+    add(compare("coherent_walk_accessor", "batched", n_walk, {{}, ov_acc_lookup(*ovg, walk), {}},
+                {{}, ox_acc_lookup_b(oxg, walk), {}}),
         true);
-    NATIVE(add(compare("coherent_walk_accessor", "native", n_walk, {{}, ov_acc_lookup(walk), {}},
+    NATIVE(add(compare("coherent_walk_accessor", "native", n_walk, {{}, ov_acc_lookup(*ovg, walk), {}},
                        {{}, [&]() { return oxbn_lookup_accessor(nb, walk.data(), walk.size()); }, {}}),
                true);)
 
@@ -630,30 +734,74 @@ int main(int argc, char** argv) {
                      x0 + (int)nx - 1, lo, hi, scan.size());
     }
     add(compare("coherent_scan_accessor", "per_call", scan.size(),
-                {{}, ov_acc_lookup(scan), {}}, {{}, ox_acc_lookup_pc(scan), {}}),
+                {{}, ov_acc_lookup(*ovg, scan), {}}, {{}, ox_acc_lookup_pc(oxg, scan), {}}),
         true);
-    add(compare("coherent_scan_accessor", "batched", scan.size(), {{}, ov_acc_lookup(scan), {}},
-                {{}, ox_acc_lookup_b(scan), {}}),
+    add(compare("coherent_scan_accessor", "batched", scan.size(), {{}, ov_acc_lookup(*ovg, scan), {}},
+                {{}, ox_acc_lookup_b(oxg, scan), {}}),
         true);
-    NATIVE(add(compare("coherent_scan_accessor", "native", scan.size(), {{}, ov_acc_lookup(scan), {}},
+    NATIVE(add(compare("coherent_scan_accessor", "native", scan.size(), {{}, ov_acc_lookup(*ovg, scan), {}},
                        {{}, [&]() { return oxbn_lookup_accessor(nb, scan.data(), scan.size()); }, {}}),
                true);)
     scan.clear();
     scan.shrink_to_fit();
 
+    // The exact checksum (Bits) of a grid's active values, tiles weighted by their voxels,
+    // and its active voxel count: what the insert and tool rows verify after every run.
+    auto ov_bits_active = [](const FloatGrid& g) {
+        Bits s;
+        for (auto it = g.cbeginValueOn(); it; ++it) s.add(*it, it.getVoxelCount());
+        return std::make_pair(exact_count(g.activeVoxelCount()), s.get());
+    };
+    // The same over the leaves alone, for grids of voxels only (the inserts): OpenVDB's value
+    // iterator rescans the root table past every child to find its next tile, which takes
+    // quadratic time on a root of 20,000 children. The count is -1 if the grid has active
+    // tiles, which then fails the check.
+    auto ov_bits_leaves = [](const FloatGrid& g) {
+        Bits s;
+        uint64_t n = 0;
+        for (auto it = g.tree().cbeginLeaf(); it; ++it) {
+            const float* v = it->buffer().data();
+            for (auto vi = it->cbeginValueOn(); vi; ++vi) s.add(v[vi.pos()]);
+            n += it->onVoxelCount();
+        }
+        return std::make_pair(n == g.activeVoxelCount() ? exact_count(n) : -1.0, s.get());
+    };
+    auto ox_bits_active = [](const oxvdb_grid_f32* grid) {
+        oxvdb_value_iter_f32* it;
+        CK(oxvdb_value_iter_f32_new(grid, OXVDB_VALUE_FILTER_ON, &it));
+        const size_t cap = 4096;
+        std::vector<oxvdb_coord> cc(cap);
+        std::vector<float> vv(cap);
+        std::vector<uint32_t> dd(cap);
+        Bits s;
+        size_t got;
+        do {
+            CK(oxvdb_value_iter_f32_next_chunk(it, cap, cc.data(), vv.data(), dd.data(), &got));
+            for (size_t i = 0; i < got; ++i) s.add(vv[i], (uint64_t)dd[i] * dd[i] * dd[i]);
+        } while (got == cap);
+        oxvdb_value_iter_f32_free(it);
+        uint64_t n;
+        CK(oxvdb_grid_f32_active_voxel_count(grid, &n));
+        return std::make_pair(exact_count(n), s.get());
+    };
+
     // ------------------------------------------------------ random insert --
     // Uniform random coordinates into an empty grid: sparse (1.3 inserts per new leaf in the
-    // default run), and the issue's dense case, 10^7 into [0,256)^3 (about 300 per leaf).
+    // default run), the issue's dense case, 10^7 into [0,256)^3 (about 300 per leaf), and
+    // 20,000 points over [-2^30, 2^30)^3 (a root entry each: 2^18 root regions per axis).
+    // Every run is verified: the active count and the Bits of every active value.
     struct InsertCase {
         const char* name;
         size_t n;
-        int side;
+        int lo, hi;
     };
-    for (InsertCase ic : {InsertCase{"random_insert_accessor", n_insert, 1024},
-                          InsertCase{"random_insert_dense", 10000000, 256}}) {
+    for (InsertCase ic : {InsertCase{"random_insert_accessor", n_insert, 0, 1023},
+                          InsertCase{"random_insert_dense", 10000000, 0, 255},
+                          InsertCase{"root_sparse_insert", kRootPoints, -(1 << 30), (1 << 30) - 1}}) {
+        if (std::string(ic.name).find(g_only) == std::string::npos) continue;
         std::vector<oxvdb_coord> ins(ic.n);
         std::vector<float> insv(ic.n);
-        std::uniform_int_distribution<int> d(0, ic.side - 1);
+        std::uniform_int_distribution<int> d(ic.lo, ic.hi);
         std::uniform_real_distribution<float> dv(-1.f, 1.f);
         for (size_t i = 0; i < ic.n; ++i) {
             ins[i] = {d(rng), d(rng), d(rng)};
@@ -673,7 +821,8 @@ int main(int argc, char** argv) {
                         [&]() {
                             ovb = (double)g->memUsage();
                             g.reset();
-                        }};
+                        },
+                        [&]() { return ov_bits_leaves(*g); }};
         };
         auto xsetup = [&]() { CK(oxvdb_grid_f32_new(0.f, &xg)); };
         auto xteardown = [&]() {
@@ -693,12 +842,12 @@ int main(int argc, char** argv) {
                    oxvdb_accessor_f32* acc;
                    CK(oxvdb_accessor_f32_new(xg, &acc));
                    for (size_t i = 0; i < ic.n; ++i)
-                       if (oxvdb_accessor_f32_set(acc, ins[i], insv[i]))
+                       if (oxvdb_accessor_f32_set_inline(acc, ins[i], insv[i]))
                            ck(OXVDB_STATUS_PANIC, "set");
                    oxvdb_accessor_f32_free(acc);
                    return xcount();
                },
-               xteardown};
+               xteardown, [&]() { return ox_bits_active(xg); }};
         Row r = compare(ic.name, "per_call", ic.n, mk_a(), b);
         r.ov_bytes = ovb;
         r.ox_bytes = oxb;
@@ -711,7 +860,7 @@ int main(int argc, char** argv) {
                     oxvdb_accessor_f32_free(acc);
                     return xcount();
                 },
-                xteardown};
+                xteardown, [&]() { return ox_bits_active(xg); }};
         r = compare(ic.name, "batched", ic.n, mk_a(), bb);
         r.ov_bytes = ovb;
         r.ox_bytes = oxb;
@@ -723,6 +872,9 @@ int main(int argc, char** argv) {
                     oxb = (double)oxbn_mem_usage(nt);
                     oxbn_free(nt);
                     nt = nullptr;
+                },
+                [&]() {
+                    return std::make_pair(exact_count(oxbn_active_voxel_count(nt)), oxbn_bits_active(nt));
                 }};
         r = compare(ic.name, "native", ic.n, mk_a(), bn);
         r.ov_bytes = ovb;
@@ -754,7 +906,8 @@ int main(int argc, char** argv) {
                    oxvdb_accessor_f32* acc;
                    CK(oxvdb_accessor_f32_new(xg, &acc));
                    for (auto& c : off)
-                       if (oxvdb_accessor_f32_set_off(acc, c)) ck(OXVDB_STATUS_PANIC, "set_off");
+                       if (oxvdb_accessor_f32_set_off_inline(acc, c))
+                           ck(OXVDB_STATUS_PANIC, "set_off");
                    oxvdb_accessor_f32_free(acc);
                    CK(oxvdb_grid_f32_prune(xg, 0.f));
                    uint64_t n;
@@ -794,24 +947,24 @@ int main(int argc, char** argv) {
     // ------------------------------------------------- value-on iteration --
     {
         Side a{{}, [&]() {
-                   double s = 0;
-                   for (auto it = ovg->tree().cbeginValueOn(); it; ++it) s += *it;
-                   return s;
+                   Bits s;
+                   for (auto it = ovg->tree().cbeginValueOn(); it; ++it) s.add(*it);
+                   return s.get();
                }, {}};
         Side b{{}, [&]() {
                    oxvdb_value_iter_f32* it;
                    CK(oxvdb_value_iter_f32_new(oxg, OXVDB_VALUE_FILTER_ON, &it));
-                   double s = 0;
+                   Bits s;
                    oxvdb_value_item_f32 item;
                    bool found;
                    for (;;) {
                        if (oxvdb_value_iter_f32_next(it, &item, &found))
                            ck(OXVDB_STATUS_PANIC, "next");
                        if (!found) break;
-                       s += item.value;
+                       s.add(item.value);
                    }
                    oxvdb_value_iter_f32_free(it);
-                   return s;
+                   return s.get();
                }, {}};
         add(compare("sum_active_value_iter", "per_call", n_active, a, b), true);
         const size_t cap = kBatch;
@@ -820,15 +973,15 @@ int main(int argc, char** argv) {
         Side bb{{}, [&]() {
                     oxvdb_value_iter_f32* it;
                     CK(oxvdb_value_iter_f32_new(oxg, OXVDB_VALUE_FILTER_ON, &it));
-                    double s = 0;
+                    Bits s;
                     size_t got;
                     do {
                         CK(oxvdb_value_iter_f32_next_chunk(it, cap, cc.data(), vv.data(), nullptr,
                                                            &got));
-                        s += batch_sum(vv.data(), got);
+                        s.add(vv.data(), got);
                     } while (got == cap);
                     oxvdb_value_iter_f32_free(it);
-                    return s;
+                    return s.get();
                 }, {}};
         add(compare("sum_active_value_iter", "batched", n_active, a, bb), true);
         NATIVE(add(compare("sum_active_value_iter", "native", n_active, a,
@@ -839,24 +992,24 @@ int main(int argc, char** argv) {
     // --------------------------------------------------- leaf iteration --
     {
         Side a{{}, [&]() {
-                   double s = 0;
+                   Bits s;
                    for (auto it = ovg->tree().cbeginLeaf(); it; ++it) {
                        const float* v = it->buffer().data();
                        const auto& mask = it->getValueMask();
                        for (int w = 0; w < 8; ++w) {
                            uint64_t bits = mask.template getWord<uint64_t>(w);
                            while (bits) {
-                               s += v[w * 64 + ctz64(bits)];
+                               s.add(v[w * 64 + ctz64(bits)]);
                                bits &= bits - 1;
                            }
                        }
                    }
-                   return s;
+                   return s.get();
                }, {}};
         Side b{{}, [&]() {
                    oxvdb_leaf_cursor_f32* cur;
                    CK(oxvdb_leaf_cursor_f32_new(oxg, &cur));
-                   double s = 0;
+                   Bits s;
                    oxvdb_leaf_f32 leaf;
                    bool found;
                    for (;;) {
@@ -865,13 +1018,13 @@ int main(int argc, char** argv) {
                        for (int w = 0; w < 8; ++w) {
                            uint64_t bits = leaf.value_mask[w];
                            while (bits) {
-                               s += leaf.values[w * 64 + ctz64(bits)];
+                               s.add(leaf.values[w * 64 + ctz64(bits)]);
                                bits &= bits - 1;
                            }
                        }
                    }
                    oxvdb_leaf_cursor_f32_free(cur);
-                   return s;
+                   return s.get();
                }, {}};
         add(compare("sum_active_leaf_iter", "batched", n_active, a, b), true);
         NATIVE(add(compare("sum_active_leaf_iter", "native", n_active, a,
@@ -882,8 +1035,12 @@ int main(int argc, char** argv) {
     // --------------------------------------------------------- stencils --
     // Every active voxel, leaves in order. OpenVDB: GradStencil / WenoStencil moveTo the
     // ValueOnCIter; oxvdb per_call: one accessor _get_stencil call per voxel; batched: leaf views
-    // (stencil_sum); native: the engine's Stencil (src/math/stencil.rs).
+    // (stencil_sum) against the same leaf-local loop over OpenVDB's leaves
+    // (ov_stencil_sum_leaves), exactly equal; native: the engine's Stencil
+    // (src/math/stencil.rs). Rows where each side does its own float arithmetic agree to
+    // kPerResultTol per voxel.
     init_k19();
+    const double stencil_tol = kPerResultTol * (double)n_active;
     auto ov_grad = [&](auto f) {
         return Side{{}, [&, f]() {
                         openvdb::math::GradStencil<FloatGrid> st(*ovg);
@@ -899,26 +1056,28 @@ int main(int argc, char** argv) {
         Side a = ov_grad([](auto& st) { return st.laplacian(); });
         auto f = [](const float* v) { return laplacian7(v); };
         add(compare("laplacian_7pt", "per_call", n_active, a,
-                    {{}, [&]() { return stencil_sum<7>(oxg, k7, false, f); }, {}}),
+                    {{}, [&]() { return stencil_sum<7>(oxg, k7, false, f); }, {}}, stencil_tol),
             true);
-        add(compare("laplacian_7pt", "batched", n_active, a,
+        add(compare("laplacian_7pt", "batched", n_active,
+                    {{}, [&]() { return ov_stencil_sum_leaves<7>(*ovg, k7, f); }, {}},
                     {{}, [&]() { return stencil_sum<7>(oxg, k7, true, f); }, {}}),
             true);
         NATIVE(add(compare("laplacian_7pt", "native", n_active, a,
-                           {{}, [&]() { return oxbn_laplacian(nb); }, {}}),
+                           {{}, [&]() { return oxbn_laplacian(nb); }, {}}, stencil_tol),
                    true);)
     }
     {
         Side a = ov_grad([](auto& st) { return st.gradient().length(); });
         auto f = [](const float* v) { return grad_len7(v); };
         add(compare("gradient_cd_norm", "per_call", n_active, a,
-                    {{}, [&]() { return stencil_sum<7>(oxg, k7, false, f); }, {}}),
+                    {{}, [&]() { return stencil_sum<7>(oxg, k7, false, f); }, {}}, stencil_tol),
             true);
-        add(compare("gradient_cd_norm", "batched", n_active, a,
+        add(compare("gradient_cd_norm", "batched", n_active,
+                    {{}, [&]() { return ov_stencil_sum_leaves<7>(*ovg, k7, f); }, {}},
                     {{}, [&]() { return stencil_sum<7>(oxg, k7, true, f); }, {}}),
             true);
         NATIVE(add(compare("gradient_cd_norm", "native", n_active, a,
-                           {{}, [&]() { return oxbn_grad_cd(nb); }, {}}),
+                           {{}, [&]() { return oxbn_grad_cd(nb); }, {}}, stencil_tol),
                    true);)
     }
     {
@@ -933,14 +1092,176 @@ int main(int argc, char** argv) {
                }, {}};
         auto f = [](const float* v) { return weno_len19(v); };
         add(compare("weno5_upwind_grad_norm", "per_call", n_active, a,
-                    {{}, [&]() { return stencil_sum<19>(oxg, k19, false, f); }, {}}),
+                    {{}, [&]() { return stencil_sum<19>(oxg, k19, false, f); }, {}}, stencil_tol),
             true);
-        add(compare("weno5_upwind_grad_norm", "batched", n_active, a,
+        add(compare("weno5_upwind_grad_norm", "batched", n_active,
+                    {{}, [&]() { return ov_stencil_sum_leaves<19>(*ovg, k19, f); }, {}},
                     {{}, [&]() { return stencil_sum<19>(oxg, k19, true, f); }, {}}),
             true);
         NATIVE(add(compare("weno5_upwind_grad_norm", "native", n_active, a,
-                           {{}, [&]() { return oxbn_weno_norm(nb); }, {}}),
+                           {{}, [&]() { return oxbn_weno_norm(nb); }, {}}, stencil_tol),
                    true);)
+    }
+
+
+    // ------------------------------------------------------- large root tables --
+    // Trees whose root table is large (OpenVDB's root is a std::map, oxvdb's a hash map):
+    // kRootPoints points uniform over [-2^30, 2^30)^3 (a root child each, 2^18 root regions
+    // per axis) and kRootTiles root-level tiles (a 4096^3 region each, one value), then
+    // n_lookup lookups at random among them, with and without an accessor. And lookups
+    // without an accessor on the level-set sphere of --tool-radius (a handful of root
+    // entries): every active voxel in storage order, and a +-1 walk of n_walk steps.
+    auto wanted = [](std::initializer_list<const char*> names) {
+        for (const char* n : names)
+            if (std::string(n).find(g_only) != std::string::npos) return true;
+        return false;
+    };
+    // The six lookup rows of a workload: accessor and tree lookups, per_call, batched and
+    // native, on grids that hold the same values.
+    auto lookup_rows = [&](const std::string& name, const FloatGrid& ovr, oxvdb_grid_f32* oxr,
+                           NATIVE(Bn* nr, ) const std::vector<oxvdb_coord>& q, bool accessor) {
+        const std::string w = name + (accessor ? "_accessor" : "_no_accessor");
+        if (w.find(g_only) == std::string::npos) return;
+        if (accessor) {
+            add(compare(w, "per_call", q.size(), {{}, ov_acc_lookup(ovr, q), {}},
+                        {{}, ox_acc_lookup_pc(oxr, q), {}}),
+                false);
+            add(compare(w, "batched", q.size(), {{}, ov_acc_lookup(ovr, q), {}},
+                        {{}, ox_acc_lookup_b(oxr, q), {}}),
+                false);
+            NATIVE(add(compare(w, "native", q.size(), {{}, ov_acc_lookup(ovr, q), {}},
+                               {{}, [&, nr]() { return oxbn_lookup_accessor(nr, q.data(), q.size()); }, {}}),
+                       false);)
+        } else {
+            add(compare(w, "per_call", q.size(), ov_tree_lookup(ovr, q), ox_tree_lookup_pc(oxr, q)),
+                false);
+            add(compare(w, "batched", q.size(), ov_tree_lookup(ovr, q), ox_tree_lookup_b(oxr, q)),
+                false);
+            NATIVE(add(compare(w, "native", q.size(), ov_tree_lookup(ovr, q),
+                               {{}, [&, nr]() { return oxbn_lookup_tree(nr, q.data(), q.size()); }, {}}),
+                       false);)
+        }
+    };
+    std::uniform_int_distribution<int> anywhere(-(1 << 30), (1 << 30) - 1);
+    if (wanted({"root_sparse_lookup_accessor", "root_sparse_lookup_no_accessor"})) {
+        std::vector<oxvdb_coord> pts(kRootPoints);
+        std::vector<float> pv(kRootPoints);
+        for (size_t i = 0; i < kRootPoints; ++i) {
+            pts[i] = {anywhere(rng), anywhere(rng), anywhere(rng)};
+            pv[i] = 0.25f * (float)i - 1000.f;
+        }
+        FloatGrid::Ptr ovr = FloatGrid::create(0.f);
+        {
+            auto acc = ovr->getAccessor();
+            for (size_t i = 0; i < kRootPoints; ++i)
+                acc.setValue(Coord(pts[i].x, pts[i].y, pts[i].z), pv[i]);
+        }
+        oxvdb_grid_f32* oxr = nullptr;
+        CK(oxvdb_grid_f32_new(0.f, &oxr));
+        CK(oxvdb_grid_f32_set_batch(oxr, pts.data(), pv.data(), kRootPoints));
+        NATIVE(Bn* nr = nullptr; oxbn_insert(pts.data(), pv.data(), kRootPoints, &nr);)
+        std::uniform_int_distribution<size_t> pick(0, kRootPoints - 1);
+        std::vector<oxvdb_coord> q(n_lookup);
+        for (auto& c : q) c = pts[pick(rng)];
+        for (bool accessor : {true, false})
+            lookup_rows("root_sparse_lookup", *ovr, oxr, NATIVE(nr, ) q, accessor);
+        oxvdb_grid_f32_free(oxr);
+        NATIVE(oxbn_free(nr);)
+    }
+    if (wanted({"root_tile_fill", "root_tile_lookup_accessor", "root_tile_lookup_no_accessor"})) {
+        std::vector<oxvdb_coord> tiles(kRootTiles);
+        std::vector<float> tv(kRootTiles);
+        for (size_t i = 0; i < kRootTiles; ++i) {
+            tiles[i] = {anywhere(rng) & ~4095, anywhere(rng) & ~4095, anywhere(rng) & ~4095};
+            tv[i] = 0.5f * (float)i + 1.f;
+        }
+        auto region = [&](size_t i) {
+            const oxvdb_coord& o = tiles[i];
+            return oxvdb_bbox{o, {o.x + 4095, o.y + 4095, o.z + 4095}};
+        };
+        auto ov_fill = [&](FloatGrid& g) {
+            for (size_t i = 0; i < kRootTiles; ++i) {
+                oxvdb_bbox b = region(i);
+                g.tree().fill(openvdb::CoordBBox(Coord(b.min.x, b.min.y, b.min.z),
+                                                 Coord(b.max.x, b.max.y, b.max.z)),
+                              tv[i], true);
+            }
+            return exact_count(g.activeVoxelCount());
+        };
+        auto ox_fill = [&](oxvdb_grid_f32* g) {
+            for (size_t i = 0; i < kRootTiles; ++i)
+                if (oxvdb_grid_f32_fill(g, region(i), tv[i], true)) ck(OXVDB_STATUS_PANIC, "fill");
+            uint64_t n;
+            CK(oxvdb_grid_f32_active_voxel_count(g, &n));
+            return exact_count(n);
+        };
+        {
+            FloatGrid::Ptr g;
+            oxvdb_grid_f32* xg = nullptr;
+            Side a{[&]() { g = FloatGrid::create(0.f); }, [&]() { return ov_fill(*g); },
+                   [&]() { g.reset(); }, [&]() { return ov_bits_active(*g); }};
+            Side b{[&]() { CK(oxvdb_grid_f32_new(0.f, &xg)); }, [&]() { return ox_fill(xg); },
+                   [&]() {
+                       oxvdb_grid_f32_free(xg);
+                       xg = nullptr;
+                   },
+                   [&]() { return ox_bits_active(xg); }};
+            add(compare("root_tile_fill", "per_call", kRootTiles, a, b), false);
+#ifdef OXBN_NATIVE
+            Bn* nt = nullptr;
+            Side bn{{}, [&]() { return oxbn_fill_root_tiles(tiles.data(), tv.data(), kRootTiles, &nt); },
+                    [&]() {
+                        oxbn_free(nt);
+                        nt = nullptr;
+                    },
+                    [&]() {
+                        return std::make_pair(exact_count(oxbn_active_voxel_count(nt)),
+                                              oxbn_bits_active(nt));
+                    }};
+            add(compare("root_tile_fill", "native", kRootTiles, a, bn), false);
+#endif
+        }
+        FloatGrid::Ptr ovr = FloatGrid::create(0.f);
+        ov_fill(*ovr);
+        oxvdb_grid_f32* oxr = nullptr;
+        CK(oxvdb_grid_f32_new(0.f, &oxr));
+        ox_fill(oxr);
+        NATIVE(Bn* nr = nullptr; oxbn_fill_root_tiles(tiles.data(), tv.data(), kRootTiles, &nr);)
+        std::uniform_int_distribution<size_t> pick(0, kRootTiles - 1);
+        std::uniform_int_distribution<int> within(0, 4095);
+        std::vector<oxvdb_coord> q(n_lookup);
+        for (auto& c : q) {
+            const oxvdb_coord& o = tiles[pick(rng)];
+            c = {o.x + within(rng), o.y + within(rng), o.z + within(rng)};
+        }
+        for (bool accessor : {true, false})
+            lookup_rows("root_tile_lookup", *ovr, oxr, NATIVE(nr, ) q, accessor);
+        oxvdb_grid_f32_free(oxr);
+        NATIVE(oxbn_free(nr);)
+    }
+    if (wanted({"root_sphere_storage_no_accessor", "root_sphere_walk_no_accessor"})) {
+        const float tr = (float)tool_radius;
+        FloatGrid::Ptr ovr =
+            openvdb::tools::createLevelSetSphere<FloatGrid>(tr, openvdb::Vec3f(0.f), 1.f, 3.f);
+        oxvdb_grid_f32* oxr = nullptr;
+        CK(oxvdb_level_set_sphere_f32(tr, {0.f, 0.f, 0.f}, 1.f, 3.f, &oxr));
+        NATIVE(Bn* nr = oxbn_level_set_sphere(pools[2], tr, 0.f, 0.f, 0.f, 1.f, 3.f);)
+        std::vector<oxvdb_coord> q;
+        for (auto it = ovr->cbeginValueOn(); it; ++it)
+            q.push_back({it.getCoord().x(), it.getCoord().y(), it.getCoord().z()});
+        lookup_rows("root_sphere_storage", *ovr, oxr, NATIVE(nr, ) q, false);
+        const int wlo = -tool_radius - 3, whi = tool_radius + 3;
+        std::uniform_int_distribution<int> axis(0, 2), sgn(0, 1);
+        int p[3] = {tool_radius, 0, 0};
+        q.resize(n_walk);
+        for (auto& c : q) {
+            int a = axis(rng);
+            p[a] = std::min(whi, std::max(wlo, p[a] + (sgn(rng) ? 1 : -1)));
+            c = {p[0], p[1], p[2]};
+        }
+        lookup_rows("root_sphere_walk", *ovr, oxr, NATIVE(nr, ) q, false);
+        oxvdb_grid_f32_free(oxr);
+        NATIVE(oxbn_free(nr);)
     }
 
     // ------------------------------------------------------------ files --
@@ -970,7 +1291,8 @@ int main(int argc, char** argv) {
             std::ifstream f(p, std::ios::binary | std::ios::ate);
             return f ? (double)f.tellg() : -1.0;
         };
-        const int threads = (int)oxbn_threads();
+        // OpenVDB's io::File encodes and decodes on one thread; oxvdb's src/io does leaves
+        // in parallel: rows at 1 thread on both sides, then oxvdb's at 2 (OpenVDB still 1).
         for (const Codec& k : codecs) {
             Side wa{{}, [&]() {
                         openvdb::io::File f(ovp);
@@ -979,12 +1301,20 @@ int main(int argc, char** argv) {
                         f.close();
                         return (double)ovg->activeVoxelCount();
                     }, {}};
-            Side wb{{}, [&]() { return oxbn_file_write(nb, oxp.c_str(), k.oxbn_codec); }, {}};
-            Row r = compare(std::string("file_write_") + k.name, "native", n_active, wa, wb);
-            r.ov_bytes = r.ov_file = fsize(ovp);
-            r.ox_bytes = r.ox_file = fsize(oxp);
-            r.threads = threads;
-            if (r.check != "skipped") rows.push_back(r);
+            auto file_row = [&](const std::string& name, Side a, auto body) {
+                for (int n : {1, 2}) {
+                    Side b{{}, [&, n]() { return body(pools[n]); }, {}};
+                    Row r = compare(name, "native", n_active, a, b);
+                    r.ov_bytes = r.ov_file = fsize(ovp);
+                    r.ox_bytes = r.ox_file = fsize(oxp);
+                    r.threads = n;
+                    r.ov_threads = 1;
+                    if (r.check != "skipped") rows.push_back(r);
+                }
+            };
+            file_row(std::string("file_write_") + k.name, wa, [&](const BnPool* p) {
+                return oxbn_file_write(p, nb, oxp.c_str(), k.oxbn_codec);
+            });
             Side ra{{}, [&]() {
                         openvdb::io::File f(ovp);
                         f.open(false);  // no delayed loading: every leaf buffer is read now
@@ -992,13 +1322,9 @@ int main(int argc, char** argv) {
                         f.close();
                         return (double)g->activeVoxelCount();
                     }, {}};
-            Side rb{{}, [&]() { return oxbn_file_read(oxp.c_str()); }, {}};
-            r = compare(std::string("file_read_") + k.name, "native", n_active, ra, rb);
-            r.ov_bytes = r.ov_file = fsize(ovp);
-            r.ox_bytes = r.ox_file = fsize(oxp);
-            r.threads = threads;
-            if (r.check != "skipped") rows.push_back(r);
-            if (r.check == "skipped") continue;
+            file_row(std::string("file_read_") + k.name, ra,
+                     [&](const BnPool* p) { return oxbn_file_read(p, oxp.c_str()); });
+            if (std::string("file_read_").append(k.name).find(g_only) == std::string::npos) continue;
             // The formats agree: OpenVDB reads oxvdb's file back to the same grid.
             openvdb::io::File f(oxp);
             f.open(false);
@@ -1078,7 +1404,17 @@ int main(int argc, char** argv) {
             // OpenVDB's sides (the same at every thread count: TBB is limited around them).
             FloatGrid::Ptr g, g2;
             openvdb::Vec3SGrid::Ptr gv;
-            auto ov_verify = [&]() { return std::make_pair(ov_count(*g), ov_sum_active(*g)); };
+            // Tools that copy or compute values exactly are checked with Bits; the operators,
+            // whose float expressions may round differently, to kPerResultTol per voxel.
+            auto ov_verify = [&]() { return ov_bits_active(*g); };
+            auto ov_verify_sum = [&]() { return std::make_pair(ov_count(*g), ov_sum_active(*g)); };
+            auto ov_verify_neg = [&]() { return std::make_pair(ov_count(*g), ov_neg_count(*g)); };
+            auto ov_verify_grad = [&]() {
+                double s = 0;
+                for (auto it = gv->cbeginValueOn(); it; ++it)
+                    s += (double)(*it).length() * (double)it.getVoxelCount();
+                return std::make_pair(ov_count(*gv), s);
+            };
             auto ov_reset = [&]() {
                 g.reset();
                 g2.reset();
@@ -1093,7 +1429,7 @@ int main(int argc, char** argv) {
                               signedFloodFill(g->tree());
                               return 0.0;
                           },
-                          ov_reset, [&]() { return std::make_pair(ov_count(*g), ov_neg_count(*g)); }};
+                          ov_reset, ov_verify_neg};
             Side ov_csg{[&]() {
                             g = ls->deepCopy();
                             g2 = ls_b->deepCopy();
@@ -1115,37 +1451,66 @@ int main(int argc, char** argv) {
                              gv = openvdb::tools::gradient(*ls);
                              return 0.0;
                          },
-                         ov_reset, [&]() {
-                             double s = 0;
-                             for (auto it = gv->cbeginValueOn(); it; ++it)
-                                 s += (double)(*it).length() * (double)it.getVoxelCount();
-                             return std::make_pair(ov_count(*gv), s);
-                         }};
+                         ov_reset, ov_verify_grad};
             Side ov_curv{{}, [&]() {
                              g = meanCurvature(*ls);
                              return 0.0;
-                         }, ov_reset, ov_verify};
-            // Tolerances: creation, flood fill and dilation are the same algorithm on
-            // the same input (the values are copied or bit-identical); the union's
-            // values are copied from the inputs; the operators are the same float
-            // stencils, whose expressions may round differently.
-            const double exact = 1e-9, ops = 1e-5;
+                         }, ov_reset, ov_verify_sum};
+            // The same tools compiled here (openvdb_local.cpp), on the same inputs.
+            const openvdb::Vec3f c0(0.f);
+            Side ovl_sphere{{}, [&]() {
+                                ovl_level_set_sphere(&g, tr, &c0, 1.f, hw);
+                                return 0.0;
+                            }, ov_reset, ov_verify};
+            Side ovl_flood{ov_flood.setup,
+                           [&]() {
+                               ovl_signed_flood_fill(&g->tree());
+                               return 0.0;
+                           },
+                           ov_reset, ov_verify_neg};
+            Side ovl_csg{ov_csg.setup,
+                         [&]() {
+                             ovl_csg_union(g.get(), g2.get());
+                             return 0.0;
+                         },
+                         ov_reset, ov_verify};
+            auto ovl_dilate_side = [&](int k) {
+                return Side{[&]() { g = ls->deepCopy(); },
+                            [&, k]() {
+                                ovl_dilate(&g->tree(), k);
+                                return 0.0;
+                            },
+                            ov_reset, ov_verify};
+            };
+            Side ovl_grad{{}, [&]() {
+                              ovl_gradient(&gv, ls.get());
+                              return 0.0;
+                          }, ov_reset, ov_verify_grad};
+            Side ovl_curv{{}, [&]() {
+                              ovl_mean_curvature(&g, ls.get());
+                              return 0.0;
+                          }, ov_reset, ov_verify_sum};
+            // Tolerances: creation, flood fill, dilation and the union copy or compute
+            // values exactly as OpenVDB does (exact Bits checksums); the operators are the
+            // same float stencils, whose expressions may round differently.
+            const double exact = 0.0, ops = kPerResultTol * nops;
 
 #ifdef OXBN_NATIVE
-            BnPool* pools[3] = {nullptr, oxbn_pool_new(1), oxbn_pool_new(2)};
-            if (!pools[1] || !pools[2]) return 2;
             Bn* xs = oxbn_level_set_sphere(pools[2], tr, 0.f, 0.f, 0.f, 1.f, hw);
             Bn* xs_b = oxbn_level_set_sphere(pools[2], tr, cb.x(), cb.y(), cb.z(), 1.f, hw);
             Bn* xs_u = xs ? oxbn_unfilled(xs) : nullptr;
             if (!xs || !xs_b || oxbn_active_voxel_count(xs) != ls->activeVoxelCount() ||
                 oxbn_active_voxel_count(xs_b) != ls_b->activeVoxelCount() ||
-                oxbn_sum_active(xs) != ov_sum_active(*ls)) {
+                oxbn_bits_active(xs) != ov_bits_active(*ls).second) {
                 std::fprintf(stderr, "error: the native level-set spheres differ from OpenVDB's\n");
                 return 3;
             }
             Bn *x = nullptr, *x2 = nullptr;
             BnVec* xv = nullptr;
             auto nx_verify = [&]() {
+                return std::make_pair(exact_count(oxbn_active_voxel_count(x)), oxbn_bits_active(x));
+            };
+            auto nx_verify_sum = [&]() {
                 return std::make_pair((double)oxbn_active_voxel_count(x), oxbn_sum_active(x));
             };
             auto nx_reset = [&]() {
@@ -1156,25 +1521,25 @@ int main(int argc, char** argv) {
                 xv = nullptr;
             };
             // One row per thread count, OpenVDB limited to the same count.
-            auto native_rows = [&](const std::string& name, Side a,
+            auto native_rows = [&](const std::string& name, Side a, Side l,
                                    std::function<Side(const BnPool*)> b, double tol) {
                 if (name.find(g_only) == std::string::npos) return;
                 for (int n : {1, 2}) {
                     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, n);
                     g_settle = true;
                     g_threads_label = n;
-                    push(compare(name, "native", nops, a, b(pools[n]), tol), n);
+                    push(compare(name, "native", nops, a, b(pools[n]), tol, 0, &l), n);
                     g_settle = false;
                     g_threads_label = 0;
                 }
             };
-            native_rows("ls_sphere_create", ov_sphere, [&](const BnPool* p) {
+            native_rows("ls_sphere_create", ov_sphere, ovl_sphere, [&](const BnPool* p) {
                 return Side{{}, [&, p]() {
                                 x = oxbn_level_set_sphere(p, tr, 0.f, 0.f, 0.f, 1.f, hw);
                                 return 0.0;
                             }, nx_reset, nx_verify};
             }, exact);
-            native_rows("ls_signed_flood_fill", ov_flood, [&](const BnPool* p) {
+            native_rows("ls_signed_flood_fill", ov_flood, ovl_flood, [&](const BnPool* p) {
                 return Side{[&]() { x = oxbn_clone(xs_u); },
                             [&, p]() {
                                 oxbn_signed_flood_fill(p, x);
@@ -1185,7 +1550,7 @@ int main(int argc, char** argv) {
                                                       oxbn_negative_count(x));
                             }};
             }, 0.0);
-            native_rows("ls_csg_union", ov_csg, [&](const BnPool* p) {
+            native_rows("ls_csg_union", ov_csg, ovl_csg, [&](const BnPool* p) {
                 return Side{[&]() {
                                 x = oxbn_clone(xs);
                                 x2 = oxbn_clone(xs_b);
@@ -1199,7 +1564,7 @@ int main(int argc, char** argv) {
             }, exact);
             for (int k : {1, 3})
                 native_rows("ls_dilate_26nn_x" + std::to_string(k), ov_dilate(k),
-                            [&, k](const BnPool* p) {
+                            ovl_dilate_side(k), [&, k](const BnPool* p) {
                                 return Side{[&]() { x = oxbn_clone(xs); },
                                             [&, p, k]() {
                                                 oxbn_dilate(p, x, (uint32_t)k);
@@ -1207,7 +1572,7 @@ int main(int argc, char** argv) {
                                             },
                                             nx_reset, nx_verify};
                             }, exact);
-            native_rows("ls_gradient", ov_grad, [&](const BnPool* p) {
+            native_rows("ls_gradient", ov_grad, ovl_grad, [&](const BnPool* p) {
                 return Side{{}, [&, p]() {
                                 xv = oxbn_gradient(p, xs);
                                 return 0.0;
@@ -1217,17 +1582,15 @@ int main(int argc, char** argv) {
                                                       oxbn_vec_sum_length(xv));
                             }};
             }, ops);
-            native_rows("ls_mean_curvature", ov_curv, [&](const BnPool* p) {
+            native_rows("ls_mean_curvature", ov_curv, ovl_curv, [&](const BnPool* p) {
                 return Side{{}, [&, p]() {
                                 x = oxbn_mean_curvature(p, xs);
                                 return 0.0;
-                            }, nx_reset, nx_verify};
+                            }, nx_reset, nx_verify_sum};
             }, ops);
             oxbn_free(xs);
             oxbn_free(xs_b);
             oxbn_free(xs_u);
-            oxbn_pool_free(pools[1]);
-            oxbn_pool_free(pools[2]);
             const int lib_threads = (int)oxbn_threads();
 #else
             const int lib_threads = (int)std::thread::hardware_concurrency();
@@ -1267,25 +1630,26 @@ int main(int argc, char** argv) {
                 CK(oxvdb_grid_f32_active_voxel_count(grid, &n));
                 return std::make_pair((double)n, s);
             };
-            auto cx_verify = [&]() { return cx_sums(c, false); };
+            auto cx_verify = [&]() { return ox_bits_active(c); };
+            auto cx_verify_sum = [&]() { return cx_sums(c, false); };
             auto cx_reset = [&]() {
                 oxvdb_grid_f32_free(c);
                 oxvdb_grid_vec3f_free(cv);
                 c = nullptr;
                 cv = nullptr;
             };
-            auto pc = [&](const std::string& name, Side a, Side b, double tol) {
+            auto pc = [&](const std::string& name, Side a, Side l, Side b, double tol) {
                 g_threads_label = lib_threads;
-                push(compare(name, "per_call", nops, a, b, tol), lib_threads);
+                push(compare(name, "per_call", nops, a, b, tol, 0, &l), lib_threads);
                 g_threads_label = 0;
             };
             g_settle = true;
-            pc("ls_sphere_create", ov_sphere,
+            pc("ls_sphere_create", ov_sphere, ovl_sphere,
                {{}, [&]() {
                     CK(oxvdb_level_set_sphere_f32(tr, {0.f, 0.f, 0.f}, 1.f, hw, &c));
                     return 0.0;
                 }, cx_reset, cx_verify}, exact);
-            pc("ls_signed_flood_fill", ov_flood,
+            pc("ls_signed_flood_fill", ov_flood, ovl_flood,
                {[&]() { CK(oxvdb_grid_f32_clone(cs_u, &c)); },
                 [&]() {
                     CK(oxvdb_grid_f32_signed_flood_fill(c));
@@ -1296,7 +1660,7 @@ int main(int argc, char** argv) {
                     return r;
                 }}, 0.0);
             oxvdb_grid_f32* c_b = nullptr;
-            pc("ls_csg_union", ov_csg,
+            pc("ls_csg_union", ov_csg, ovl_csg,
                {[&]() {
                     CK(oxvdb_grid_f32_clone(cs, &c));
                     CK(oxvdb_grid_f32_clone(cs_b, &c_b));
@@ -1311,7 +1675,7 @@ int main(int argc, char** argv) {
                     c_b = nullptr;
                 }, cx_verify}, exact);
             for (int k : {1, 3})
-                pc("ls_dilate_26nn_x" + std::to_string(k), ov_dilate(k),
+                pc("ls_dilate_26nn_x" + std::to_string(k), ov_dilate(k), ovl_dilate_side(k),
                    {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
                     [&, k]() {
                         CK(oxvdb_grid_f32_dilate(c, k, OXVDB_NEIGHBORS_FACE_EDGE_VERTEX,
@@ -1319,7 +1683,7 @@ int main(int argc, char** argv) {
                         return 0.0;
                     },
                     cx_reset, cx_verify}, exact);
-            pc("ls_gradient", ov_grad,
+            pc("ls_gradient", ov_grad, ovl_grad,
                {{}, [&]() {
                     CK(oxvdb_grid_f32_gradient(cs, &cv));
                     return 0.0;
@@ -1344,11 +1708,11 @@ int main(int argc, char** argv) {
                     CK(oxvdb_grid_vec3f_active_voxel_count(cv, &n));
                     return std::make_pair((double)n, s);
                 }}, ops);
-            pc("ls_mean_curvature", ov_curv,
+            pc("ls_mean_curvature", ov_curv, ovl_curv,
                {{}, [&]() {
                     CK(oxvdb_grid_f32_mean_curvature(cs, &c));
                     return 0.0;
-                }, cx_reset, cx_verify}, ops);
+                }, cx_reset, cx_verify_sum}, ops);
             g_settle = false;
             oxvdb_grid_f32_free(cs);
             oxvdb_grid_f32_free(cs_b);
@@ -1360,12 +1724,13 @@ int main(int argc, char** argv) {
     std::string machine = machine_desc();
     char buf[512];
     std::ostringstream tbl, md, js, files;
-    std::snprintf(buf, sizeof buf, "%-26s %-8s %3s %12s %12s %8s  %-21s %-21s\n", "workload",
-                  "mode", "thr", "OpenVDB ns", "oxvdb ns", "ox/ovdb", "OpenVDB min-max",
-                  "oxvdb min-max");
+    std::snprintf(buf, sizeof buf, "%-31s %-8s %7s %12s %12s %12s %8s %8s  %-21s %-21s\n",
+                  "workload", "mode", "thr", "OpenVDB ns", "OV here ns", "oxvdb ns", "ox/ovdb",
+                  "ox/here", "OpenVDB min-max", "oxvdb min-max");
     tbl << buf;
-    md << "| workload | mode | threads | OpenVDB ns/op | oxvdb ns/op | ratio oxvdb/OpenVDB | "
-          "OpenVDB min-max | oxvdb min-max | check |\n|---|---|---:|---:|---:|---:|---|---|---|\n";
+    md << "| workload | mode | threads | OpenVDB ns/op | OpenVDB compiled here ns/op | oxvdb ns/op "
+          "| ratio oxvdb/OpenVDB | ratio oxvdb/OpenVDB compiled here | OpenVDB min-max | oxvdb "
+          "min-max | check |\n|---|---|---:|---:|---:|---:|---:|---:|---|---|---|\n";
     js << "{\n  \"machine\": " << json_str(machine) << ",\n";
     js << "  \"compiler_flags\": " << json_str(BENCH_CXXFLAGS) << ",\n";
     js << "  \"rust_flags\": " << json_str(BENCH_RUSTFLAGS) << ",\n";
@@ -1375,16 +1740,24 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < rows.size(); ++i) {
         auto& r = rows[i];
         double ratio = r.ox_ns / r.ov_ns;
-        char sa[64], sb[64];
+        const bool local = r.ovl_ns >= 0;
+        char sa[64], sb[64], thr[32], ovl[32], rl[32];
         std::snprintf(sa, sizeof sa, "%.2f-%.2f", r.ov.mn, r.ov.mx);
         std::snprintf(sb, sizeof sb, "%.2f-%.2f", r.ox.mn, r.ox.mx);
-        std::snprintf(buf, sizeof buf, "%-26s %-8s %3d %12.2f %12.2f %8.2f  %-21s %-21s%s\n",
-                      r.workload.c_str(), r.mode.c_str(), r.threads, r.ov_ns, r.ox_ns, ratio, sa,
-                      sb, r.check == "ok" ? "" : "  CHECKSUM MISMATCH");
+        if (r.ov_threads >= 0) std::snprintf(thr, sizeof thr, "%d/ov%d", r.threads, r.ov_threads);
+        else std::snprintf(thr, sizeof thr, "%d", r.threads);
+        std::snprintf(ovl, sizeof ovl, local ? "%.2f" : "-", r.ovl_ns);
+        std::snprintf(rl, sizeof rl, local ? "%.2f" : "-", r.ox_ns / r.ovl_ns);
+        std::snprintf(buf, sizeof buf, "%-31s %-8s %7s %12.2f %12s %12.2f %8.2f %8s  %-21s %-21s%s\n",
+                      r.workload.c_str(), r.mode.c_str(), thr, r.ov_ns, ovl, r.ox_ns, ratio, rl,
+                      sa, sb, r.check == "ok" ? "" : "  CHECKSUM MISMATCH");
         tbl << buf;
-        std::snprintf(buf, sizeof buf, "| %s | %s | %d | %.2f | %.2f | %.2f | %s | %s | %s |\n",
-                      r.workload.c_str(), r.mode.c_str(), r.threads, r.ov_ns, r.ox_ns, ratio, sa,
-                      sb, r.check.c_str());
+        if (r.ov_threads >= 0)
+            std::snprintf(thr, sizeof thr, "%d (OpenVDB %d)", r.threads, r.ov_threads);
+        std::snprintf(buf, sizeof buf,
+                      "| %s | %s | %s | %.2f | %s | %.2f | %.2f | %s | %s | %s | %s |\n",
+                      r.workload.c_str(), r.mode.c_str(), thr, r.ov_ns, ovl, r.ox_ns, ratio, rl,
+                      sa, sb, r.check.c_str());
         md << buf;
         auto num = [](double b) {
             if (b < 0) return std::string("null");
@@ -1401,10 +1774,14 @@ int main(int argc, char** argv) {
                       r.workload.c_str(), r.mode.c_str(), r.threads, r.ov_ns, r.ox_ns, ratio,
                       num(r.ov_bytes).c_str(), num(r.ox_bytes).c_str(), r.ov.mn, r.ov.mx,
                       r.ox.mn, r.ox.mx, r.check.c_str(),
-                      r.ov_file < 0 ? ""
-                                    : (", \"openvdb_file_bytes\": " + num(r.ov_file) +
-                                       ", \"oxvdb_file_bytes\": " + num(r.ox_file))
-                                          .c_str(),
+                      ((r.ov_file < 0 ? ""
+                                      : ", \"openvdb_file_bytes\": " + num(r.ov_file) +
+                                            ", \"oxvdb_file_bytes\": " + num(r.ox_file)) +
+                       (r.ov_threads < 0 ? "" : ", \"openvdb_threads\": " + std::to_string(r.ov_threads)) +
+                       (!local ? ""
+                               : ", \"openvdb_local_ns\": " + std::to_string(r.ovl_ns) +
+                                     ", \"ratio_local\": " + std::to_string(r.ox_ns / r.ovl_ns)))
+                          .c_str(),
                       i + 1 < rows.size() ? "," : "");
         js << buf;
         if (r.ov_file >= 0) {
@@ -1425,12 +1802,19 @@ int main(int argc, char** argv) {
         "ls_* rows: level-set tools on spheres of radius " + std::to_string(tool_radius) +
         " (voxel size 1, half width 3), ns per active voxel of the input sphere; native rows "
         "at 1 and 2 threads (TBB limited by tbb::global_control, oxvdb in a rayon pool of as "
-        "many threads), per_call rows at both libraries' default threads";
+        "many threads), per_call rows at both libraries' default threads. \"OpenVDB compiled "
+        "here\": the same OpenVDB tools instantiated in the harness with its flags "
+        "(openvdb_local.cpp) instead of libopenvdb.so's generic x86-64 copies; the tool rows' "
+        "target is the ratio against it. root_* rows: root tables of 20,000 children or 5,000 "
+        "tiles over [-2^30, 2^30)^3, and lookups without an accessor on the tool-radius sphere. "
+        "Every run of every side is checked: values read unchanged by an exact sum of their "
+        "bits, counts exactly, float results to 1e-6 per result; each timed round starts "
+        "with the next side in turn";
     std::string filetbl;
     if (!files.str().empty())
         filetbl = "\nfiles (the sphere grid written by each side; ns/op above is per active "
-                  "voxel; oxvdb encodes and decodes leaves on the threads given, OpenVDB on "
-                  "one):\n\n| workload | OpenVDB file bytes | oxvdb file bytes | ratio | oxvdb "
+                  "voxel; OpenVDB's io::File encodes and decodes on one thread, oxvdb's src/io "
+                  "on the threads given):\n\n| workload | OpenVDB file bytes | oxvdb file bytes | ratio | oxvdb "
                   "threads |\n|---|---:|---:|---:|---:|\n" +
                   files.str();
     if (!have_blosc) filetbl += "\nno blosc file rows: this OpenVDB was built without blosc.\n";
@@ -1445,6 +1829,8 @@ int main(int argc, char** argv) {
     std::printf("native rows: the Rust engine (bench-compare/native staticlib, same sphere built "
                 "natively; memory %.0f bytes)\n", nb_mem);
     oxbn_free(nb);
+    oxbn_pool_free(pools[1]);
+    oxbn_pool_free(pools[2]);
 #else
     std::printf("native (Rust engine) rows: not built (make NATIVE=0)\n");
 #endif
@@ -1455,7 +1841,8 @@ int main(int argc, char** argv) {
                          std::to_string(radius) + ", half width 3, voxel size 1; threads 1 "
                          "unless the threads column says otherwise; warm-up + " +
                          std::to_string(g_repeats) +
-                         " repeats, alternating OpenVDB/oxvdb, medians  \n" + tool_note + "\n\n" +
+                         " repeats, each round starting with the next side, medians  \n" + tool_note +
+                         "\n\n" +
                          md.str() + "\n" +
                          memline + filetbl +
 #ifdef OXBN_NATIVE

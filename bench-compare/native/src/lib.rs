@@ -37,6 +37,22 @@ fn c(p: &[i32; 3]) -> Coord {
     Coord::new(p[0], p[1], p[2])
 }
 
+/// The exact checksum of the rows that return values unchanged (lookups, iteration,
+/// inserts): the sum of the values' bit patterns, as the C++ side's `Bits`.
+#[derive(Default)]
+struct Bits(u64);
+
+impl Bits {
+    #[inline(always)]
+    fn add(&mut self, v: f32) {
+        self.0 = self.0.wrapping_add(v.to_bits() as u64);
+    }
+    /// The sum's low 52 bits, exact in a double.
+    fn get(&self) -> f64 {
+        (self.0 & ((1 << 52) - 1)) as f64
+    }
+}
+
 /// The same narrow-band sphere as the C++ side builds (src/tools/sphere.rs).
 #[unsafe(no_mangle)]
 pub extern "C" fn oxbn_sphere_new(radius: f32, half_width: f32) -> *mut Bn {
@@ -60,20 +76,20 @@ pub unsafe extern "C" fn oxbn_mem_usage(t: *const Bn) -> u64 {
 pub unsafe extern "C" fn oxbn_lookup_accessor(t: *const Bn, p: *const [i32; 3], n: usize) -> f64 {
     let tree = &unsafe { &*t }.0.tree;
     let mut acc = tree.read_accessor();
-    let mut s = 0.0f64;
+    let mut s = Bits::default();
     for q in unsafe { coords(p, n) } {
-        s += acc.get_value(c(q)) as f64;
+        s.add(acc.get_value(c(q)));
     }
-    s
+    s.get()
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_lookup_tree(t: *const Bn, p: *const [i32; 3], n: usize) -> f64 {
     let tree = &unsafe { &*t }.0.tree;
-    let mut s = 0.0f64;
+    let mut s = Bits::default();
     for q in unsafe { coords(p, n) } {
-        s += tree.get_value(c(q)) as f64;
+        s.add(tree.get_value(c(q)));
     }
-    s
+    s.get()
 }
 /// Inserts into a new empty tree (background 0) with a write accessor; returns the
 /// active voxel count, and the tree through `out` (free with oxbn_free).
@@ -100,29 +116,62 @@ pub unsafe extern "C" fn oxbn_insert(
     unsafe { *out = boxed(tree) };
     count
 }
+/// Fills the root-level region (4096^3) holding each point of `p` with an active tile of
+/// the point's value in `v` in a new empty tree (background 0); returns the active voxel count (modulo
+/// 2^52, exact in a double), and the tree through `out` (free with oxbn_free).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_fill_root_tiles(
+    p: *const [i32; 3],
+    v: *const f32,
+    n: usize,
+    out: *mut *mut Bn,
+) -> f64 {
+    let mut tree = Tree543::<f32>::new(0.0);
+    // SAFETY: the caller passes `n` values.
+    let values = unsafe { std::slice::from_raw_parts(v, n) };
+    for (q, &value) in unsafe { coords(p, n) }.iter().zip(values) {
+        let lo = c(q).aligned(12);
+        let bbox = CoordBBox::new(lo, lo.offset(4095, 4095, 4095));
+        tree.fill(&bbox, value, true).expect("one root region");
+    }
+    let count = (tree.active_voxel_count() & ((1 << 52) - 1)) as f64;
+    unsafe { *out = boxed(tree) };
+    count
+}
+/// The exact checksum of the active values of `t` (tiles weighted by their voxel
+/// count), as the C++ side's `bits_active`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_bits_active(t: *const Bn) -> f64 {
+    let mut s = 0u64;
+    for it in unsafe { &*t }.0.tree.iter_value_on() {
+        let voxels = (it.dim as u64).pow(3);
+        s = s.wrapping_add((it.value.to_bits() as u64).wrapping_mul(voxels));
+    }
+    (s & ((1 << 52) - 1)) as f64
+}
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_sum_value_on(t: *const Bn) -> f64 {
     // A `for` loop: `next` per item, the external iteration a C++ iterator loop is.
-    let mut s = 0.0f64;
+    let mut s = Bits::default();
     for it in unsafe { &*t }.0.tree.iter_value_on() {
-        s += it.value as f64;
+        s.add(it.value);
     }
-    s
+    s.get()
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_sum_leaves(t: *const Bn) -> f64 {
-    let mut s = 0.0f64;
+    let mut s = Bits::default();
     for leaf in unsafe { &*t }.0.tree.leaves() {
         let vals = leaf.values_slice().expect("f32 leaves store values");
         for (w, &word) in leaf.value_mask_words().iter().enumerate() {
             let mut bits = word;
             while bits != 0 {
-                s += vals[w * 64 + bits.trailing_zeros() as usize] as f64;
+                s.add(vals[w * 64 + bits.trailing_zeros() as usize]);
                 bits &= bits - 1;
             }
         }
     }
-    s
+    s.get()
 }
 /// 7-point Laplacian at every active voxel, the 7 points read through one accessor.
 #[unsafe(no_mangle)]
@@ -225,19 +274,26 @@ fn write_options(codec: u32) -> WriteOptions {
         ..WriteOptions::default()
     }
 }
-/// Writes the grid to `path` (buffered, no fsync, as OpenVDB's io::File); returns its
-/// active voxel count, or -1 on failure.
+/// Writes the grid to `path` (buffered, no fsync, as OpenVDB's io::File) in pool `p`
+/// (leaves are encoded on its threads); returns its active voxel count, or -1 on failure.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn oxbn_file_write(t: *const Bn, path: *const c_char, codec: u32) -> f64 {
+pub unsafe extern "C" fn oxbn_file_write(
+    p: *const BnPool,
+    t: *const Bn,
+    path: *const c_char,
+    codec: u32,
+) -> f64 {
     let grid = &unsafe { &*t }.0;
     let Ok(path) = unsafe { CStr::from_ptr(path) }.to_str() else {
         return -1.0;
     };
     let mut w = FileWriter::new(write_options(codec));
     w.add(grid);
-    let written = File::create(path)
-        .map_err(oxvdb::io::FileError::from)
-        .and_then(|f| w.write(&mut BufWriter::new(f)));
+    let written = pool(p).install(|| {
+        File::create(path)
+            .map_err(oxvdb::io::FileError::from)
+            .and_then(|f| w.write(&mut BufWriter::new(f)))
+    });
     match written {
         Ok(()) => grid.tree.active_voxel_count() as f64,
         Err(e) => {
@@ -246,13 +302,14 @@ pub unsafe extern "C" fn oxbn_file_write(t: *const Bn, path: *const c_char, code
         }
     }
 }
-/// Reads the first grid of `path`; returns its active voxel count, or -1 on failure.
+/// Reads the first grid of `path` in pool `p`; returns its active voxel count, or -1 on
+/// failure.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn oxbn_file_read(path: *const c_char) -> f64 {
+pub unsafe extern "C" fn oxbn_file_read(p: *const BnPool, path: *const c_char) -> f64 {
     let Ok(path) = unsafe { CStr::from_ptr(path) }.to_str() else {
         return -1.0;
     };
-    match VdbReader::open(path).and_then(|mut r| r.read_grid_as::<f32>(0)) {
+    match pool(p).install(|| VdbReader::open(path).and_then(|mut r| r.read_grid_as::<f32>(0))) {
         Ok(g) => g.tree.active_voxel_count() as f64,
         Err(e) => {
             eprintln!("oxbn_file_read {path}: {e}");
@@ -260,7 +317,7 @@ pub unsafe extern "C" fn oxbn_file_read(path: *const c_char) -> f64 {
         }
     }
 }
-/// Threads rayon (the parallel leaf encoding and decoding of src/io) runs on.
+/// Threads of rayon's global pool (the C API's, for the per_call tool rows).
 #[unsafe(no_mangle)]
 pub extern "C" fn oxbn_threads() -> u32 {
     rayon::current_num_threads() as u32

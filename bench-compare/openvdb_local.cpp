@@ -1,0 +1,35 @@
+// OpenVDB's level-set tools instantiated here, with the harness's compiler flags
+// (-O3 -march=native), instead of taken from libopenvdb.so's explicit instantiations
+// (built for generic x86-64). Undefining OPENVDB_USE_EXPLICIT_INSTANTIATION after
+// version.h removes the headers' `extern template` declarations, so every template
+// these tools use is compiled in this translation unit. Linked as its own shared object
+// with a version script that keeps only ovl_* global, so these copies never interpose
+// on, or get interposed by, the library's.
+#include <openvdb/version.h>
+#undef OPENVDB_USE_EXPLICIT_INSTANTIATION
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/Composite.h>
+#include <openvdb/tools/GridOperators.h>
+#include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/Morphology.h>
+#include <openvdb/tools/SignedFloodFill.h>
+
+#include "openvdb_local.h"
+
+using namespace openvdb;
+
+extern "C" {
+void ovl_level_set_sphere(FloatGrid::Ptr* out, float radius, const Vec3f* center,
+                          float voxel_size, float half_width) {
+    *out = tools::createLevelSetSphere<FloatGrid>(radius, *center, voxel_size, half_width);
+}
+void ovl_signed_flood_fill(FloatTree* tree) { tools::signedFloodFill(*tree); }
+void ovl_csg_union(FloatGrid* a, FloatGrid* b) { tools::csgUnion(*a, *b); }
+void ovl_dilate(FloatTree* tree, int iterations) {
+    tools::dilateActiveValues(*tree, iterations, tools::NN_FACE_EDGE_VERTEX, tools::IGNORE_TILES);
+}
+void ovl_gradient(Vec3SGrid::Ptr* out, const FloatGrid* grid) { *out = tools::gradient(*grid); }
+void ovl_mean_curvature(FloatGrid::Ptr* out, const FloatGrid* grid) {
+    *out = tools::meanCurvature(*grid);
+}
+}

@@ -1,0 +1,22 @@
+// OpenVDB's level-set tools compiled in the harness (openvdb_local.cpp, built into
+// build/libovlocal.so with the harness's own flags), beside the copies Debian's
+// libopenvdb.so carries pre-instantiated for generic x86-64. Each function runs one tool
+// exactly as bench_compare.cpp's library side calls it.
+#pragma once
+#include <openvdb/openvdb.h>
+
+extern "C" {
+/// tools::createLevelSetSphere<FloatGrid>(radius, centre, voxel size, half width).
+void ovl_level_set_sphere(openvdb::FloatGrid::Ptr* out, float radius, const openvdb::Vec3f* center,
+                          float voxel_size, float half_width);
+/// tools::signedFloodFill(tree).
+void ovl_signed_flood_fill(openvdb::FloatTree* tree);
+/// tools::csgUnion(a, b).
+void ovl_csg_union(openvdb::FloatGrid* a, openvdb::FloatGrid* b);
+/// tools::dilateActiveValues(tree, iterations, NN_FACE_EDGE_VERTEX, IGNORE_TILES).
+void ovl_dilate(openvdb::FloatTree* tree, int iterations);
+/// tools::gradient(grid).
+void ovl_gradient(openvdb::Vec3SGrid::Ptr* out, const openvdb::FloatGrid* grid);
+/// tools::meanCurvature(grid).
+void ovl_mean_curvature(openvdb::FloatGrid::Ptr* out, const openvdb::FloatGrid* grid);
+}
