@@ -117,8 +117,9 @@ pub unsafe extern "C" fn oxbn_insert(
     count
 }
 /// Fills the root-level region (4096^3) holding each point of `p` with an active tile of
-/// the point's value in `v` in a new empty tree (background 0); returns the active voxel count (modulo
-/// 2^52, exact in a double), and the tree through `out` (free with oxbn_free).
+/// the point's value in `v`, in a new empty tree (background 0); returns the active voxel
+/// count (modulo 2^52, exact in a double), and the tree through `out` (free with
+/// oxbn_free).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_fill_root_tiles(
     p: *const [i32; 3],
