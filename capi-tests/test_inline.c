@@ -100,9 +100,11 @@ static const oxvdb_handle_slot *slot_of(const void *handle) {
      * goes to the library and sees it. */                                                    \
     OK(oxvdb_accessor_##S##_set(b, xyz(2, 2, 2), make_##S(11)));                              \
     CHECK(*p->grid_epoch != p->epoch);                                                        \
+    CHECK(!oxvdb_accessor_prefix_fresh(p));                                                   \
     OK(oxvdb_accessor_##S##_get_inline(a, xyz(2, 2, 2), &v));                                 \
     CHECK(eq_##S(v, expect_##S(true, make_##S(11))));                                         \
     CHECK(*p->grid_epoch == p->epoch);                                                        \
+    CHECK(oxvdb_accessor_prefix_fresh(p));                                                    \
     OK(oxvdb_grid_##S##_set(g, xyz(2, 2, 2), make_##S(13)));                                  \
     OK(oxvdb_accessor_##S##_get_inline(a, xyz(2, 2, 2), &v));                                 \
     CHECK(eq_##S(v, expect_##S(true, make_##S(13))));                                         \
