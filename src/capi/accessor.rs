@@ -432,6 +432,8 @@ impl<T: CValue> AccessorBody<T> {
     /// The grid, if it is alive, with the cache synchronised to it, and the value and
     /// state at `xyz` from the cache (`None` if no cached node holds `xyz`); `None` if the
     /// grid is freed or poisoned. Nothing in it can fail or panic: `_get`'s fast path.
+    /// Shows the cache to the inline functions after a hit only: after a miss the caller
+    /// must walk from the root and publish (`_get_miss_full`).
     ///
     /// # Safety
     /// As for [`AccessorBody::read`].
@@ -444,7 +446,11 @@ impl<T: CValue> AccessorBody<T> {
         let g = unsafe { self.grid.live_body()? };
         self.sync(g.epoch);
         let hit = self.cached.probe_cache(xyz);
-        self.publish(false);
+        // On a miss the caller's walk from the root publishes, before anything reads the
+        // prefix again.
+        if hit.is_some() {
+            self.publish(false);
+        }
         Some((g, hit))
     }
 
