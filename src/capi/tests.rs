@@ -496,14 +496,13 @@ fn header_layout_matches_the_library() {
 }
 
 /// The prefix of accessor `a` as the header's `oxvdb_accessor_prefix_of` finds it: through
-/// the slot, if the slot's state is that of a live accessor of type `index`.
+/// the slot, if the slot's state is that of a live accessor of type `index`. A raw
+/// pointer, as C holds it: a reference kept across library calls would be invalidated by
+/// the calls' own borrows of the body (Miri's Stacked Borrows).
 ///
 /// # Safety
 /// `a` is a handle of this library.
-unsafe fn prefix_of<'a>(
-    a: *mut oxvdb_accessor_f32,
-    index: u32,
-) -> Option<&'a mut oxvdb_accessor_prefix> {
+unsafe fn prefix_of(a: *mut oxvdb_accessor_f32, index: u32) -> Option<*mut oxvdb_accessor_prefix> {
     let slot = a
         .map_addr(|h| h & ((1 << ADDRESS_BITS) - 1))
         .cast::<oxvdb_handle_slot>();
@@ -511,7 +510,7 @@ unsafe fn prefix_of<'a>(
         | ((a.addr() >> ADDRESS_BITS) as u64) << 32
         | u64::from(tag(ACCESSOR, index));
     // SAFETY: slots are never freed; the body of a live accessor starts with its prefix.
-    unsafe { ((*slot).state == live).then(|| &mut *(*slot).body.cast::<oxvdb_accessor_prefix>()) }
+    unsafe { ((*slot).state == live).then(|| (*slot).body.cast::<oxvdb_accessor_prefix>()) }
 }
 
 /// Where the header's inline functions would serve `xyz` from (as
@@ -521,7 +520,9 @@ unsafe fn prefix_of<'a>(
 ///
 /// # Safety
 /// `p` is the prefix of a live accessor.
-unsafe fn prefix_voxel(p: &oxvdb_accessor_prefix, xyz: oxvdb_coord) -> Option<usize> {
+unsafe fn prefix_voxel(p: *const oxvdb_accessor_prefix, xyz: oxvdb_coord) -> Option<usize> {
+    // SAFETY: a live accessor's prefix (the caller's guarantee), read during this call only.
+    let p = unsafe { &*p };
     let within = |o: oxvdb_coord, m: i32| (xyz.x & m, xyz.y & m, xyz.z & m) == (o.x, o.y, o.z);
     // SAFETY: the grid's slot is never freed; its body is read only while it is live.
     let fresh = unsafe { *p.grid_state == p.grid_live && *p.grid_epoch == p.epoch };
@@ -564,21 +565,21 @@ fn prefix_shows_the_tiles_around_a_get() {
         assert_eq!(get(a, c(65, 1, 2)), 2.0);
         let s = (64 >> 3) << 8;
         assert_eq!(prefix_voxel(p, c(71, 7, 7)), Some(PREFIX_NODE + s));
-        assert_eq!(*p.node_tiles.cast::<f32>().add(s), 2.0);
-        assert_eq!(*p.node_value_mask.add(s >> 6) >> (s & 63) & 1, 1);
+        assert_eq!(*(*p).node_tiles.cast::<f32>().add(s), 2.0);
+        assert_eq!(*(*p).node_value_mask.add(s >> 6) >> (s & 63) & 1, 1);
         assert_eq!(prefix_voxel(p, c(72, 7, 7)), Some(PREFIX_NODE + s + 256));
-        assert_eq!(*p.node_tiles.cast::<f32>().add(s + 256), -1.0);
+        assert_eq!(*(*p).node_tiles.cast::<f32>().add(s + 256), -1.0);
         for (xyz, value, origin, side) in [
             (c(300, 10, 10), 3.0, c(256, 0, 0), 128),
             (c(5000, -5000, 5000), -1.0, c(4096, -8192, 4096), 4096),
         ] {
             assert_eq!(get(a, xyz), value);
-            let (t, m) = (p.tile_origin, p.tile_mask);
+            let (t, m) = ((*p).tile_origin, (*p).tile_mask);
             assert_eq!(
                 ((t.x, t.y, t.z), m),
                 ((origin.x, origin.y, origin.z), !(side - 1))
             );
-            assert_eq!(p.tile_value.as_f32, value);
+            assert_eq!((*p).tile_value.as_f32, value);
             let far = c(origin.x + side - 1, origin.y, origin.z + side - 1);
             assert_eq!(prefix_voxel(p, far), Some(PREFIX_TILE));
             assert_eq!(
@@ -592,7 +593,7 @@ fn prefix_shows_the_tiles_around_a_get() {
         );
         assert_eq!(prefix_voxel(p, c(5001, -5000, 5000)), None);
         assert_eq!(oxvdb_accessor_f32_set(a, c(70, 0, 0), 5.0), OXVDB_STATUS_OK);
-        assert_eq!(p.tile_origin.x, 1);
+        assert_eq!((*p).tile_origin.x, 1);
         assert_eq!(oxvdb_accessor_f32_free(a), OXVDB_STATUS_OK);
     }
     // SAFETY: a live grid handle.
@@ -615,25 +616,25 @@ fn prefix_serves_what_the_inline_functions_do() {
         let p = prefix_of(a, 0).expect("a live accessor's prefix");
         assert!(prefix_voxel(p, c(1, 2, 3)).is_none());
         assert_eq!(oxvdb_accessor_f32_set(a, c(1, 2, 3), 5.0), OXVDB_STATUS_OK);
-        assert_eq!(p.writable, 1);
+        assert_eq!((*p).writable, 1);
         // An inline write: the value, the mask bit and the epoch.
         let i = prefix_voxel(p, c(1, 2, 4)).expect("a hit");
-        *p.values.cast::<f32>().add(i) = 6.0;
-        *p.value_mask.add(i >> 6) |= 1 << (i & 63);
-        *p.grid_epoch += 1;
-        p.epoch = *p.grid_epoch;
+        *(*p).values.cast::<f32>().add(i) = 6.0;
+        *(*p).value_mask.add(i >> 6) |= 1 << (i & 63);
+        *(*p).grid_epoch += 1;
+        (*p).epoch = *(*p).grid_epoch;
         // The library's calls see it and keep the cache.
         assert_eq!(get(a, c(1, 2, 4)), 6.0);
         assert_eq!(get(b, c(1, 2, 4)), 6.0);
         let i = prefix_voxel(p, c(1, 2, 3)).expect("a hit after the accessor's own read");
-        assert_eq!(*p.values.cast::<f32>().add(i), 5.0);
-        assert_eq!(p.writable, 0);
+        assert_eq!(*(*p).values.cast::<f32>().add(i), 5.0);
+        assert_eq!((*p).writable, 0);
         // A write through another accessor: the prefix no longer answers, the call does.
         assert_eq!(oxvdb_accessor_f32_set(b, c(1, 2, 3), 7.0), OXVDB_STATUS_OK);
         assert!(prefix_voxel(p, c(1, 2, 3)).is_none());
         assert_eq!(get(a, c(1, 2, 3)), 7.0);
         let i = prefix_voxel(p, c(1, 2, 3)).expect("a hit again");
-        assert_eq!(*p.values.cast::<f32>().add(i), 7.0);
+        assert_eq!(*(*p).values.cast::<f32>().add(i), 7.0);
         // A freed grid: no answer, and every call (clear too) fails.
         assert_eq!(oxvdb_grid_f32_free(g), OXVDB_STATUS_OK);
         assert!(prefix_voxel(p, c(1, 2, 3)).is_none());
