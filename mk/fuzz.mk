@@ -35,7 +35,10 @@ fuzz-build:
 	cd fuzz && RUSTFLAGS="$(FUZZ_RUSTFLAGS)" CARGO_TARGET_DIR=$(FUZZ_CARGO_DIR) \
 		$(CARGO) build --release --locked --target $(FUZZ_HOST) --bin $(FUZZ_TARGET)
 
+# libFuzzer reads a non-number as 0, which would run without end: refuse it first.
 fuzz: fuzz-build
+	@echo '$(FUZZ_SECONDS)' | grep -Eq '^[1-9][0-9]*$$' || \
+		{ echo "FUZZ_SECONDS must be a positive whole number of seconds, not '$(FUZZ_SECONDS)'"; exit 2; }
 	@mkdir -p $(FUZZ_WORK)/corpus $(FUZZ_WORK)/artifacts
 	$(FUZZ_BIN) $(FUZZ_WORK)/corpus fuzz/corpus/$(FUZZ_TARGET) \
 		-max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
