@@ -102,6 +102,34 @@ impl Transform {
         self.world_to_index.transform_point3(p)
     }
 
+    /// An index-space direction in world space (the map's Jacobian, no translation).
+    #[inline]
+    pub fn index_to_world_dir(&self, d: DVec3) -> DVec3 {
+        self.index_to_world.transform_vector3(d)
+    }
+
+    /// A world-space direction in index space (the inverse Jacobian).
+    #[inline]
+    pub fn world_to_index_dir(&self, d: DVec3) -> DVec3 {
+        self.world_to_index.transform_vector3(d)
+    }
+
+    /// An index-space gradient in world space: the inverse Jacobian transposed
+    /// (OpenVDB's `applyIJT`), so normals stay normal under shear and rotation.
+    #[inline]
+    pub fn index_to_world_gradient(&self, g: DVec3) -> DVec3 {
+        self.world_to_index.matrix3.transpose() * g
+    }
+
+    /// True if the voxels are cubes of one size, to a relative 1e-12 that forgives the
+    /// rounding of rotated axes (OpenVDB's `hasUniformVoxels`, which level-set tools and
+    /// ray intersection require).
+    pub fn has_uniform_voxels(&self) -> bool {
+        let v = self.voxel_size();
+        let tol = 1e-12 * v.max_element();
+        (v.x - v.y).abs() <= tol && (v.x - v.z).abs() <= tol
+    }
+
     /// The voxel whose centre is nearest to a world position (saturating at the i32 limits).
     #[inline]
     pub fn world_to_index_nearest(&self, p: DVec3) -> Coord {

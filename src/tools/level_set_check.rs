@@ -170,7 +170,7 @@ pub fn check_level_set<T: LevelSetValue>(grid: &Grid<T>, checks: usize) -> Optio
     if checks > 1 && grid.metadata.get_str("class") != Some("level set") {
         return Some(LevelSetIssue::NotLevelSetClass);
     }
-    if checks > 2 && !(voxel.x == voxel.y && voxel.y == voxel.z) {
+    if checks > 2 && !grid.transform.has_uniform_voxels() {
         return Some(LevelSetIssue::NonUniformVoxels);
     }
     if checks > 3 && bg / voxel.x < LEVEL_SET_HALF_WIDTH {

@@ -140,6 +140,12 @@ impl<C: Node> RootNode<C> {
         self.background = background;
     }
 
+    /// The table entry of the region containing `xyz`, if any.
+    #[inline(always)]
+    pub(crate) fn slot(&self, xyz: Coord) -> Option<&RootSlot<C>> {
+        self.table.get(&Self::key(xyz))
+    }
+
     #[inline(always)]
     pub(crate) fn probe_cached(&self, xyz: Coord, cache: &mut TreeCache<C>) -> (C::Value, bool) {
         match self.table.get(&Self::key(xyz)) {

@@ -171,6 +171,23 @@ impl<C: Node> Tree<C> {
         (!bbox.is_empty()).then_some(bbox)
     }
 
+    /// The box of whole nodes holding active values: every leaf with an active voxel and
+    /// every active tile, each counted by its full extent (OpenVDB's
+    /// `evalActiveBoundingBox(bbox, false)`, the bounds ray intersectors clip to).
+    pub fn active_node_bbox(&self) -> Option<CoordBBox> {
+        let mut bbox = CoordBBox::EMPTY;
+        for block in self.root.blocks(Some(ValueFilter::On)) {
+            match block {
+                Block::Leaf(leaf) if !leaf.is_inactive() => {
+                    bbox.expand_box(&CoordBBox::from_origin_dim(leaf.origin(), C::Leaf::DIM))
+                }
+                Block::Leaf(_) => {}
+                Block::Tile(tile) => bbox.expand_box(&tile.bbox()),
+            }
+        }
+        (!bbox.is_empty()).then_some(bbox)
+    }
+
     /// Bytes of memory the tree uses.
     pub fn mem_usage(&self) -> usize {
         self.root.mem_usage()
