@@ -116,6 +116,7 @@ impl<'a, T: LevelSetValue> LevelSetRayIntersector<'a, T> {
                 v: [T::default(); 2],
                 time: 0.0,
                 collect: None,
+                zero_exit: f64::NEG_INFINITY,
             },
             times: Vec::new(),
         }
@@ -212,6 +213,7 @@ impl<T: LevelSetValue> LevelSetRayQuery<'_, T> {
         let s = &mut self.search;
         if s.clip(ray) {
             s.collect = Some(std::mem::take(&mut self.times));
+            s.zero_exit = f64::NEG_INFINITY;
             level_set_walk(s.int.grid.tree.root(), s);
             self.times = s.collect.take().unwrap_or_default();
         }
@@ -260,6 +262,10 @@ struct Search<'a, T: LevelSetValue> {
     time: f64,
     /// Where all crossings go, when all are wanted.
     collect: Option<Vec<f64>>,
+    /// When collecting: the time of the last crossing's exit sample if that sample was
+    /// exactly on the surface (else -inf). An interval starting there on a zero sample
+    /// holds the same crossing again, not a new one.
+    zero_exit: f64,
 }
 
 impl<T: LevelSetValue> Search<'_, T> {
@@ -376,6 +382,7 @@ impl<T: LevelSetValue> VoxelSearch for Search<'_, T> {
         self.t[1] = t1;
         self.v[1] = self.sample(t1);
         if crossing(self.v[0], self.v[1]) {
+            let (entry_t, entry_v) = (self.t[0], self.v[0]);
             let (exit_t, exit_v) = (self.t[1], self.v[1]);
             self.time = self.interpolate_time();
             for _ in 0..self.int.iterations {
@@ -388,8 +395,15 @@ impl<T: LevelSetValue> VoxelSearch for Search<'_, T> {
             let Some(all) = self.collect.as_mut() else {
                 return true;
             };
-            all.push(self.time);
+            // `a * b <= 0` holds on both sides of an exact zero sample: the crossing
+            // it ends is counted once.
+            if !(entry_v == T::default() && entry_t <= self.zero_exit) {
+                all.push(self.time);
+            }
             (self.t[1], self.v[1]) = (exit_t, exit_v);
+            if exit_v == T::default() {
+                self.zero_exit = exit_t;
+            }
         }
         self.t[0] = self.t[1];
         self.v[0] = self.v[1];

@@ -220,3 +220,25 @@ fn volume_spans_match_a_ray_box_reference() {
     }
     assert!(checked > 50, "only {checked} spans");
 }
+
+/// A ray whose samples land exactly on the surface (axis ray through the centre of a
+/// sphere of integer radius in index units): each crossing counted once in every mode,
+/// with and without refinement, at the exact times.
+#[test]
+fn exact_zero_samples_are_one_crossing() {
+    let g = level_set_sphere::<f32>(20.0, [0.0, 0.0, 0.0], 1.0, 3.0).unwrap();
+    for iterations in [0, 3] {
+        let int = LevelSetRayIntersector::new(&g, 0.0)
+            .unwrap()
+            .with_iterations(iterations);
+        let mut q = int.query();
+        let ray = Ray::new(DVec3::new(-50.0, 0.0, 0.0), DVec3::X);
+        let mut all = Vec::new();
+        q.all_index(&ray, &mut all);
+        let times: Vec<f64> = all.iter().map(|h| h.t).collect();
+        assert_eq!(times, [30.0, 70.0], "iterations {iterations}");
+        assert_eq!(q.intersect_index(&ray).unwrap().t, 30.0);
+        let far = q.intersect_index_at(&ray, Crossing::Farthest).unwrap();
+        assert_eq!(far.t, 70.0);
+    }
+}
