@@ -643,6 +643,58 @@ typedef uint32_t oxvdb_topology_op;
 #endif // __cplusplus
 
 /**
+ * The space rays are given in (and their results returned in).
+ */
+enum oxvdb_ray_space
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * World coordinates: the ray `origin + t * direction` is mapped to index space by
+   * the grid's transform; times are its own parameter `t`, points and normals world.
+   */
+  OXVDB_RAY_WORLD = 0,
+  /**
+   * Index coordinates (voxel centres at integers): times are the parameter of the
+   * index-space ray as given, points index-space, normals index-space gradients.
+   */
+  OXVDB_RAY_INDEX = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_ray_space oxvdb_ray_space;
+#else
+typedef uint32_t oxvdb_ray_space;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Which crossing of a level set a ray reports.
+ */
+enum oxvdb_crossing
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * The first crossing along the ray (OpenVDB's only mode).
+   */
+  OXVDB_CROSSING_NEAREST = 0,
+  /**
+   * The last crossing along the ray.
+   */
+  OXVDB_CROSSING_FARTHEST = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_crossing oxvdb_crossing;
+#else
+typedef uint32_t oxvdb_crossing;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A cached accessor of an `oxvdb_grid_bool`: remembers the nodes
  * of its last lookup so that nearby lookups skip the root (OpenVDB's
  * ValueAccessor).
@@ -1392,6 +1444,31 @@ typedef struct {
    */
   double variance;
 } oxvdb_stats;
+
+/**
+ * Options of the level-set ray calls. A NULL pointer stands for all zeros: world
+ * space, the nearest crossing, isovalue 0, no refinement iterations.
+ */
+typedef struct {
+  /**
+   * An `oxvdb_ray_space`.
+   */
+  uint32_t space;
+  /**
+   * An `oxvdb_crossing` (ignored by `_ray_crossings`, which returns them all).
+   */
+  uint32_t crossing;
+  /**
+   * The isosurface to hit, in the grid's value units; strictly inside the narrow band
+   * (-background, background).
+   */
+  double isovalue;
+  /**
+   * Refinements of each crossing by further linear interpolation (OpenVDB's
+   * `LinearSearchImpl` `Iterations`; 0 as OpenVDB's default), at most 64.
+   */
+  uint32_t iterations;
+} oxvdb_ray_options;
 
 /**
  * One value of any type, as `_get` answers it: the region value of
@@ -8368,6 +8445,415 @@ oxvdb_status oxvdb_grid_vec3f_curl(const oxvdb_grid_vec3f *grid, oxvdb_grid_vec3
  */
 oxvdb_status oxvdb_grid_vec3f_magnitude(const oxvdb_grid_vec3f *grid,
                                         oxvdb_grid_f32 **magnitude_out);
+
+/**
+ * Intersects `n` rays with the isosurface of level set `grid`: ray `i` is
+ * `origins[i] + t * directions[i]` for t in [1e-9, DBL_MAX] (OpenVDB's default
+ * ray), in the space `options->space` says. The search is OpenVDB's
+ * `LevelSetRayIntersector` (hierarchical DDA to the leaves, trilinear samples
+ * where the ray leaves each voxel near the surface, linear interpolation at the
+ * first sign change, `options->iterations` refinements); `options->crossing`
+ * picks the nearest crossing or the farthest. NULL `options`: world space, the
+ * nearest crossing, isovalue 0, no refinement.
+ *
+ * Outputs, each NULL or an array of `n`: `hit[i]` 1 or 0; on a hit only,
+ * `t[i]` (the ray's own parameter: in world space the parameter of
+ * `origin + t * direction` as given, OpenVDB's world time when the direction
+ * has unit length), `position[i]` (the crossing point) and `normal[i]` (unit
+ * gradient of the trilinear field there, pointing to larger values; world
+ * space: mapped through the transform; zero where the gradient vanishes).
+ * On a miss `t`, `position` and `normal` are left untouched. Rays with a
+ * zero, infinite or NaN origin or direction miss.
+ *
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless `grid` has
+ * class "level set", uniform voxels and active values, and the isovalue lies
+ * strictly inside (-background, background); or if `options->iterations` is
+ * over 64 or `n` rays do not fit in memory. Unknown enum values fail with
+ * OXVDB_STATUS_INVALID_ENUM. `n == 0` allows NULL arrays.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid` (any
+ * number of threads may call on one grid at once); runs in parallel inside, in
+ * chunks of rays with one query each, on the library's thread pool; every
+ * result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_intersect_rays(const oxvdb_grid_f32 *grid,
+                                           const oxvdb_ray_options *options,
+                                           size_t n,
+                                           const double (*origins)[3],
+                                           const double (*directions)[3],
+                                           uint8_t *hit,
+                                           double *t,
+                                           double (*position)[3],
+                                           double (*normal)[3]);
+
+/**
+ * Every crossing of one ray with the isosurface of level set `grid`, in order
+ * along the ray: the times (as `_intersect_rays` reports them, in the space
+ * `options->space` says; `options->crossing` is checked but not used) into
+ * `times[0 .. *count]`. `origin` and `direction` are 3 doubles each.
+ * `*count` receives the number of crossings; when it is over `capacity` the
+ * call fails with OXVDB_STATUS_BUFFER_TOO_SMALL, still writing `*count` (the
+ * total) but nothing to `times`: call again with a larger buffer. `times` may be
+ * NULL when `capacity` is 0. Other failures as `_intersect_rays`, writing
+ * nothing.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_ray_crossings(const oxvdb_grid_f32 *grid,
+                                          const oxvdb_ray_options *options,
+                                          const double *origin,
+                                          const double *direction,
+                                          double *times,
+                                          size_t capacity,
+                                          size_t *count);
+
+/**
+ * Intersects `n` rays with the isosurface of level set `grid`: ray `i` is
+ * `origins[i] + t * directions[i]` for t in [1e-9, DBL_MAX] (OpenVDB's default
+ * ray), in the space `options->space` says. The search is OpenVDB's
+ * `LevelSetRayIntersector` (hierarchical DDA to the leaves, trilinear samples
+ * where the ray leaves each voxel near the surface, linear interpolation at the
+ * first sign change, `options->iterations` refinements); `options->crossing`
+ * picks the nearest crossing or the farthest. NULL `options`: world space, the
+ * nearest crossing, isovalue 0, no refinement.
+ *
+ * Outputs, each NULL or an array of `n`: `hit[i]` 1 or 0; on a hit only,
+ * `t[i]` (the ray's own parameter: in world space the parameter of
+ * `origin + t * direction` as given, OpenVDB's world time when the direction
+ * has unit length), `position[i]` (the crossing point) and `normal[i]` (unit
+ * gradient of the trilinear field there, pointing to larger values; world
+ * space: mapped through the transform; zero where the gradient vanishes).
+ * On a miss `t`, `position` and `normal` are left untouched. Rays with a
+ * zero, infinite or NaN origin or direction miss.
+ *
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless `grid` has
+ * class "level set", uniform voxels and active values, and the isovalue lies
+ * strictly inside (-background, background); or if `options->iterations` is
+ * over 64 or `n` rays do not fit in memory. Unknown enum values fail with
+ * OXVDB_STATUS_INVALID_ENUM. `n == 0` allows NULL arrays.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid` (any
+ * number of threads may call on one grid at once); runs in parallel inside, in
+ * chunks of rays with one query each, on the library's thread pool; every
+ * result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_intersect_rays(const oxvdb_grid_f64 *grid,
+                                           const oxvdb_ray_options *options,
+                                           size_t n,
+                                           const double (*origins)[3],
+                                           const double (*directions)[3],
+                                           uint8_t *hit,
+                                           double *t,
+                                           double (*position)[3],
+                                           double (*normal)[3]);
+
+/**
+ * Every crossing of one ray with the isosurface of level set `grid`, in order
+ * along the ray: the times (as `_intersect_rays` reports them, in the space
+ * `options->space` says; `options->crossing` is checked but not used) into
+ * `times[0 .. *count]`. `origin` and `direction` are 3 doubles each.
+ * `*count` receives the number of crossings; when it is over `capacity` the
+ * call fails with OXVDB_STATUS_BUFFER_TOO_SMALL, still writing `*count` (the
+ * total) but nothing to `times`: call again with a larger buffer. `times` may be
+ * NULL when `capacity` is 0. Other failures as `_intersect_rays`, writing
+ * nothing.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_ray_crossings(const oxvdb_grid_f64 *grid,
+                                          const oxvdb_ray_options *options,
+                                          const double *origin,
+                                          const double *direction,
+                                          double *times,
+                                          size_t capacity,
+                                          size_t *count);
+
+/**
+ * The spans of `n` rays over the active regions of `grid` (OpenVDB's
+ * `VolumeRayIntersector::hits`): ray `i` is `origins[i] + t * directions[i]`
+ * for t in [1e-9, DBL_MAX], in `space` (an `oxvdb_ray_space`); a span is an
+ * interval of times [t0, t1] where the ray crosses leaves and active tiles of
+ * the grid's topology, its active voxels first dilated by `dilation` (at most
+ * 64) face-neighbour steps (tiles left alone) to cover interpolation kernels.
+ * Spans are resolved to leaves and tiles, not voxels, and come in order along
+ * each ray. Times are the ray's own parameter in the space given: in world
+ * space the parameter of `origin + t * direction` as given (OpenVDB's `hits`
+ * report index-space times of the normalized index ray: those times over the
+ * index length of `direction`), in index space the parameter of the index
+ * ray as given, equal to OpenVDB's.
+ *
+ * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
+ * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
+ * total). When the total is over `capacity` the call fails with
+ * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
+ * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
+ * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
+ * infinite or NaN origin or direction have no spans.
+ *
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
+ * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
+ * not fit in memory; a bad `space` with OXVDB_STATUS_INVALID_ENUM. Each call
+ * copies (and dilates) the grid's topology once: batch rays into few calls.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid` (any
+ * number of threads may call on one grid at once); runs in parallel inside, in
+ * chunks of rays with one query each, on the library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f32_volume_spans(const oxvdb_grid_f32 *grid,
+                                         uint32_t space,
+                                         uint32_t dilation,
+                                         size_t n,
+                                         const double (*origins)[3],
+                                         const double (*directions)[3],
+                                         double (*spans)[2],
+                                         size_t capacity,
+                                         size_t *offsets);
+
+/**
+ * The spans of `n` rays over the active regions of `grid` (OpenVDB's
+ * `VolumeRayIntersector::hits`): ray `i` is `origins[i] + t * directions[i]`
+ * for t in [1e-9, DBL_MAX], in `space` (an `oxvdb_ray_space`); a span is an
+ * interval of times [t0, t1] where the ray crosses leaves and active tiles of
+ * the grid's topology, its active voxels first dilated by `dilation` (at most
+ * 64) face-neighbour steps (tiles left alone) to cover interpolation kernels.
+ * Spans are resolved to leaves and tiles, not voxels, and come in order along
+ * each ray. Times are the ray's own parameter in the space given: in world
+ * space the parameter of `origin + t * direction` as given (OpenVDB's `hits`
+ * report index-space times of the normalized index ray: those times over the
+ * index length of `direction`), in index space the parameter of the index
+ * ray as given, equal to OpenVDB's.
+ *
+ * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
+ * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
+ * total). When the total is over `capacity` the call fails with
+ * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
+ * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
+ * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
+ * infinite or NaN origin or direction have no spans.
+ *
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
+ * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
+ * not fit in memory; a bad `space` with OXVDB_STATUS_INVALID_ENUM. Each call
+ * copies (and dilates) the grid's topology once: batch rays into few calls.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid` (any
+ * number of threads may call on one grid at once); runs in parallel inside, in
+ * chunks of rays with one query each, on the library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f64_volume_spans(const oxvdb_grid_f64 *grid,
+                                         uint32_t space,
+                                         uint32_t dilation,
+                                         size_t n,
+                                         const double (*origins)[3],
+                                         const double (*directions)[3],
+                                         double (*spans)[2],
+                                         size_t capacity,
+                                         size_t *offsets);
+
+/**
+ * The spans of `n` rays over the active regions of `grid` (OpenVDB's
+ * `VolumeRayIntersector::hits`): ray `i` is `origins[i] + t * directions[i]`
+ * for t in [1e-9, DBL_MAX], in `space` (an `oxvdb_ray_space`); a span is an
+ * interval of times [t0, t1] where the ray crosses leaves and active tiles of
+ * the grid's topology, its active voxels first dilated by `dilation` (at most
+ * 64) face-neighbour steps (tiles left alone) to cover interpolation kernels.
+ * Spans are resolved to leaves and tiles, not voxels, and come in order along
+ * each ray. Times are the ray's own parameter in the space given: in world
+ * space the parameter of `origin + t * direction` as given (OpenVDB's `hits`
+ * report index-space times of the normalized index ray: those times over the
+ * index length of `direction`), in index space the parameter of the index
+ * ray as given, equal to OpenVDB's.
+ *
+ * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
+ * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
+ * total). When the total is over `capacity` the call fails with
+ * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
+ * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
+ * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
+ * infinite or NaN origin or direction have no spans.
+ *
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
+ * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
+ * not fit in memory; a bad `space` with OXVDB_STATUS_INVALID_ENUM. Each call
+ * copies (and dilates) the grid's topology once: batch rays into few calls.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid` (any
+ * number of threads may call on one grid at once); runs in parallel inside, in
+ * chunks of rays with one query each, on the library's thread pool.
+ */
+oxvdb_status oxvdb_grid_i32_volume_spans(const oxvdb_grid_i32 *grid,
+                                         uint32_t space,
+                                         uint32_t dilation,
+                                         size_t n,
+                                         const double (*origins)[3],
+                                         const double (*directions)[3],
+                                         double (*spans)[2],
+                                         size_t capacity,
+                                         size_t *offsets);
+
+/**
+ * The spans of `n` rays over the active regions of `grid` (OpenVDB's
+ * `VolumeRayIntersector::hits`): ray `i` is `origins[i] + t * directions[i]`
+ * for t in [1e-9, DBL_MAX], in `space` (an `oxvdb_ray_space`); a span is an
+ * interval of times [t0, t1] where the ray crosses leaves and active tiles of
+ * the grid's topology, its active voxels first dilated by `dilation` (at most
+ * 64) face-neighbour steps (tiles left alone) to cover interpolation kernels.
+ * Spans are resolved to leaves and tiles, not voxels, and come in order along
+ * each ray. Times are the ray's own parameter in the space given: in world
+ * space the parameter of `origin + t * direction` as given (OpenVDB's `hits`
+ * report index-space times of the normalized index ray: those times over the
+ * index length of `direction`), in index space the parameter of the index
+ * ray as given, equal to OpenVDB's.
+ *
+ * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
+ * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
+ * total). When the total is over `capacity` the call fails with
+ * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
+ * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
+ * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
+ * infinite or NaN origin or direction have no spans.
+ *
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
+ * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
+ * not fit in memory; a bad `space` with OXVDB_STATUS_INVALID_ENUM. Each call
+ * copies (and dilates) the grid's topology once: batch rays into few calls.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid` (any
+ * number of threads may call on one grid at once); runs in parallel inside, in
+ * chunks of rays with one query each, on the library's thread pool.
+ */
+oxvdb_status oxvdb_grid_i64_volume_spans(const oxvdb_grid_i64 *grid,
+                                         uint32_t space,
+                                         uint32_t dilation,
+                                         size_t n,
+                                         const double (*origins)[3],
+                                         const double (*directions)[3],
+                                         double (*spans)[2],
+                                         size_t capacity,
+                                         size_t *offsets);
+
+/**
+ * The spans of `n` rays over the active regions of `grid` (OpenVDB's
+ * `VolumeRayIntersector::hits`): ray `i` is `origins[i] + t * directions[i]`
+ * for t in [1e-9, DBL_MAX], in `space` (an `oxvdb_ray_space`); a span is an
+ * interval of times [t0, t1] where the ray crosses leaves and active tiles of
+ * the grid's topology, its active voxels first dilated by `dilation` (at most
+ * 64) face-neighbour steps (tiles left alone) to cover interpolation kernels.
+ * Spans are resolved to leaves and tiles, not voxels, and come in order along
+ * each ray. Times are the ray's own parameter in the space given: in world
+ * space the parameter of `origin + t * direction` as given (OpenVDB's `hits`
+ * report index-space times of the normalized index ray: those times over the
+ * index length of `direction`), in index space the parameter of the index
+ * ray as given, equal to OpenVDB's.
+ *
+ * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
+ * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
+ * total). When the total is over `capacity` the call fails with
+ * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
+ * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
+ * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
+ * infinite or NaN origin or direction have no spans.
+ *
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
+ * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
+ * not fit in memory; a bad `space` with OXVDB_STATUS_INVALID_ENUM. Each call
+ * copies (and dilates) the grid's topology once: batch rays into few calls.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid` (any
+ * number of threads may call on one grid at once); runs in parallel inside, in
+ * chunks of rays with one query each, on the library's thread pool.
+ */
+oxvdb_status oxvdb_grid_bool_volume_spans(const oxvdb_grid_bool *grid,
+                                          uint32_t space,
+                                          uint32_t dilation,
+                                          size_t n,
+                                          const double (*origins)[3],
+                                          const double (*directions)[3],
+                                          double (*spans)[2],
+                                          size_t capacity,
+                                          size_t *offsets);
+
+/**
+ * The spans of `n` rays over the active regions of `grid` (OpenVDB's
+ * `VolumeRayIntersector::hits`): ray `i` is `origins[i] + t * directions[i]`
+ * for t in [1e-9, DBL_MAX], in `space` (an `oxvdb_ray_space`); a span is an
+ * interval of times [t0, t1] where the ray crosses leaves and active tiles of
+ * the grid's topology, its active voxels first dilated by `dilation` (at most
+ * 64) face-neighbour steps (tiles left alone) to cover interpolation kernels.
+ * Spans are resolved to leaves and tiles, not voxels, and come in order along
+ * each ray. Times are the ray's own parameter in the space given: in world
+ * space the parameter of `origin + t * direction` as given (OpenVDB's `hits`
+ * report index-space times of the normalized index ray: those times over the
+ * index length of `direction`), in index space the parameter of the index
+ * ray as given, equal to OpenVDB's.
+ *
+ * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
+ * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
+ * total). When the total is over `capacity` the call fails with
+ * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
+ * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
+ * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
+ * infinite or NaN origin or direction have no spans.
+ *
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
+ * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
+ * not fit in memory; a bad `space` with OXVDB_STATUS_INVALID_ENUM. Each call
+ * copies (and dilates) the grid's topology once: batch rays into few calls.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid` (any
+ * number of threads may call on one grid at once); runs in parallel inside, in
+ * chunks of rays with one query each, on the library's thread pool.
+ */
+oxvdb_status oxvdb_grid_vec3f_volume_spans(const oxvdb_grid_vec3f *grid,
+                                           uint32_t space,
+                                           uint32_t dilation,
+                                           size_t n,
+                                           const double (*origins)[3],
+                                           const double (*directions)[3],
+                                           double (*spans)[2],
+                                           size_t capacity,
+                                           size_t *offsets);
+
+/**
+ * The spans of `n` rays over the active regions of `grid` (OpenVDB's
+ * `VolumeRayIntersector::hits`): ray `i` is `origins[i] + t * directions[i]`
+ * for t in [1e-9, DBL_MAX], in `space` (an `oxvdb_ray_space`); a span is an
+ * interval of times [t0, t1] where the ray crosses leaves and active tiles of
+ * the grid's topology, its active voxels first dilated by `dilation` (at most
+ * 64) face-neighbour steps (tiles left alone) to cover interpolation kernels.
+ * Spans are resolved to leaves and tiles, not voxels, and come in order along
+ * each ray. Times are the ray's own parameter in the space given: in world
+ * space the parameter of `origin + t * direction` as given (OpenVDB's `hits`
+ * report index-space times of the normalized index ray: those times over the
+ * index length of `direction`), in index space the parameter of the index
+ * ray as given, equal to OpenVDB's.
+ *
+ * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
+ * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
+ * total). When the total is over `capacity` the call fails with
+ * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
+ * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
+ * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
+ * infinite or NaN origin or direction have no spans.
+ *
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
+ * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
+ * not fit in memory; a bad `space` with OXVDB_STATUS_INVALID_ENUM. Each call
+ * copies (and dilates) the grid's topology once: batch rays into few calls.
+ *
+ * Ownership: borrows the arrays for the call. Threads: reads `grid` (any
+ * number of threads may call on one grid at once); runs in parallel inside, in
+ * chunks of rays with one query each, on the library's thread pool.
+ */
+oxvdb_status oxvdb_grid_mask_volume_spans(const oxvdb_grid_mask *grid,
+                                          uint32_t space,
+                                          uint32_t dilation,
+                                          size_t n,
+                                          const double (*origins)[3],
+                                          const double (*directions)[3],
+                                          double (*spans)[2],
+                                          size_t capacity,
+                                          size_t *offsets);
 
 /**
  * The value of `grid` at `point` interpolated by `sampler` (an `oxvdb_sampler`),

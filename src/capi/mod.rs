@@ -32,6 +32,7 @@ mod level_set;
 mod metadata;
 mod morphology;
 mod operators;
+mod ray;
 mod sampler;
 mod topology;
 mod types;
