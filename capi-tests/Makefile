@@ -21,8 +21,8 @@ SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-po
 DEPS := $(PREFIX)/include/oxvdb.h $(OXVDB_LIBDIR)/liboxvdb.so.0 check.h values.h Makefile
 
 PROGRAMS := test_api_asan test_api test_threads_asan test_threads test_file_asan test_file \
-	test_tools_asan test_tools test_misuse_asan test_inline_asan test_inline \
-	test_cpp_asan test_cpp smoke_static header_c99.o header_cpp17.o
+	test_tools_asan test_tools test_rays_asan test_rays test_misuse_asan test_inline_asan \
+	test_inline test_cpp_asan test_cpp smoke_static header_c99.o header_cpp17.o
 
 .PHONY: all run bench cmake
 all: $(addprefix $(B)/,$(PROGRAMS)) cmake

@@ -5,8 +5,9 @@
 
 Reads every function the header declares (the exported `oxvdb_*` functions) and writes
 OUT, a C header with one thunk per function and a table saying what each argument is:
-a handle (which type), a handle output, an input or output array, a string, or a value
-passed by copy (the thunk holds a valid one). test_misuse.c then calls each function
+a handle (which type), a handle output, an input or output array (of elements or of
+fixed-size rows, `const double (*origins)[3]`), a string, or a value passed by copy (the
+thunk holds a valid one), and what the valid call needs of its handles (PREP). test_misuse.c then calls each function
 with each documented misuse that its signature admits (see there).
 
 Every argument must be classified. A new handle type, a new argument type or a new
@@ -62,20 +63,29 @@ VALUES = {
     ("uint32_t", "filter"): "OXVDB_VALUE_FILTER_ALL",
     ("uint32_t", "compression"): "OXVDB_COMPRESSION_ZIP", ("uint32_t", "faces"): "4",
     ("uint32_t", "checks"): "9", ("uint32_t", "status"): "0",
+    ("uint32_t", "dilation"): "1",
     ("size_t", "n"): "2", ("size_t", "capacity"): "64", ("size_t", "bins"): "4",
     ("size_t", "meta_index"): "0",
+}
+
+# Valid values that depend on the function: (function pattern, argument name) -> value;
+# these come before VALUES.
+FN_VALUES = {
+    (r"oxvdb_grid_\w+_volume_spans", "space"): "OXVDB_RAY_INDEX",
 }
 
 # Input arrays and structures by pointer, by C type (pointed-to, without const):
 # what test_misuse.c fills them with.
 INPUTS = {"oxvdb_coord": "IN_ZERO", "oxvdb_vec3d": "IN_ZERO", "oxvdb_mat34": "IN_IDENTITY",
           "float": "IN_ZERO", "double": "IN_ZERO", "int32_t": "IN_ZERO", "int64_t": "IN_ZERO",
-          "bool": "IN_ZERO", "oxvdb_vec3f": "IN_ZERO"}
+          "bool": "IN_ZERO", "oxvdb_vec3f": "IN_ZERO", "double[3]": "IN_ZERO",
+          "oxvdb_ray_options": "IN_ZERO"}
 
 # Output pointed-to types (written by the call; buffers of 16 KiB each).
 OUTPUTS = {"bool", "size_t", "uint32_t", "uint64_t", "int32_t", "int64_t", "float",
            "double", "char", "oxvdb_coord", "oxvdb_vec3f", "oxvdb_vec3d", "oxvdb_bbox",
-           "oxvdb_mat34", "oxvdb_stats", "oxvdb_level_set_issue"} | \
+           "oxvdb_mat34", "oxvdb_stats", "oxvdb_level_set_issue", "uint8_t", "double[2]",
+           "double[3]"} | \
           {f"oxvdb_leaf_{t}" for t in TYPES} | {f"oxvdb_value_item_{t}" for t in TYPES}
 
 # Output pointers that may be NULL (documented in the function's comment: "unless NULL"):
@@ -83,6 +93,19 @@ OUTPUTS = {"bool", "size_t", "uint32_t", "uint64_t", "int32_t", "int64_t", "floa
 OPTIONAL = {
     r"oxvdb_value_iter_\w+_next_chunk(_full)?": {"dims_out"},
     r"oxvdb_value_iter_\w+_next_chunk_full": {"levels_out", "active_out"},
+    r"oxvdb_grid_f(32|64)_intersect_rays": {"hit", "t", "position", "normal"},
+}
+
+# Inputs that may be NULL (documented: "NULL `options`: ..."): function pattern ->
+# argument names. NULL there must succeed.
+OPTIONAL_IN = {
+    r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings)": {"options"},
+}
+
+# What a valid call needs of its grid handles beyond test_misuse.c's grid (one active
+# voxel, 0.5 over background 1): function pattern -> preparation in test_misuse.c.
+PREP = {
+    r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings)": "P_LEVEL_SET",  # class "level set"
 }
 
 # Functions not swept, with the reason. Keep it short: each entry is a function whose
@@ -133,6 +156,12 @@ def declarations(header):
         args = []
         if params != "void":
             for p in params.split(","):
+                # A pointer to rows of a fixed size: `const double (*origins)[3]`.
+                am = re.fullmatch(r"\s*(.*?)\(\s*\*\s*(\w+)\s*\)\s*\[(\d+)\]\s*", p)
+                if am:
+                    args.append((f"{' '.join(am.group(1).split())} (*)[{am.group(3)}]",
+                                 am.group(2)))
+                    continue
                 pm = re.fullmatch(r"\s*(.*?)\s*\b(\w+)\s*", p)
                 if not pm:
                     fail(f"{name}: cannot parse the argument `{p}`")
@@ -201,6 +230,9 @@ def classify(fn, args, opaque):
         base = ctype.replace("const", "").replace("*", "").strip()
         stars = ctype.count("*")
         const = ctype.startswith("const ")
+        rows = re.fullmatch(r"(?:const )?(\w+) \(\*\)\[(\d+)\]", ctype)
+        if rows:  # an array of rows: its element type is the row
+            base = f"{rows.group(1)}[{rows.group(2)}]"
         if base in opaque and base not in HANDLES:
             fail(f"{fn}: unknown handle type {base}: add it to HANDLES and test_misuse.c")
         if base in HANDLES and stars == 1:
@@ -215,7 +247,9 @@ def classify(fn, args, opaque):
         elif stars == 1 and const:
             if base not in INPUTS:
                 fail(f"{fn}: unknown input type `{ctype} {arg}`: add it to INPUTS")
-            kinds.append(("A_IN", INPUTS[base], "NULL"))
+            optional = any(re.fullmatch(pat, fn) and arg in names
+                           for pat, names in OPTIONAL_IN.items())
+            kinds.append(("A_IN_OPTIONAL" if optional else "A_IN", INPUTS[base], "NULL"))
             exprs.append(f"({ctype})p[{i}]")
         elif stars == 1:
             if base not in OUTPUTS:
@@ -226,6 +260,9 @@ def classify(fn, args, opaque):
             exprs.append(f"({ctype})p[{i}]")
         elif stars == 0:
             v = index_for(fn, arg) if ctype == "size_t" else None
+            if v is None:
+                v = next((fv for (pat, name), fv in FN_VALUES.items()
+                          if name == arg and re.fullmatch(pat, fn)), None)
             if v is None:
                 v = VALUES.get((ctype, arg))
             if v is None:
@@ -274,14 +311,23 @@ def main():
         km = km if km == "M_NONE" else f"M_{km}"
         kwhy = "NULL" if kwhy is None else '"' + kwhy.replace('"', '\\"') + '"'
         cargs = ", ".join(f"{{{k}, {h}, {s}}}" for k, h, s in kinds)
-        rows.append(f'    {{"{fn}", f{n}, {len(args)}, {{{cargs}}}, {km}, {kwhy}}},')
+        preps = [p for pat, p in PREP.items() if re.fullmatch(pat, fn)]
+        prep = preps[0] if preps else "P_NONE"
+        rows.append(f'    {{"{fn}", f{n}, {len(args)}, {{{cargs}}}, {km}, {kwhy}, {prep}}},')
     for pat, m in sorted(set(KNOWN) - known_used):
         fail(f"KNOWN entry ({pat}, {m}) matches no function: remove it")
-    for pat, names in OPTIONAL.items():
+    for pat, names in list(OPTIONAL.items()) + list(OPTIONAL_IN.items()):
         for name in names:
             if not any(re.fullmatch(pat, fn) and name in (a for _, a in args)
                        for _, fn, args in decls):
-                fail(f"OPTIONAL entry ({pat}, {name}) matches no argument: remove it")
+                fail(f"OPTIONAL(_IN) entry ({pat}, {name}) matches no argument: remove it")
+    for pat, name in FN_VALUES:
+        if not any(re.fullmatch(pat, fn) and name in (a for _, a in args)
+                   for _, fn, args in decls):
+            fail(f"FN_VALUES entry ({pat}, {name}) matches no argument: remove it")
+    for pat in PREP:
+        if not any(re.fullmatch(pat, fn) for _, fn, _ in decls):
+            fail(f"PREP entry {pat} matches no function: remove it")
     out = ["/* Generated by capi-tests/gen_misuse.py from oxvdb.h: do not edit. */", ""]
     out += thunks
     out.append("static const struct fn_case CASES[] = {")

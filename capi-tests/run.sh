@@ -35,7 +35,7 @@ symbols() {
   # The tests call every export and inline function (preprocessed with the header hidden
   # by its guards): these
   # programs, or the OpenVDB comparisons of the tools (tools/, run by make tools-test).
-  used=$({ $CC -E -DOXVDB_H -DOXVDB_INLINE_H $OXVDB_CFLAGS test_api.c test_threads.c test_file.c test_tools.c test_inline.c smoke.c
+  used=$({ $CC -E -DOXVDB_H -DOXVDB_INLINE_H $OXVDB_CFLAGS test_api.c test_threads.c test_file.c test_tools.c test_rays.c test_inline.c smoke.c
            $CXX -E -DOXVDB_H -DOXVDB_INLINE_H $OXVDB_CFLAGS test_cpp.cpp
            for t in tools/*.cpp; do $CXX -std=c++17 -E -DOXVDB_H -DOXVDB_INLINE_H $OXVDB_CFLAGS "$t"; done; } \
     | grep -oE '\boxvdb_[a-z0-9_]+' | sort -u)
@@ -63,6 +63,7 @@ step test_api_asan asan "$B/test_api_asan" 1000000
 step test_threads_asan asan "$B/test_threads_asan"
 step test_file_asan asan "$B/test_file_asan" "$B"
 step test_tools_asan asan "$B/test_tools_asan"
+step test_rays_asan asan "$B/test_rays_asan"
 step test_cpp_asan asan "$B/test_cpp_asan"
 step test_misuse_asan asan "$B/test_misuse_asan" "$B"
 step test_inline_asan asan "$B/test_inline_asan"
@@ -71,6 +72,7 @@ step test_threads_valgrind memcheck "$B/test_threads"
 step test_threads_helgrind helgrind "$B/test_threads" 12
 step test_file_valgrind memcheck "$B/test_file" "$B"
 step test_tools_valgrind memcheck "$B/test_tools"
+step test_rays_valgrind memcheck "$B/test_rays"
 step test_cpp_valgrind memcheck "$B/test_cpp"
 step test_inline_valgrind memcheck "$B/test_inline"
 # 10^7 accessors made and freed (and grids and iterators among them) with resident

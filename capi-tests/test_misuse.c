@@ -3,8 +3,9 @@
  * new function is swept without anyone writing its test. For each function, with valid
  * arguments everywhere else (handles made fresh for each call):
  *   - each pointer argument NULL (handles, handle outputs, inputs, outputs, strings):
- *     OXVDB_STATUS_NULL_POINTER (header Rule 1); `_free(NULL)` and the outputs that a
- *     function documents as optional (gen_misuse.py's OPTIONAL): OXVDB_STATUS_OK;
+ *     OXVDB_STATUS_NULL_POINTER (header Rule 1); `_free(NULL)` and the inputs and
+ *     outputs that a function documents as optional (gen_misuse.py's OPTIONAL_IN and
+ *     OPTIONAL): OXVDB_STATUS_OK;
  *   - each handle argument a freed handle of its type: OXVDB_STATUS_FREED_HANDLE;
  *   - each handle argument a live handle of two other types (the same family of another
  *     value type, another family): OXVDB_STATUS_WRONG_HANDLE_TYPE;
@@ -12,7 +13,9 @@
  *     OXVDB_STATUS_INVALID_HANDLE (Rule 2);
  *   - an accessor, value iterator or leaf cursor whose grid was freed: FREED_HANDLE (its
  *     `_free`: OK); a file writer's `_write` with an added grid freed: FREED_HANDLE.
- * Each failure must leave a last-error message and write none of the outputs. Cases the
+ * Grids are made as the valid call needs them (gen_misuse.py's PREP: the level-set class
+ * for the ray intersectors). Each failure must leave a last-error message and write none
+ * of the outputs. Cases the
  * generator lists as known failures must fail; once one passes, this test fails until
  * its entry is removed from gen_misuse.py.
  *
@@ -58,7 +61,10 @@ enum handle_id {
 };
 #define N_TYPES (H_FILE / FAMILIES)
 
-enum arg_kind { A_VALUE, A_HANDLE, A_HANDLE_OUT, A_STR, A_IN, A_OUT, A_OUT_OPTIONAL };
+enum arg_kind { A_VALUE, A_HANDLE, A_HANDLE_OUT, A_STR, A_IN, A_IN_OPTIONAL, A_OUT,
+                A_OUT_OPTIONAL };
+/* What the valid call needs of its grids: nothing, or the class "level set". */
+enum prep { P_NONE, P_LEVEL_SET };
 enum in_fill { IN_ZERO, IN_IDENTITY };
 enum misuse { M_NONE, M_NULL, M_FREED, M_WRONG, M_NOT_HANDLE, M_PARENT_FREED };
 static const char *const MISUSE_NAME[] = {"none", "NULL", "freed handle", "wrong handle type",
@@ -76,6 +82,7 @@ struct fn_case {
   struct arg_spec args[MAX_ARGS];
   int known;         /* a misuse that fails today (M_NONE: none) */
   const char *known_why;
+  int prep;          /* enum prep */
 };
 
 #include "misuse_cases.h"
@@ -157,6 +164,15 @@ static const struct type_ops OPS[N_TYPES] = {
     VALUE_TYPES(TYPE_OPS)
 #undef TYPE_OPS
 };
+
+/* Gives the grid handle `h` of id `id` what `prep` asks for. */
+static void prepare(int prep, int id, void *h)
+{
+  if (prep == P_LEVEL_SET && id == H_GRID_F32)
+    SETUP(oxvdb_grid_f32_meta_set_string((oxvdb_grid_f32 *)h, "class", "level set"));
+  if (prep == P_LEVEL_SET && id == H_GRID_F64)
+    SETUP(oxvdb_grid_f64_meta_set_string((oxvdb_grid_f64 *)h, "class", "level set"));
+}
 
 /* The handles one call uses, freed after it (children first). */
 struct pool {
@@ -303,6 +319,7 @@ static void run(const struct fn_case *c, int m, int arg, int v)
     case A_HANDLE:
       if (i == arg && m == M_PARENT_FREED) p[i] = orphan(&pool, a->id);
       else if (i != arg) p[i] = make(&pool, a->id);
+      if (i != arg) prepare(c->prep, a->id, p[i]);
       break;
     case A_HANDLE_OUT: p[i] = &slots[i]; break;
     case A_STR:
@@ -311,6 +328,7 @@ static void run(const struct fn_case *c, int m, int arg, int v)
                                            : (void *)a->str;
       break;
     case A_IN:
+    case A_IN_OPTIONAL:
       memset(bufs[i], 0, sizeof bufs[i]);
       if (a->id == IN_IDENTITY) memcpy(bufs[i], &identity, sizeof identity);
       p[i] = bufs[i];
@@ -326,8 +344,10 @@ static void run(const struct fn_case *c, int m, int arg, int v)
   switch (m) {
   case M_NULL:
     p[arg] = NULL;
-    want = is_free_fn(c) || c->args[arg].kind == A_OUT_OPTIONAL ? OXVDB_STATUS_OK
-                                                                : OXVDB_STATUS_NULL_POINTER;
+    want = is_free_fn(c) || c->args[arg].kind == A_OUT_OPTIONAL ||
+                   c->args[arg].kind == A_IN_OPTIONAL
+               ? OXVDB_STATUS_OK
+               : OXVDB_STATUS_NULL_POINTER;
     break;
   case M_FREED: p[arg] = freed(c->args[arg].id); want = OXVDB_STATUS_FREED_HANDLE; break;
   case M_WRONG:
