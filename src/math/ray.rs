@@ -205,14 +205,14 @@ impl Ray {
 pub struct Dda<const LOG2: u32> {
     t0: f64,
     t1: f64,
-    cell: [i64; 3],
-    step: [i64; 3],
+    cell: [i32; 3],
+    step: [i32; 3],
     delta: DVec3,
     next: DVec3,
 }
 
 impl<const LOG2: u32> Dda<LOG2> {
-    const DIM: i64 = 1 << LOG2;
+    const DIM: i32 = 1 << LOG2;
 
     /// Starts at the cell containing `ray.at(t0)`, to walk until `t1`.
     #[inline]
@@ -228,20 +228,20 @@ impl<const LOG2: u32> Dda<LOG2> {
             next: DVec3::splat(f64::MAX),
         };
         for axis in 0..3 {
-            // Cells are addressed in i64 so that stepping past the edge of index space
-            // cannot overflow; `as` saturates a position outside i64.
-            let c = (pos[axis].floor() as i64) & !(Self::DIM - 1);
+            // `as` saturates a position outside index space; stepping wraps (a walk
+            // that far is past its end time and stops).
+            let c = (pos[axis].floor() as i32) & !(Self::DIM - 1);
             dda.cell[axis] = c;
             if dir[axis] == 0.0 {
                 continue; // parallel to this axis: never steps along it
             }
             let (step, edge) = if inv[axis] > 0.0 {
-                (Self::DIM, c + Self::DIM)
+                (Self::DIM, c as f64 + Self::DIM as f64)
             } else {
-                (-Self::DIM, c)
+                (-Self::DIM, c as f64)
             };
             dda.step[axis] = step;
-            dda.next[axis] = t0 + (edge as f64 - pos[axis]) * inv[axis];
+            dda.next[axis] = t0 + (edge - pos[axis]) * inv[axis];
             dda.delta[axis] = step as f64 * inv[axis];
         }
         dda
@@ -254,29 +254,31 @@ impl<const LOG2: u32> Dda<LOG2> {
     }
 
     /// Moves to the next cell; false once its entry time is past the end time.
-    #[inline]
+    #[inline(always)]
     pub fn step(&mut self) -> bool {
-        // The axis with the smallest next time; on ties the largest axis (OpenVDB's
-        // `MinIndex`).
+        // The axis with the smallest next time, the largest axis on ties (OpenVDB's
+        // `MinIndex`), with constant indices so the state stays in registers.
         let n = self.next;
-        let mut axis = 0;
-        if n.y <= n[axis] {
-            axis = 1;
+        if n.z <= n.y && n.z <= n.x {
+            self.t0 = n.z;
+            self.next.z += self.delta.z;
+            self.cell[2] = self.cell[2].wrapping_add(self.step[2]);
+        } else if n.y <= n.x {
+            self.t0 = n.y;
+            self.next.y += self.delta.y;
+            self.cell[1] = self.cell[1].wrapping_add(self.step[1]);
+        } else {
+            self.t0 = n.x;
+            self.next.x += self.delta.x;
+            self.cell[0] = self.cell[0].wrapping_add(self.step[0]);
         }
-        if n.z <= n[axis] {
-            axis = 2;
-        }
-        self.t0 = n[axis];
-        self.next[axis] += self.delta[axis];
-        self.cell[axis] += self.step[axis];
         self.t0 <= self.t1
     }
 
-    /// The smallest voxel of the current cell, saturated to the i32 index space.
+    /// The smallest voxel of the current cell.
     #[inline]
     pub fn voxel(&self) -> Coord {
-        let sat = |v: i64| v.clamp(i32::MIN as i64, i32::MAX as i64) as i32;
-        Coord::new(sat(self.cell[0]), sat(self.cell[1]), sat(self.cell[2]))
+        Coord::new(self.cell[0], self.cell[1], self.cell[2])
     }
 
     /// The time the ray entered the current cell.

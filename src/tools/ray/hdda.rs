@@ -77,22 +77,36 @@ fn leaf_at<'a, T: Value>(root: &'a Root<T>, lower: &'a Lower<T>, xyz: Coord) -> 
     }
 }
 
+/// Whether the leaf-level cell at `xyz` is a leaf or an active tile, from the masks
+/// alone (no child pointer is read).
+#[inline(always)]
+fn leaf_cell_active<T: Value>(root: &Root<T>, lower: &Lower<T>, xyz: Coord) -> bool {
+    if xyz.aligned(LOWER_LOG2) == lower.origin() {
+        let i = Lower::<T>::coord_to_offset(xyz);
+        return lower.child_mask().is_on(i) || lower.value_mask().is_on(i);
+    }
+    !matches!(leaf_at(root, lower, xyz), Cell::Tile(false))
+}
+
 /// The voxel-level search a level-set walk runs inside each leaf it reaches (OpenVDB's
 /// `LinearSearchImpl` as seen by `LevelSetHDDA`).
-pub(crate) trait VoxelSearch {
+pub(crate) trait VoxelSearch<'a, T: Value> {
     /// The ray, in index space, with the interval of the node being walked.
     fn ray(&self) -> &Ray;
     /// Narrows the ray to the node the walk descends into.
     fn set_range(&mut self, t0: f64, t1: f64);
-    /// Starts a leaf at time `t0`.
-    fn start(&mut self, t0: f64);
+    /// Starts walking `leaf` at time `t0`.
+    fn start(&mut self, t0: f64, leaf: &'a Leaf3<T>);
     /// Visits voxel `ijk`, which the ray leaves at `t1`; true stops the walk.
     fn visit(&mut self, ijk: Coord, t1: f64) -> bool;
 }
 
 /// Walks `search`'s ray through the leaves of the tree, in order; true as soon as the
 /// search stops it (OpenVDB's `LevelSetHDDA<TreeT, 2>::test`).
-pub(crate) fn level_set_walk<T: Value, S: VoxelSearch>(root: &Root<T>, search: &mut S) -> bool {
+pub(crate) fn level_set_walk<'a, T: Value, S: VoxelSearch<'a, T>>(
+    root: &'a Root<T>,
+    search: &mut S,
+) -> bool {
     let mut dda = Dda::<UPPER_LOG2>::from_ray(search.ray());
     loop {
         if let Cell::Node(upper) = upper_at(root, dda.voxel()) {
@@ -107,7 +121,11 @@ pub(crate) fn level_set_walk<T: Value, S: VoxelSearch>(root: &Root<T>, search: &
     }
 }
 
-fn walk_upper<T: Value, S: VoxelSearch>(root: &Root<T>, upper: &Upper<T>, search: &mut S) -> bool {
+fn walk_upper<'a, T: Value, S: VoxelSearch<'a, T>>(
+    root: &'a Root<T>,
+    upper: &'a Upper<T>,
+    search: &mut S,
+) -> bool {
     let mut dda = Dda::<LOWER_LOG2>::from_ray(search.ray());
     loop {
         if let Cell::Node(lower) = lower_at(root, upper, dda.voxel()) {
@@ -122,12 +140,16 @@ fn walk_upper<T: Value, S: VoxelSearch>(root: &Root<T>, upper: &Upper<T>, search
     }
 }
 
-fn walk_lower<T: Value, S: VoxelSearch>(root: &Root<T>, lower: &Lower<T>, search: &mut S) -> bool {
+fn walk_lower<'a, T: Value, S: VoxelSearch<'a, T>>(
+    root: &'a Root<T>,
+    lower: &'a Lower<T>,
+    search: &mut S,
+) -> bool {
     let mut dda = Dda::<LEAF_LOG2>::from_ray(search.ray());
     loop {
-        if let Cell::Node(_) = leaf_at(root, lower, dda.voxel()) {
+        if let Cell::Node(leaf) = leaf_at(root, lower, dda.voxel()) {
             search.set_range(dda.time(), dda.next());
-            if walk_voxels(search) {
+            if walk_voxels(leaf, search) {
                 return true;
             }
         }
@@ -137,9 +159,9 @@ fn walk_lower<T: Value, S: VoxelSearch>(root: &Root<T>, lower: &Lower<T>, search
     }
 }
 
-fn walk_voxels<S: VoxelSearch>(search: &mut S) -> bool {
+fn walk_voxels<'a, T: Value, S: VoxelSearch<'a, T>>(leaf: &'a Leaf3<T>, search: &mut S) -> bool {
     let mut dda = Dda::<0>::from_ray(search.ray());
-    search.start(dda.time());
+    search.start(dda.time(), leaf);
     loop {
         if search.visit(dda.voxel(), dda.next()) {
             return true;
@@ -237,9 +259,10 @@ fn hits_upper<T: Value>(root: &Root<T>, upper: &Upper<T>, ray: &mut Ray, spans: 
 fn hits_lower<T: Value>(root: &Root<T>, lower: &Lower<T>, ray: &Ray, spans: &mut Spans<'_>) {
     let mut dda = Dda::<LEAF_LOG2>::from_ray(ray);
     loop {
-        match leaf_at(root, lower, dda.voxel()) {
-            Cell::Node(_) | Cell::Tile(true) => spans.active(dda.time()),
-            Cell::Tile(false) => spans.inactive(dda.time()),
+        if leaf_cell_active(root, lower, dda.voxel()) {
+            spans.active(dda.time());
+        } else {
+            spans.inactive(dda.time());
         }
         if !dda.step() {
             break;
@@ -326,13 +349,12 @@ fn march_lower<T: Value>(
 ) -> bool {
     let mut dda = Dda::<LEAF_LOG2>::from_ray(ray);
     loop {
-        match leaf_at(root, lower, dda.voxel()) {
-            Cell::Node(_) | Cell::Tile(true) => spans.active(dda.time()),
-            Cell::Tile(false) => {
-                spans.inactive(dda.time());
-                if !spans.out.is_empty() {
-                    return true;
-                }
+        if leaf_cell_active(root, lower, dda.voxel()) {
+            spans.active(dda.time());
+        } else {
+            spans.inactive(dda.time());
+            if !spans.out.is_empty() {
+                return true;
             }
         }
         if !dda.step() {

@@ -16,7 +16,7 @@ use glam::DVec3;
 
 use crate::math::{Coord, Ray};
 use crate::tools::LevelSetValue;
-use crate::tree::{Grid, Leaf, Node, ReadAccessor, Upper};
+use crate::tree::{Grid, Leaf, Leaf3, Node, ReadAccessor, Upper};
 
 use super::RayError;
 use super::hdda::{VoxelSearch, level_set_walk};
@@ -116,6 +116,7 @@ impl<'a, T: LevelSetValue> LevelSetRayIntersector<'a, T> {
                 v: [T::default(); 2],
                 time: 0.0,
                 collect: None,
+                leaf: None,
             },
             times: Vec::new(),
         }
@@ -260,6 +261,8 @@ struct Search<'a, T: LevelSetValue> {
     time: f64,
     /// Where all crossings go, when all are wanted.
     collect: Option<Vec<f64>>,
+    /// The leaf being walked, read directly.
+    leaf: Option<&'a Leaf3<T>>,
 }
 
 impl<T: LevelSetValue> Search<'_, T> {
@@ -350,7 +353,7 @@ fn crossing<T: LevelSetValue>(a: T, b: T) -> bool {
     a * b <= T::default()
 }
 
-impl<T: LevelSetValue> VoxelSearch for Search<'_, T> {
+impl<'a, T: LevelSetValue> VoxelSearch<'a, T> for Search<'a, T> {
     #[inline]
     fn ray(&self) -> &Ray {
         &self.ray
@@ -362,14 +365,18 @@ impl<T: LevelSetValue> VoxelSearch for Search<'_, T> {
     }
 
     #[inline]
-    fn start(&mut self, t0: f64) {
+    fn start(&mut self, t0: f64, leaf: &'a Leaf3<T>) {
+        self.leaf = Some(leaf);
         self.t[0] = t0;
         self.v[0] = self.sample(t0);
     }
 
     #[inline]
     fn visit(&mut self, ijk: Coord, t1: f64) -> bool {
-        let (value, on) = self.acc.probe_value(ijk);
+        let (value, on) = match self.leaf {
+            Some(leaf) if ijk.aligned(3) == leaf.origin() => leaf.probe_value(ijk),
+            _ => self.acc.probe_value(ijk),
+        };
         if !(on && value > self.int.min && value < self.int.max) {
             return false;
         }
