@@ -11,6 +11,7 @@ mod statistics;
 mod topology;
 
 pub mod operators;
+pub mod render;
 pub mod sampler;
 
 pub use composite::{
