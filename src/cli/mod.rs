@@ -13,6 +13,7 @@ mod platonic;
 mod print;
 mod progress;
 mod prune;
+mod render;
 mod sphere;
 mod topology;
 
@@ -75,6 +76,9 @@ pub enum Command {
     /// Topology boolean of the first grids of A and B (any value types): A's active set
     /// united with, intersected with or minus B's, written to OUT with A's values.
     Topology(topology::TopologyArgs),
+    /// Ray-trace a level set (or, with --volume, render a fog volume) to a PNG or PPM
+    /// image, with vdb_render's options and defaults (OpenVDB's tools/RayTracer.h).
+    Render(Box<render::RenderArgs>),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -104,6 +108,7 @@ where
         Command::Erode(a) => morphology::run(&a, false),
         Command::Csg(a) => csg::run(&a),
         Command::Topology(a) => topology::run(&a),
+        Command::Render(a) => render::run(&a),
     }
 }
 

@@ -44,3 +44,41 @@ impl Drop for Bar {
         }
     }
 }
+
+/// A progress bar over the rows of an image being rendered; hidden unless stderr is a
+/// terminal. [`RowBar::inc`] may be called from any thread.
+pub(crate) struct RowBar {
+    bar: Option<ProgressBar>,
+}
+
+impl RowBar {
+    /// A bar of `rows` rows labelled `msg`.
+    pub(crate) fn new(msg: String, rows: u64) -> Self {
+        if !std::io::stderr().is_terminal() {
+            return RowBar { bar: None };
+        }
+        let bar = ProgressBar::new(rows);
+        bar.set_style(
+            ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} rows ({eta})")
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> "),
+        );
+        bar.set_message(msg);
+        RowBar { bar: Some(bar) }
+    }
+
+    /// One more row done.
+    pub(crate) fn inc(&self) {
+        if let Some(b) = &self.bar {
+            b.inc(1);
+        }
+    }
+}
+
+impl Drop for RowBar {
+    fn drop(&mut self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
