@@ -101,24 +101,6 @@ fn parse_positive_f32(s: &str) -> Result<f32, String> {
         .ok_or_else(|| format!("expected a positive number, got {s:?}"))
 }
 
-/// The grid value types a render reads: f32 and f64, converted from the double-precision
-/// isovalue as vdb_render's `static_cast` does.
-trait Isovalue {
-    fn from_isovalue(v: f64) -> Self;
-}
-
-impl Isovalue for f32 {
-    fn from_isovalue(v: f64) -> Self {
-        v as f32
-    }
-}
-
-impl Isovalue for f64 {
-    fn from_isovalue(v: f64) -> Self {
-        v
-    }
-}
-
 /// The camera type.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CameraKind {
@@ -307,7 +289,7 @@ fn read_grid(args: &RenderArgs) -> Result<AnyGrid, String> {
 /// Renders a float or double grid.
 fn render_grid<T>(grid: &Grid<T>, args: &RenderArgs, camera: &mut Camera) -> CliResult
 where
-    T: LevelSetValue + Interpolate + Into<f64> + Isovalue,
+    T: LevelSetValue + Interpolate,
 {
     let what = format!("{}: grid {:?}", args.input.display(), grid.name);
     let class = grid.metadata.get_str("class").unwrap_or("unknown");
@@ -343,7 +325,7 @@ where
         .map_err(|e| format!("cannot start {} threads: {e}", args.threads))?;
     if level_set {
         let iso = args.isovalue;
-        let intersector = LevelSetRayIntersector::new(grid, T::from_isovalue(iso))
+        let intersector = LevelSetRayIntersector::new(grid, T::from_f64(iso))
             .map_err(|e| format!("{what}: {e}"))?;
         let shader: Box<dyn Shader> = match args.shader {
             ShaderKind::Diffuse => Box::new(DiffuseShader::default()),

@@ -23,7 +23,6 @@ use super::film::Film;
 use super::shader::Shader;
 use crate::tools::LevelSetValue;
 use crate::tools::ray::LevelSetRayIntersector;
-use crate::tools::sampler::Interpolate;
 
 /// The Mersenne Twister MT19937 (C++'s `std::mt19937`), for OpenVDB's jitter offsets.
 struct Mt19937 {
@@ -123,7 +122,7 @@ pub fn render_level_set<T>(
     film: &mut Film,
     on_row: &(dyn Fn() + Sync),
 ) where
-    T: LevelSetValue + Interpolate + Into<f64>,
+    T: LevelSetValue,
 {
     let width = camera.width();
     assert_eq!(
@@ -170,7 +169,7 @@ pub fn render_level_set_film<T>(
     samples: &PixelSamples,
 ) -> Film
 where
-    T: LevelSetValue + Interpolate + Into<f64>,
+    T: LevelSetValue,
 {
     let mut film = Film::new(camera.width(), camera.height());
     render_level_set(intersector, shader, camera, samples, &mut film, &|| {});

@@ -24,6 +24,7 @@ use rayon::prelude::*;
 
 use super::camera::Camera;
 use super::film::{Film, Rgba};
+use crate::math::stencil::Real;
 use crate::math::{Ray, TimeSpan};
 use crate::tools::ray::{RayError, VolumeRayIntersector, VolumeRayQuery};
 use crate::tools::sampler::{BoxSampler, GridSampler, Interpolate};
@@ -119,10 +120,10 @@ struct Tracer<'a, T: Interpolate> {
     light: Ray,
 }
 
-impl<T: Interpolate + Into<f64>> Tracer<'_, T> {
+impl<T: Interpolate + Real> Tracer<'_, T> {
     /// The density at a world position.
     fn density(&mut self, p: DVec3) -> f64 {
-        self.sampler.ws_sample(p).into()
+        self.sampler.ws_sample(p).to_f64()
     }
 
     /// The transmittance from `pos` towards the light, or `None` if the shadow ray
@@ -200,7 +201,7 @@ impl VolumeRender {
         on_row: &(dyn Fn() + Sync),
     ) -> Result<(), VolumeRenderError>
     where
-        T: Interpolate + Into<f64>,
+        T: Interpolate + Real,
     {
         let width = camera.width();
         assert_eq!(
