@@ -27,8 +27,9 @@ release:
 
 # Every test: lint, Rust unit/property tests, a short fuzz campaign of the .vdb reader,
 # the header check, the C API tests, then the operation-by-operation comparison with
-# Debian's OpenVDB and the .vdb round trips.
-test: lint rust-test fuzz-smoke header-check capi-test openvdb-test io-test tools-test
+# Debian's OpenVDB, the .vdb round trips, the tools and oxvdb render against vdb_render.
+test: lint rust-test fuzz-smoke header-check capi-test openvdb-test io-test tools-test \
+	render-test
 
 # Regenerates include/oxvdb.h from src/capi.
 header:
@@ -74,5 +75,6 @@ rust-test:
 include mk/openvdb.mk
 include mk/io.mk
 include mk/tools.mk
+include mk/render.mk
 include mk/sanitize.mk
 include mk/fuzz.mk
