@@ -157,22 +157,22 @@ pub struct RenderArgs {
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, default_value = "0,1,0", allow_hyphen_values = true)]
     pub up: DVec3,
     /// Perspective focal length in mm.
-    #[arg(long, value_name = "MM", value_parser = parse_positive_f32, default_value = "50", conflicts_with = "fov")]
+    #[arg(long, value_name = "MM", value_parser = parse_positive_f32, allow_hyphen_values = true, default_value = "50", conflicts_with = "fov")]
     pub focal: f32,
     /// Perspective field of view in degrees (instead of --focal; 44.8 is the default lens).
-    #[arg(long, value_name = "DEG", value_parser = parse_positive_f32)]
+    #[arg(long, value_name = "DEG", value_parser = parse_positive_f32, allow_hyphen_values = true)]
     pub fov: Option<f32>,
     /// Perspective aperture (frame width) in mm.
-    #[arg(long, value_name = "MM", value_parser = parse_positive_f32, default_value = "41.2136")]
+    #[arg(long, value_name = "MM", value_parser = parse_positive_f32, allow_hyphen_values = true, default_value = "41.2136")]
     pub aperture: f32,
     /// Orthographic frame width in world units.
-    #[arg(long, value_name = "W", value_parser = parse_positive_f32, default_value = "1")]
+    #[arg(long, value_name = "W", value_parser = parse_positive_f32, allow_hyphen_values = true, default_value = "1")]
     pub frame: f32,
     /// Near clipping depth.
-    #[arg(long, value_name = "D", value_parser = parse_positive_f32, default_value = "0.001")]
+    #[arg(long, value_name = "D", value_parser = parse_positive_f32, allow_hyphen_values = true, default_value = "0.001")]
     pub near: f32,
     /// Far clipping depth (default: the largest f32).
-    #[arg(long, value_name = "D", value_parser = parse_positive_f32)]
+    #[arg(long, value_name = "D", value_parser = parse_positive_f32, allow_hyphen_values = true)]
     pub far: Option<f32>,
     /// Level-set shader.
     #[arg(long, value_enum, default_value = "diffuse")]
@@ -204,10 +204,20 @@ pub struct RenderArgs {
     #[arg(long, value_name = "X,Y,Z[,R,G,B]", value_parser = parse_light, default_value = "0.3,0.3,0,0.7,0.7,0.7", allow_hyphen_values = true)]
     pub light: [f64; 6],
     /// Volume density and transmittance cutoff.
-    #[arg(long, value_name = "F", default_value_t = 0.005)]
+    #[arg(
+        long,
+        value_name = "F",
+        default_value_t = 0.005,
+        allow_hyphen_values = true
+    )]
     pub cutoff: f64,
     /// Volume in-scattering along shadow rays.
-    #[arg(long, value_name = "F", default_value_t = 0.2)]
+    #[arg(
+        long,
+        value_name = "F",
+        default_value_t = 0.2,
+        allow_hyphen_values = true
+    )]
     pub gain: f64,
     /// Rendering threads (0: all cores).
     #[arg(long, value_name = "N", default_value_t = 0)]

@@ -48,28 +48,36 @@ impl Rgba {
         Rgba::new(r as f32, g as f32, b as f32, 1.0)
     }
 
-    /// The colour channels scaled by `s`, opaque (OpenVDB's `RGBA * scale`).
-    pub fn scale(self, s: f32) -> Rgba {
-        Rgba::new(self.r * s, self.g * s, self.b * s, 1.0)
-    }
-
-    /// The channel-wise product of the colours, opaque (OpenVDB's `RGBA * RGBA`).
-    pub fn mul(self, o: Rgba) -> Rgba {
-        Rgba::new(self.r * o.r, self.g * o.g, self.b * o.b, 1.0)
-    }
-
-    /// Adds every channel of `o`, alpha too (OpenVDB's `RGBA += RGBA`).
-    pub fn accumulate(&mut self, o: Rgba) {
-        self.r += o.r;
-        self.g += o.g;
-        self.b += o.b;
-        self.a += o.a;
-    }
-
     /// The 8-bit red, green and blue channels, as vdb_render writes them (see the module
     /// documentation).
     pub fn to_rgb8(self) -> [u8; 3] {
         [quantize(self.r), quantize(self.g), quantize(self.b)]
+    }
+}
+
+impl std::ops::Mul<f32> for Rgba {
+    type Output = Rgba;
+    /// The colour channels scaled by `s`, opaque (OpenVDB's `RGBA * scale`).
+    fn mul(self, s: f32) -> Rgba {
+        Rgba::new(self.r * s, self.g * s, self.b * s, 1.0)
+    }
+}
+
+impl std::ops::Mul for Rgba {
+    type Output = Rgba;
+    /// The channel-wise product of the colours, opaque (OpenVDB's `RGBA * RGBA`).
+    fn mul(self, o: Rgba) -> Rgba {
+        Rgba::new(self.r * o.r, self.g * o.g, self.b * o.b, 1.0)
+    }
+}
+
+impl std::ops::AddAssign for Rgba {
+    /// Adds every channel, alpha too (OpenVDB's `RGBA += RGBA`).
+    fn add_assign(&mut self, o: Rgba) {
+        self.r += o.r;
+        self.g += o.g;
+        self.b += o.b;
+        self.a += o.a;
     }
 }
 

@@ -151,10 +151,10 @@ pub fn render_level_set<T>(
                     let mut c = shade(0.5, 0.5);
                     let mut n = 2 * extra * (j * width + i);
                     for _ in 0..extra {
-                        c.accumulate(shade(r[n & 15], r[(n + 1) & 15]));
+                        c += shade(r[n & 15], r[(n + 1) & 15]);
                         n += 2;
                     }
-                    *px = c.scale(frac);
+                    *px = c * frac;
                 }
                 on_row();
             },
@@ -194,6 +194,7 @@ mod tests {
     }
 
     #[test]
+    #[allow(clippy::excessive_precision)] // as printf("%.17g") printed them
     fn jitter_offsets_are_openvdbs_for_seed_zero() {
         // Printed by std::uniform_real_distribution<double> over std::mt19937(0)
         // (libstdc++), the offsets OpenVDB's rayTrace uses with seed 0.

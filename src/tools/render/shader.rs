@@ -31,7 +31,7 @@ impl Default for DiffuseShader {
 
 impl Shader for DiffuseShader {
     fn shade(&self, _: DVec3, normal: DVec3, dir: DVec3) -> Rgba {
-        self.color.scale(normal.dot(dir).abs() as f32)
+        self.color * normal.dot(dir).abs() as f32
     }
 }
 
@@ -64,9 +64,7 @@ pub struct NormalShader {
 impl NormalShader {
     /// A normal shader of material colour `color`.
     pub fn new(color: Rgba) -> Self {
-        NormalShader {
-            half: color.scale(0.5),
-        }
+        NormalShader { half: color * 0.5 }
     }
 }
 
@@ -78,8 +76,7 @@ impl Default for NormalShader {
 
 impl Shader for NormalShader {
     fn shade(&self, _: DVec3, n: DVec3, _: DVec3) -> Rgba {
-        self.half
-            .mul(Rgba::from_f64(n.x + 1.0, n.y + 1.0, n.z + 1.0))
+        self.half * Rgba::from_f64(n.x + 1.0, n.y + 1.0, n.z + 1.0)
     }
 }
 
@@ -125,7 +122,7 @@ impl PositionShader {
 impl Shader for PositionShader {
     fn shade(&self, p: DVec3, _: DVec3, _: DVec3) -> Rgba {
         let rgb = (p - self.min) * self.inv_dim;
-        self.color.mul(Rgba::from_f64(rgb.x, rgb.y, rgb.z))
+        self.color * Rgba::from_f64(rgb.x, rgb.y, rgb.z)
     }
 }
 

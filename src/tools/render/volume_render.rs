@@ -137,16 +137,18 @@ impl<T: Interpolate + Real> Tracer<'_, T> {
         let mut trans = DVec3::ONE;
         for s in 0..self.s_spans.len() {
             let TimeSpan { t0, t1 } = self.s_spans[s];
-            let mut t = k.s_step * (t0 / k.s_step).ceil();
-            while t <= t1 {
+            let mut next = k.s_step * (t0 / k.s_step).ceil();
+            while next <= t1 {
+                let t = next;
+                next += k.s_step;
                 let d = self.density(self.shadow.world_pos(t));
-                if !(d < k.cutoff) {
-                    trans *= (k.extinction * d * k.s_step / (1.0 + t * k.gain)).exp();
-                    if trans.length_squared() < k.cutoff {
-                        return Some(trans);
-                    }
+                if d < k.cutoff {
+                    continue;
                 }
-                t += k.s_step;
+                trans *= (k.extinction * d * k.s_step / (1.0 + t * k.gain)).exp();
+                if trans.length_squared() < k.cutoff {
+                    return Some(trans);
+                }
             }
         }
         Some(trans)
@@ -161,21 +163,23 @@ impl<T: Interpolate + Real> Tracer<'_, T> {
         self.primary.hits(&mut self.p_spans);
         'spans: for s in 0..self.p_spans.len() {
             let TimeSpan { t0, t1 } = self.p_spans[s];
-            let mut t = k.p_step * (t0 / k.p_step).ceil();
-            while t <= t1 {
-                let pos = self.primary.world_pos(t);
+            let mut next = k.p_step * (t0 / k.p_step).ceil();
+            while next <= t1 {
+                let pos = self.primary.world_pos(next);
+                next += k.p_step;
                 let density = self.density(pos);
-                if !(density < k.cutoff) {
-                    let dt = (k.extinction * density * k.p_step).exp();
-                    if let Some(shadow) = self.shadow(pos, k) {
-                        lumi += k.albedo * shadow * trans * (DVec3::ONE - dt);
-                        trans *= dt;
-                        if trans.length_squared() < k.cutoff {
-                            break 'spans;
-                        }
-                    }
+                if density < k.cutoff {
+                    continue;
                 }
-                t += k.p_step;
+                let dt = (k.extinction * density * k.p_step).exp();
+                let Some(shadow) = self.shadow(pos, k) else {
+                    continue;
+                };
+                lumi += k.albedo * shadow * trans * (DVec3::ONE - dt);
+                trans *= dt;
+                if trans.length_squared() < k.cutoff {
+                    break 'spans;
+                }
             }
         }
         Rgba::new(
