@@ -59,8 +59,8 @@ fn parse_res(s: &str) -> Result<(usize, usize), String> {
     let num = |v: &str| v.trim().parse::<usize>().ok().filter(|&n| n > 0);
     let (w, h) = num(w).zip(num(h)).ok_or_else(bad)?;
     w.checked_mul(h)
-        .filter(|&n| n <= 1 << 28)
-        .ok_or_else(|| format!("{s:?} is too many pixels (at most 2^28)"))?;
+        .filter(|&n| n <= 1 << 26)
+        .ok_or_else(|| format!("{s:?} is too many pixels (at most 2^26, 8192x8192)"))?;
     Ok((w, h))
 }
 
