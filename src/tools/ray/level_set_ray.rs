@@ -114,6 +114,7 @@ impl<'a, T: LevelSetValue> LevelSetRayIntersector<'a, T> {
                 corners: [T::default(); 8],
                 t: [0.0; 2],
                 v: [T::default(); 2],
+                v0_pending: false,
                 time: 0.0,
                 collect: None,
                 leaf: None,
@@ -257,6 +258,9 @@ struct Search<'a, T: LevelSetValue> {
     /// The last two samples: times and values minus the isovalue.
     t: [f64; 2],
     v: [T; 2],
+    /// `v[0]` is not yet sampled at `t[0]`: a leaf's entry sample is taken only once
+    /// the leaf has a voxel near the surface (the same value, sampled later).
+    v0_pending: bool,
     /// The crossing found.
     time: f64,
     /// Where all crossings go, when all are wanted.
@@ -368,7 +372,7 @@ impl<'a, T: LevelSetValue> VoxelSearch<'a, T> for Search<'a, T> {
     fn start(&mut self, t0: f64, leaf: &'a Leaf3<T>) {
         self.leaf = Some(leaf);
         self.t[0] = t0;
-        self.v[0] = self.sample(t0);
+        self.v0_pending = true;
     }
 
     #[inline]
@@ -379,6 +383,10 @@ impl<'a, T: LevelSetValue> VoxelSearch<'a, T> for Search<'a, T> {
         };
         if !(on && value > self.int.min && value < self.int.max) {
             return false;
+        }
+        if self.v0_pending {
+            self.v0_pending = false;
+            self.v[0] = self.sample(self.t[0]);
         }
         self.t[1] = t1;
         self.v[1] = self.sample(t1);
