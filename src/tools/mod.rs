@@ -12,6 +12,7 @@ mod topology;
 
 pub mod operators;
 pub mod ray;
+pub mod render;
 pub mod sampler;
 
 pub use composite::{

@@ -16,7 +16,7 @@ use glam::DVec3;
 
 use crate::math::{Coord, Ray};
 use crate::tools::LevelSetValue;
-use crate::tree::{Grid, Leaf, Node, ReadAccessor, Upper};
+use crate::tree::{Grid, Leaf, Leaf3, Node, ReadAccessor, Upper};
 
 use super::RayError;
 use super::hdda::{VoxelSearch, level_set_walk};
@@ -114,9 +114,11 @@ impl<'a, T: LevelSetValue> LevelSetRayIntersector<'a, T> {
                 corners: [T::default(); 8],
                 t: [0.0; 2],
                 v: [T::default(); 2],
+                v0_pending: false,
                 time: 0.0,
                 collect: None,
                 zero_exit: f64::NEG_INFINITY,
+                leaf: None,
             },
             times: Vec::new(),
         }
@@ -258,6 +260,9 @@ struct Search<'a, T: LevelSetValue> {
     /// The last two samples: times and values minus the isovalue.
     t: [f64; 2],
     v: [T; 2],
+    /// `v[0]` is not yet sampled at `t[0]`: a leaf's entry sample is taken only once
+    /// the leaf has a voxel near the surface (the same value, sampled later).
+    v0_pending: bool,
     /// The crossing found.
     time: f64,
     /// Where all crossings go, when all are wanted.
@@ -266,6 +271,8 @@ struct Search<'a, T: LevelSetValue> {
     /// exactly on the surface (else -inf). An interval starting there on a zero sample
     /// holds the same crossing again, not a new one.
     zero_exit: f64,
+    /// The leaf being walked, read directly.
+    leaf: Option<&'a Leaf3<T>>,
 }
 
 impl<T: LevelSetValue> Search<'_, T> {
@@ -356,7 +363,7 @@ fn crossing<T: LevelSetValue>(a: T, b: T) -> bool {
     a * b <= T::default()
 }
 
-impl<T: LevelSetValue> VoxelSearch for Search<'_, T> {
+impl<'a, T: LevelSetValue> VoxelSearch<'a, T> for Search<'a, T> {
     #[inline]
     fn ray(&self) -> &Ray {
         &self.ray
@@ -368,16 +375,24 @@ impl<T: LevelSetValue> VoxelSearch for Search<'_, T> {
     }
 
     #[inline]
-    fn start(&mut self, t0: f64) {
+    fn start(&mut self, t0: f64, leaf: &'a Leaf3<T>) {
+        self.leaf = Some(leaf);
         self.t[0] = t0;
-        self.v[0] = self.sample(t0);
+        self.v0_pending = true;
     }
 
     #[inline]
     fn visit(&mut self, ijk: Coord, t1: f64) -> bool {
-        let (value, on) = self.acc.probe_value(ijk);
+        let (value, on) = match self.leaf {
+            Some(leaf) if ijk.aligned(3) == leaf.origin() => leaf.probe_value(ijk),
+            _ => self.acc.probe_value(ijk),
+        };
         if !(on && value > self.int.min && value < self.int.max) {
             return false;
+        }
+        if self.v0_pending {
+            self.v0_pending = false;
+            self.v[0] = self.sample(self.t[0]);
         }
         self.t[1] = t1;
         self.v[1] = self.sample(t1);
