@@ -353,7 +353,13 @@ impl<T: LevelSetValue> Search<'_, T> {
     #[inline]
     fn interpolate_time(&self) -> f64 {
         let (t, v) = (self.t, self.v);
-        t[0] + (t[1] - t[0]) * v[0].to_f64() / (v[0] - v[1]).to_f64()
+        let dv = v[0] - v[1];
+        // Two samples exactly on the surface (a ray along a flat zero set): the crossing
+        // is the first; OpenVDB divides 0 by 0 there and reports a NaN time.
+        if dv == T::default() {
+            return t[0];
+        }
+        t[0] + (t[1] - t[0]) * v[0].to_f64() / dv.to_f64()
     }
 }
 

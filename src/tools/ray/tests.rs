@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use super::*;
-use crate::math::{CoordBBox, Ray, TimeSpan};
+use crate::math::{Coord, CoordBBox, Ray, TimeSpan};
 use crate::tools::level_set_sphere;
 use crate::tree::{Grid, Node, ValueWrite};
 
@@ -240,5 +240,38 @@ fn exact_zero_samples_are_one_crossing() {
         assert_eq!(q.intersect_index(&ray).unwrap().t, 30.0);
         let far = q.intersect_index_at(&ray, Crossing::Farthest).unwrap();
         assert_eq!(far.t, 70.0);
+    }
+}
+
+/// A ray that starts on a flat zero set and runs along it (the plane x = 0, stored as
+/// exact zeros): samples 0 and 0 cross at the first, not at a NaN time (OpenVDB 10.0.1
+/// returns a hit at NaN there), with and without refinement.
+#[test]
+fn a_ray_along_the_surface_hits_where_it_starts() {
+    let mut g = Grid::<f32>::new(3.0);
+    g.metadata.insert("class", "level set");
+    for x in -2..=2 {
+        for y in -20..=20 {
+            for z in -20..=20 {
+                g.tree.set_value(Coord::new(x, y, z), x as f32);
+            }
+        }
+    }
+    for iterations in [0, 2] {
+        let int = LevelSetRayIntersector::new(&g, 0.0)
+            .unwrap()
+            .with_iterations(iterations);
+        let mut q = int.query();
+        let ray = Ray::new(DVec3::new(0.0, 5.0, 5.0), DVec3::Y);
+        let hit = q.intersect_index(&ray).unwrap();
+        assert_eq!(hit.t, Ray::DEFAULT_T0, "iterations {iterations}");
+        assert_eq!(
+            hit.position,
+            DVec3::new(0.0, 5.0, 5.0) + DVec3::Y * Ray::DEFAULT_T0
+        );
+        let mut all = Vec::new();
+        q.all_index(&ray, &mut all);
+        assert_eq!(all.len(), 1, "iterations {iterations}: {all:?}");
+        assert!(all[0].t.is_finite());
     }
 }
