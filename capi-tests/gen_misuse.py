@@ -93,7 +93,8 @@ OUTPUTS = {"bool", "size_t", "uint32_t", "uint64_t", "int32_t", "int64_t", "floa
 OPTIONAL = {
     r"oxvdb_value_iter_\w+_next_chunk(_full)?": {"dims_out"},
     r"oxvdb_value_iter_\w+_next_chunk_full": {"levels_out", "active_out"},
-    r"oxvdb_grid_f(32|64)_intersect_rays": {"hit", "t", "position", "normal"},
+    r"oxvdb_grid_f(32|64)_intersect_rays": {"hit_out", "t_out", "position_out",
+                                            "normal_out"},
 }
 
 # Inputs that may be NULL (documented: "NULL `options`: ..."): function pattern ->

@@ -11,8 +11,9 @@
  *
  * Arguments. The receiver comes first (const when the call only reads it), then
  *   inputs, then outputs named *_out. Outputs are written only when the call
- *   returns OXVDB_STATUS_OK (a few document which outputs they leave alone even
- *   then, e.g. *_out of a `found_out == false` result).
+ *   returns OXVDB_STATUS_OK (a few document exceptions: outputs they leave alone
+ *   even then, e.g. *_out of a `found_out == false` result; the counts and offsets
+ *   that the ray calls still write with OXVDB_STATUS_BUFFER_TOO_SMALL).
  *
  * Strings out. Functions that return a string copy it into a caller buffer:
  *   (char *buf, size_t capacity, size_t *len_out). *len_out receives the length in
@@ -8456,13 +8457,13 @@ oxvdb_status oxvdb_grid_vec3f_magnitude(const oxvdb_grid_vec3f *grid,
  * picks the nearest crossing or the farthest. NULL `options`: world space, the
  * nearest crossing, isovalue 0, no refinement.
  *
- * Outputs, each NULL or an array of `n`: `hit[i]` 1 or 0; on a hit only,
- * `t[i]` (the ray's own parameter: in world space the parameter of
- * `origin + t * direction` as given, OpenVDB's world time when the direction
- * has unit length), `position[i]` (the crossing point) and `normal[i]` (unit
- * gradient of the trilinear field there, pointing to larger values; world
- * space: mapped through the transform; zero where the gradient vanishes).
- * On a miss `t`, `position` and `normal` are left untouched. Rays with a
+ * Outputs, each NULL or an array of `n`: `hit_out[i]` 1 or 0; on a hit only,
+ * `t_out[i]` (the ray's own parameter: in world space the parameter of
+ * `origin + t * direction` as given, OpenVDB's world time when the direction has
+ * unit length), `position_out[i]` (the crossing point) and `normal_out[i]` (unit
+ * gradient of the trilinear field there, pointing to larger values; world space:
+ * mapped through the transform; zero where the gradient vanishes). On a miss
+ * `t_out`, `position_out` and `normal_out` are left untouched. Rays with a
  * zero, infinite or NaN origin or direction miss.
  *
  * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless `grid` has
@@ -8481,20 +8482,20 @@ oxvdb_status oxvdb_grid_f32_intersect_rays(const oxvdb_grid_f32 *grid,
                                            size_t n,
                                            const double (*origins)[3],
                                            const double (*directions)[3],
-                                           uint8_t *hit,
-                                           double *t,
-                                           double (*position)[3],
-                                           double (*normal)[3]);
+                                           uint8_t *hit_out,
+                                           double *t_out,
+                                           double (*position_out)[3],
+                                           double (*normal_out)[3]);
 
 /**
  * Every crossing of one ray with the isosurface of level set `grid`, in order
  * along the ray: the times (as `_intersect_rays` reports them, in the space
  * `options->space` says; `options->crossing` is checked but not used) into
- * `times[0 .. *count]`. `origin` and `direction` are 3 doubles each.
- * `*count` receives the number of crossings; when it is over `capacity` the
- * call fails with OXVDB_STATUS_BUFFER_TOO_SMALL, still writing `*count` (the
- * total) but nothing to `times`: call again with a larger buffer. `times` may be
- * NULL when `capacity` is 0. Other failures as `_intersect_rays`, writing
+ * `times_out[0 .. *count_out]`. `origin` and `direction` are 3 doubles each.
+ * `*count_out` receives the number of crossings; when it is over `capacity` the
+ * call fails with OXVDB_STATUS_BUFFER_TOO_SMALL, still writing `*count_out` (the
+ * total) but nothing to `times_out`: call again with a larger buffer. `times_out`
+ * may be NULL when `capacity` is 0. Other failures as `_intersect_rays`, writing
  * nothing.
  *
  * Ownership: borrows the arrays for the call. Threads: reads `grid`.
@@ -8503,9 +8504,9 @@ oxvdb_status oxvdb_grid_f32_ray_crossings(const oxvdb_grid_f32 *grid,
                                           const oxvdb_ray_options *options,
                                           const double *origin,
                                           const double *direction,
-                                          double *times,
+                                          double *times_out,
                                           size_t capacity,
-                                          size_t *count);
+                                          size_t *count_out);
 
 /**
  * Intersects `n` rays with the isosurface of level set `grid`: ray `i` is
@@ -8517,13 +8518,13 @@ oxvdb_status oxvdb_grid_f32_ray_crossings(const oxvdb_grid_f32 *grid,
  * picks the nearest crossing or the farthest. NULL `options`: world space, the
  * nearest crossing, isovalue 0, no refinement.
  *
- * Outputs, each NULL or an array of `n`: `hit[i]` 1 or 0; on a hit only,
- * `t[i]` (the ray's own parameter: in world space the parameter of
- * `origin + t * direction` as given, OpenVDB's world time when the direction
- * has unit length), `position[i]` (the crossing point) and `normal[i]` (unit
- * gradient of the trilinear field there, pointing to larger values; world
- * space: mapped through the transform; zero where the gradient vanishes).
- * On a miss `t`, `position` and `normal` are left untouched. Rays with a
+ * Outputs, each NULL or an array of `n`: `hit_out[i]` 1 or 0; on a hit only,
+ * `t_out[i]` (the ray's own parameter: in world space the parameter of
+ * `origin + t * direction` as given, OpenVDB's world time when the direction has
+ * unit length), `position_out[i]` (the crossing point) and `normal_out[i]` (unit
+ * gradient of the trilinear field there, pointing to larger values; world space:
+ * mapped through the transform; zero where the gradient vanishes). On a miss
+ * `t_out`, `position_out` and `normal_out` are left untouched. Rays with a
  * zero, infinite or NaN origin or direction miss.
  *
  * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless `grid` has
@@ -8542,20 +8543,20 @@ oxvdb_status oxvdb_grid_f64_intersect_rays(const oxvdb_grid_f64 *grid,
                                            size_t n,
                                            const double (*origins)[3],
                                            const double (*directions)[3],
-                                           uint8_t *hit,
-                                           double *t,
-                                           double (*position)[3],
-                                           double (*normal)[3]);
+                                           uint8_t *hit_out,
+                                           double *t_out,
+                                           double (*position_out)[3],
+                                           double (*normal_out)[3]);
 
 /**
  * Every crossing of one ray with the isosurface of level set `grid`, in order
  * along the ray: the times (as `_intersect_rays` reports them, in the space
  * `options->space` says; `options->crossing` is checked but not used) into
- * `times[0 .. *count]`. `origin` and `direction` are 3 doubles each.
- * `*count` receives the number of crossings; when it is over `capacity` the
- * call fails with OXVDB_STATUS_BUFFER_TOO_SMALL, still writing `*count` (the
- * total) but nothing to `times`: call again with a larger buffer. `times` may be
- * NULL when `capacity` is 0. Other failures as `_intersect_rays`, writing
+ * `times_out[0 .. *count_out]`. `origin` and `direction` are 3 doubles each.
+ * `*count_out` receives the number of crossings; when it is over `capacity` the
+ * call fails with OXVDB_STATUS_BUFFER_TOO_SMALL, still writing `*count_out` (the
+ * total) but nothing to `times_out`: call again with a larger buffer. `times_out`
+ * may be NULL when `capacity` is 0. Other failures as `_intersect_rays`, writing
  * nothing.
  *
  * Ownership: borrows the arrays for the call. Threads: reads `grid`.
@@ -8564,9 +8565,9 @@ oxvdb_status oxvdb_grid_f64_ray_crossings(const oxvdb_grid_f64 *grid,
                                           const oxvdb_ray_options *options,
                                           const double *origin,
                                           const double *direction,
-                                          double *times,
+                                          double *times_out,
                                           size_t capacity,
-                                          size_t *count);
+                                          size_t *count_out);
 
 /**
  * The spans of `n` rays over the active regions of `grid` (OpenVDB's
@@ -8582,13 +8583,13 @@ oxvdb_status oxvdb_grid_f64_ray_crossings(const oxvdb_grid_f64 *grid,
  * index length of `direction`), in index space the parameter of the index
  * ray as given, equal to OpenVDB's.
  *
- * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
- * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
- * total). When the total is over `capacity` the call fails with
- * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
- * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
- * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
- * infinite or NaN origin or direction have no spans.
+ * The spans of ray `i` go to `spans_out[offsets_out[i] .. offsets_out[i + 1]]`,
+ * each as {t0, t1}; `offsets_out` has `n + 1` entries (`offsets_out[0] == 0`,
+ * `offsets_out[n]` the total). When the total is over `capacity` the call fails
+ * with OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets_out` (so
+ * `offsets_out[n]` is the capacity needed) but writing nothing to `spans_out`.
+ * `spans_out` may be NULL when `capacity` is 0; origins and directions when `n` is
+ * 0. Rays with a zero, infinite or NaN origin or direction have no spans.
  *
  * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
  * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
@@ -8605,9 +8606,9 @@ oxvdb_status oxvdb_grid_f32_volume_spans(const oxvdb_grid_f32 *grid,
                                          size_t n,
                                          const double (*origins)[3],
                                          const double (*directions)[3],
-                                         double (*spans)[2],
+                                         double (*spans_out)[2],
                                          size_t capacity,
-                                         size_t *offsets);
+                                         size_t *offsets_out);
 
 /**
  * The spans of `n` rays over the active regions of `grid` (OpenVDB's
@@ -8623,13 +8624,13 @@ oxvdb_status oxvdb_grid_f32_volume_spans(const oxvdb_grid_f32 *grid,
  * index length of `direction`), in index space the parameter of the index
  * ray as given, equal to OpenVDB's.
  *
- * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
- * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
- * total). When the total is over `capacity` the call fails with
- * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
- * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
- * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
- * infinite or NaN origin or direction have no spans.
+ * The spans of ray `i` go to `spans_out[offsets_out[i] .. offsets_out[i + 1]]`,
+ * each as {t0, t1}; `offsets_out` has `n + 1` entries (`offsets_out[0] == 0`,
+ * `offsets_out[n]` the total). When the total is over `capacity` the call fails
+ * with OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets_out` (so
+ * `offsets_out[n]` is the capacity needed) but writing nothing to `spans_out`.
+ * `spans_out` may be NULL when `capacity` is 0; origins and directions when `n` is
+ * 0. Rays with a zero, infinite or NaN origin or direction have no spans.
  *
  * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
  * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
@@ -8646,9 +8647,9 @@ oxvdb_status oxvdb_grid_f64_volume_spans(const oxvdb_grid_f64 *grid,
                                          size_t n,
                                          const double (*origins)[3],
                                          const double (*directions)[3],
-                                         double (*spans)[2],
+                                         double (*spans_out)[2],
                                          size_t capacity,
-                                         size_t *offsets);
+                                         size_t *offsets_out);
 
 /**
  * The spans of `n` rays over the active regions of `grid` (OpenVDB's
@@ -8664,13 +8665,13 @@ oxvdb_status oxvdb_grid_f64_volume_spans(const oxvdb_grid_f64 *grid,
  * index length of `direction`), in index space the parameter of the index
  * ray as given, equal to OpenVDB's.
  *
- * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
- * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
- * total). When the total is over `capacity` the call fails with
- * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
- * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
- * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
- * infinite or NaN origin or direction have no spans.
+ * The spans of ray `i` go to `spans_out[offsets_out[i] .. offsets_out[i + 1]]`,
+ * each as {t0, t1}; `offsets_out` has `n + 1` entries (`offsets_out[0] == 0`,
+ * `offsets_out[n]` the total). When the total is over `capacity` the call fails
+ * with OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets_out` (so
+ * `offsets_out[n]` is the capacity needed) but writing nothing to `spans_out`.
+ * `spans_out` may be NULL when `capacity` is 0; origins and directions when `n` is
+ * 0. Rays with a zero, infinite or NaN origin or direction have no spans.
  *
  * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
  * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
@@ -8687,9 +8688,9 @@ oxvdb_status oxvdb_grid_i32_volume_spans(const oxvdb_grid_i32 *grid,
                                          size_t n,
                                          const double (*origins)[3],
                                          const double (*directions)[3],
-                                         double (*spans)[2],
+                                         double (*spans_out)[2],
                                          size_t capacity,
-                                         size_t *offsets);
+                                         size_t *offsets_out);
 
 /**
  * The spans of `n` rays over the active regions of `grid` (OpenVDB's
@@ -8705,13 +8706,13 @@ oxvdb_status oxvdb_grid_i32_volume_spans(const oxvdb_grid_i32 *grid,
  * index length of `direction`), in index space the parameter of the index
  * ray as given, equal to OpenVDB's.
  *
- * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
- * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
- * total). When the total is over `capacity` the call fails with
- * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
- * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
- * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
- * infinite or NaN origin or direction have no spans.
+ * The spans of ray `i` go to `spans_out[offsets_out[i] .. offsets_out[i + 1]]`,
+ * each as {t0, t1}; `offsets_out` has `n + 1` entries (`offsets_out[0] == 0`,
+ * `offsets_out[n]` the total). When the total is over `capacity` the call fails
+ * with OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets_out` (so
+ * `offsets_out[n]` is the capacity needed) but writing nothing to `spans_out`.
+ * `spans_out` may be NULL when `capacity` is 0; origins and directions when `n` is
+ * 0. Rays with a zero, infinite or NaN origin or direction have no spans.
  *
  * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
  * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
@@ -8728,9 +8729,9 @@ oxvdb_status oxvdb_grid_i64_volume_spans(const oxvdb_grid_i64 *grid,
                                          size_t n,
                                          const double (*origins)[3],
                                          const double (*directions)[3],
-                                         double (*spans)[2],
+                                         double (*spans_out)[2],
                                          size_t capacity,
-                                         size_t *offsets);
+                                         size_t *offsets_out);
 
 /**
  * The spans of `n` rays over the active regions of `grid` (OpenVDB's
@@ -8746,13 +8747,13 @@ oxvdb_status oxvdb_grid_i64_volume_spans(const oxvdb_grid_i64 *grid,
  * index length of `direction`), in index space the parameter of the index
  * ray as given, equal to OpenVDB's.
  *
- * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
- * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
- * total). When the total is over `capacity` the call fails with
- * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
- * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
- * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
- * infinite or NaN origin or direction have no spans.
+ * The spans of ray `i` go to `spans_out[offsets_out[i] .. offsets_out[i + 1]]`,
+ * each as {t0, t1}; `offsets_out` has `n + 1` entries (`offsets_out[0] == 0`,
+ * `offsets_out[n]` the total). When the total is over `capacity` the call fails
+ * with OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets_out` (so
+ * `offsets_out[n]` is the capacity needed) but writing nothing to `spans_out`.
+ * `spans_out` may be NULL when `capacity` is 0; origins and directions when `n` is
+ * 0. Rays with a zero, infinite or NaN origin or direction have no spans.
  *
  * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
  * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
@@ -8769,9 +8770,9 @@ oxvdb_status oxvdb_grid_bool_volume_spans(const oxvdb_grid_bool *grid,
                                           size_t n,
                                           const double (*origins)[3],
                                           const double (*directions)[3],
-                                          double (*spans)[2],
+                                          double (*spans_out)[2],
                                           size_t capacity,
-                                          size_t *offsets);
+                                          size_t *offsets_out);
 
 /**
  * The spans of `n` rays over the active regions of `grid` (OpenVDB's
@@ -8787,13 +8788,13 @@ oxvdb_status oxvdb_grid_bool_volume_spans(const oxvdb_grid_bool *grid,
  * index length of `direction`), in index space the parameter of the index
  * ray as given, equal to OpenVDB's.
  *
- * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
- * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
- * total). When the total is over `capacity` the call fails with
- * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
- * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
- * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
- * infinite or NaN origin or direction have no spans.
+ * The spans of ray `i` go to `spans_out[offsets_out[i] .. offsets_out[i + 1]]`,
+ * each as {t0, t1}; `offsets_out` has `n + 1` entries (`offsets_out[0] == 0`,
+ * `offsets_out[n]` the total). When the total is over `capacity` the call fails
+ * with OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets_out` (so
+ * `offsets_out[n]` is the capacity needed) but writing nothing to `spans_out`.
+ * `spans_out` may be NULL when `capacity` is 0; origins and directions when `n` is
+ * 0. Rays with a zero, infinite or NaN origin or direction have no spans.
  *
  * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
  * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
@@ -8810,9 +8811,9 @@ oxvdb_status oxvdb_grid_vec3f_volume_spans(const oxvdb_grid_vec3f *grid,
                                            size_t n,
                                            const double (*origins)[3],
                                            const double (*directions)[3],
-                                           double (*spans)[2],
+                                           double (*spans_out)[2],
                                            size_t capacity,
-                                           size_t *offsets);
+                                           size_t *offsets_out);
 
 /**
  * The spans of `n` rays over the active regions of `grid` (OpenVDB's
@@ -8828,13 +8829,13 @@ oxvdb_status oxvdb_grid_vec3f_volume_spans(const oxvdb_grid_vec3f *grid,
  * index length of `direction`), in index space the parameter of the index
  * ray as given, equal to OpenVDB's.
  *
- * The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
- * {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
- * total). When the total is over `capacity` the call fails with
- * OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
- * capacity needed) but writing nothing to `spans`. `spans` may be NULL when
- * `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
- * infinite or NaN origin or direction have no spans.
+ * The spans of ray `i` go to `spans_out[offsets_out[i] .. offsets_out[i + 1]]`,
+ * each as {t0, t1}; `offsets_out` has `n + 1` entries (`offsets_out[0] == 0`,
+ * `offsets_out[n]` the total). When the total is over `capacity` the call fails
+ * with OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets_out` (so
+ * `offsets_out[n]` is the capacity needed) but writing nothing to `spans_out`.
+ * `spans_out` may be NULL when `capacity` is 0; origins and directions when `n` is
+ * 0. Rays with a zero, infinite or NaN origin or direction have no spans.
  *
  * Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
  * uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
@@ -8851,9 +8852,9 @@ oxvdb_status oxvdb_grid_mask_volume_spans(const oxvdb_grid_mask *grid,
                                           size_t n,
                                           const double (*origins)[3],
                                           const double (*directions)[3],
-                                          double (*spans)[2],
+                                          double (*spans_out)[2],
                                           size_t capacity,
-                                          size_t *offsets);
+                                          size_t *offsets_out);
 
 /**
  * The value of `grid` at `point` interpolated by `sampler` (an `oxvdb_sampler`),

@@ -347,13 +347,13 @@ macro_rules! level_set_ray_api {
             /// picks the nearest crossing or the farthest. NULL `options`: world space, the
             /// nearest crossing, isovalue 0, no refinement.
             ///
-            /// Outputs, each NULL or an array of `n`: `hit[i]` 1 or 0; on a hit only,
-            /// `t[i]` (the ray's own parameter: in world space the parameter of
-            /// `origin + t * direction` as given, OpenVDB's world time when the direction
-            /// has unit length), `position[i]` (the crossing point) and `normal[i]` (unit
-            /// gradient of the trilinear field there, pointing to larger values; world
-            /// space: mapped through the transform; zero where the gradient vanishes).
-            /// On a miss `t`, `position` and `normal` are left untouched. Rays with a
+            /// Outputs, each NULL or an array of `n`: `hit_out[i]` 1 or 0; on a hit only,
+            /// `t_out[i]` (the ray's own parameter: in world space the parameter of
+            /// `origin + t * direction` as given, OpenVDB's world time when the direction has
+            /// unit length), `position_out[i]` (the crossing point) and `normal_out[i]` (unit
+            /// gradient of the trilinear field there, pointing to larger values; world space:
+            /// mapped through the transform; zero where the gradient vanishes). On a miss
+            /// `t_out`, `position_out` and `normal_out` are left untouched. Rays with a
             /// zero, infinite or NaN origin or direction miss.
             ///
             /// Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless `grid` has
@@ -373,10 +373,10 @@ macro_rules! level_set_ray_api {
                 n: usize,
                 origins: *const [f64; 3],
                 directions: *const [f64; 3],
-                hit: *mut u8,
-                t: *mut f64,
-                position: *mut [f64; 3],
-                normal: *mut [f64; 3],
+                hit_out: *mut u8,
+                t_out: *mut f64,
+                position_out: *mut [f64; 3],
+                normal_out: *mut [f64; 3],
             ) -> oxvdb_status {
                 boundary(|| {
                     // SAFETY: header rules 1 and 2: valid pointers, handles checked.
@@ -391,10 +391,10 @@ macro_rules! level_set_ray_api {
                     // SAFETY: as above; outputs may be NULL.
                     let out = unsafe {
                         HitOut {
-                            hit: optional_out(hit, n, "hit")?,
-                            t: optional_out(t, n, "t")?,
-                            position: optional_out(position, n, "position")?,
-                            normal: optional_out(normal, n, "normal")?,
+                            hit: optional_out(hit_out, n, "hit_out")?,
+                            t: optional_out(t_out, n, "t_out")?,
+                            position: optional_out(position_out, n, "position_out")?,
+                            normal: optional_out(normal_out, n, "normal_out")?,
                         }
                     };
                     let opts = Options::check(options)?;
@@ -405,11 +405,11 @@ macro_rules! level_set_ray_api {
             /// Every crossing of one ray with the isosurface of level set `grid`, in order
             /// along the ray: the times (as `_intersect_rays` reports them, in the space
             /// `options->space` says; `options->crossing` is checked but not used) into
-            /// `times[0 .. *count]`. `origin` and `direction` are 3 doubles each.
-            /// `*count` receives the number of crossings; when it is over `capacity` the
-            /// call fails with OXVDB_STATUS_BUFFER_TOO_SMALL, still writing `*count` (the
-            /// total) but nothing to `times`: call again with a larger buffer. `times` may be
-            /// NULL when `capacity` is 0. Other failures as `_intersect_rays`, writing
+            /// `times_out[0 .. *count_out]`. `origin` and `direction` are 3 doubles each.
+            /// `*count_out` receives the number of crossings; when it is over `capacity` the
+            /// call fails with OXVDB_STATUS_BUFFER_TOO_SMALL, still writing `*count_out` (the
+            /// total) but nothing to `times_out`: call again with a larger buffer. `times_out`
+            /// may be NULL when `capacity` is 0. Other failures as `_intersect_rays`, writing
             /// nothing.
             ///
             /// Ownership: borrows the arrays for the call. Threads: reads `grid`.
@@ -419,9 +419,9 @@ macro_rules! level_set_ray_api {
                 options: *const oxvdb_ray_options,
                 origin: *const f64,
                 direction: *const f64,
-                times: *mut f64,
+                times_out: *mut f64,
                 capacity: usize,
-                count: *mut usize,
+                count_out: *mut usize,
             ) -> oxvdb_status {
                 boundary(|| {
                     // SAFETY: header rules 1 and 2: valid pointers, handles checked; the
@@ -432,8 +432,8 @@ macro_rules! level_set_ray_api {
                             options.as_ref(),
                             slice(origin.cast::<[f64; 3]>(), 1, "origin")?,
                             slice(direction.cast::<[f64; 3]>(), 1, "direction")?,
-                            slice_out(times, capacity, "times")?,
-                            Out::new(count, "count")?,
+                            slice_out(times_out, capacity, "times_out")?,
+                            Out::new(count_out, "count_out")?,
                         )
                     };
                     let opts = Options::check(options)?;
@@ -471,13 +471,13 @@ macro_rules! volume_ray_api {
         /// index length of `direction`), in index space the parameter of the index
         /// ray as given, equal to OpenVDB's.
         ///
-        /// The spans of ray `i` go to `spans[offsets[i] .. offsets[i + 1]]`, each as
-        /// {t0, t1}; `offsets` has `n + 1` entries (`offsets[0] == 0`, `offsets[n]` the
-        /// total). When the total is over `capacity` the call fails with
-        /// OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets` (so `offsets[n]` is the
-        /// capacity needed) but writing nothing to `spans`. `spans` may be NULL when
-        /// `capacity` is 0; origins and directions when `n` is 0. Rays with a zero,
-        /// infinite or NaN origin or direction have no spans.
+        /// The spans of ray `i` go to `spans_out[offsets_out[i] .. offsets_out[i + 1]]`,
+        /// each as {t0, t1}; `offsets_out` has `n + 1` entries (`offsets_out[0] == 0`,
+        /// `offsets_out[n]` the total). When the total is over `capacity` the call fails
+        /// with OXVDB_STATUS_BUFFER_TOO_SMALL, still filling `offsets_out` (so
+        /// `offsets_out[n]` is the capacity needed) but writing nothing to `spans_out`.
+        /// `spans_out` may be NULL when `capacity` is 0; origins and directions when `n` is
+        /// 0. Rays with a zero, infinite or NaN origin or direction have no spans.
         ///
         /// Fails with OXVDB_STATUS_INVALID_ARGUMENT, writing nothing, unless the grid has
         /// uniform voxels and active values, or if `dilation` is over 64 or `n` rays do
@@ -495,9 +495,9 @@ macro_rules! volume_ray_api {
             n: usize,
             origins: *const [f64; 3],
             directions: *const [f64; 3],
-            spans: *mut [f64; 2],
+            spans_out: *mut [f64; 2],
             capacity: usize,
-            offsets: *mut usize,
+            offsets_out: *mut usize,
         ) -> oxvdb_status {
             boundary(|| {
                 let entries = n.checked_add(1).ok_or_else(|| {
@@ -509,8 +509,8 @@ macro_rules! volume_ray_api {
                         body_ref(grid, "grid")?,
                         slice(origins, n, "origins")?,
                         slice(directions, n, "directions")?,
-                        slice_out(spans, capacity, "spans")?,
-                        slice_out(offsets, entries, "offsets")?,
+                        slice_out(spans_out, capacity, "spans_out")?,
+                        slice_out(offsets_out, entries, "offsets_out")?,
                     )
                 };
                 let space = ray_space(space)?;
