@@ -36,6 +36,10 @@
 // (a voxel size of 0.5 and a translation), copied exactly; dilation 0 and 1; index rays
 // compared bit for bit (count, t0, t1), world rays to 1e-12 relative (OpenVDB's index
 // times over the index length of the direction, the parameter oxvdb reports).
+//
+// ray/planted shows the comparisons fail where oxvdb's grid differs from OpenVDB's: one
+// leaf of a sphere raised by 0.3 voxel under rays aimed at it, and one more active tile
+// under axis rays through a fog sphere.
 #include "bridge.h"
 
 #include <openvdb/io/File.h>
@@ -701,6 +705,62 @@ TOOLS_TEST("ray/volume scattered")
     rays.d.insert(rays.d.end(), all.d.begin(), all.d.end());
     spansCase("scattered leaves and tiles", *v, g, rays);
     oxvdb_grid_f32_free(g);
+}
+
+// ------------------------------------------------------------------------------------
+// The comparisons catch planted differences
+
+// Runs `body` expecting it to fail some check (quietly); counts one check: caught.
+template <class F>
+void expectCaught(const std::string& what, F body)
+{
+    const long pass = g_pass, fail = g_fail;
+    g_quiet = true;
+    body();
+    g_quiet = false;
+    const bool caught = g_fail > fail;
+    g_pass = pass, g_fail = fail;
+    check(caught, what + ": planted difference caught");
+}
+
+TOOLS_TEST("ray/planted")
+{
+    auto v = openvdb::tools::createLevelSetSphere<FloatGrid>(20.f, Vec3d(0, 0, 0), 0.5f);
+    // oxvdb gets the sphere with the values of one leaf on the surface (+x) raised by
+    // 0.3 voxel; rays aimed at that leaf hit 0.3 voxel later or miss.
+    auto planted = v->deepCopy();
+    const Coord leaf(40, 0, 0);
+    for (auto it = planted->tree().probeLeaf(leaf)->beginValueOn(); it; ++it)
+        it.setValue(*it + 0.15f);
+    oxvdb_grid_f32* g = copyLevelSet(*planted);
+    Rng r(1609);
+    Rays rays;
+    const Vec3d target = v->indexToWorld(leaf.asVec3d() + Vec3d(4));
+    for (int i = 0; i < 2000; ++i) {
+        Vec3d d = unitVector(r);
+        d.x() = std::fabs(d.x()) + 1;
+        d.normalize();
+        const Vec3d eye = target + 30 * d;
+        Vec3d dir = target + 1.5 * Vec3d(uniform(r), uniform(r), uniform(r)) - eye;
+        dir.normalize();
+        rays.o.push_back({eye.x(), eye.y(), eye.z()});
+        rays.d.push_back({dir.x(), dir.y(), dir.z()});
+    }
+    expectCaught("one leaf raised by 0.3 voxel", [&] { worldCase("planted", *v, g, rays); });
+    oxvdb_grid_f32_free(g);
+    // Volume spans: oxvdb's copy of a fog sphere has one more active tile.
+    auto fog = openvdb::tools::createLevelSetSphere<FloatGrid>(20.f, Vec3d(0, 0, 0), 0.5f);
+    openvdb::tools::sdfToFogVolume(*fog);
+    auto more = fog->deepCopy();
+    more->tree().addTile(1, Coord(64, 0, 0), 1.f, true);
+    oxvdb_grid_f32* f = toOxvdb<TF32>(*more);
+    Rays axis;
+    for (int i = 0; i < 200; ++i) {
+        axis.o.push_back({-100, 0.25 * (i % 16) + 0.1, 0.25 * (i / 16) + 0.1});
+        axis.d.push_back({1, 0, 0});
+    }
+    expectCaught("one more active tile", [&] { spansCase("planted", *fog, f, axis); });
+    oxvdb_grid_f32_free(f);
 }
 
 } // namespace
