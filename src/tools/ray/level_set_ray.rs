@@ -118,6 +118,7 @@ impl<'a, T: LevelSetValue> LevelSetRayIntersector<'a, T> {
                 time: 0.0,
                 collect: None,
                 leaf: None,
+                zero_exit: f64::NEG_INFINITY,
             },
             times: Vec::new(),
         }
@@ -214,6 +215,7 @@ impl<T: LevelSetValue> LevelSetRayQuery<'_, T> {
         let s = &mut self.search;
         if s.clip(ray) {
             s.collect = Some(std::mem::take(&mut self.times));
+            s.zero_exit = f64::NEG_INFINITY;
             level_set_walk(s.int.grid.tree.root(), s);
             self.times = s.collect.take().unwrap_or_default();
         }
@@ -267,6 +269,10 @@ struct Search<'a, T: LevelSetValue> {
     collect: Option<Vec<f64>>,
     /// The leaf being walked, read directly.
     leaf: Option<&'a Leaf3<T>>,
+    /// When collecting: the time of the last crossing's exit sample if that sample was
+    /// exactly on the surface (else -inf). An interval starting there on a zero sample
+    /// holds the same crossing again, not a new one.
+    zero_exit: f64,
 }
 
 impl<T: LevelSetValue> Search<'_, T> {
@@ -391,6 +397,7 @@ impl<'a, T: LevelSetValue> VoxelSearch<'a, T> for Search<'a, T> {
         self.t[1] = t1;
         self.v[1] = self.sample(t1);
         if crossing(self.v[0], self.v[1]) {
+            let (entry_t, entry_v) = (self.t[0], self.v[0]);
             let (exit_t, exit_v) = (self.t[1], self.v[1]);
             self.time = self.interpolate_time();
             for _ in 0..self.int.iterations {
@@ -403,8 +410,15 @@ impl<'a, T: LevelSetValue> VoxelSearch<'a, T> for Search<'a, T> {
             let Some(all) = self.collect.as_mut() else {
                 return true;
             };
-            all.push(self.time);
+            // `a * b <= 0` holds on both sides of an exact zero sample: the crossing
+            // it ends is counted once.
+            if !(entry_v == T::default() && entry_t <= self.zero_exit) {
+                all.push(self.time);
+            }
             (self.t[1], self.v[1]) = (exit_t, exit_v);
+            if exit_v == T::default() {
+                self.zero_exit = exit_t;
+            }
         }
         self.t[0] = self.t[1];
         self.v[0] = self.v[1];
