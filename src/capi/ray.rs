@@ -572,10 +572,8 @@ mod tests {
             z: 0.5,
         };
         // SAFETY: a valid output pointer.
-        assert_eq!(
-            unsafe { oxvdb_level_set_sphere_f32(10.0, c, 0.5, 3.0, &mut g) },
-            OXVDB_STATUS_OK
-        );
+        let status = unsafe { oxvdb_level_set_sphere_f32(10.0, c, 0.5, 3.0, &mut g) };
+        assert_eq!(status, OXVDB_STATUS_OK);
         g
     }
 
