@@ -117,8 +117,8 @@ impl<'a, T: LevelSetValue> LevelSetRayIntersector<'a, T> {
                 v0_pending: false,
                 time: 0.0,
                 collect: None,
-                leaf: None,
                 zero_exit: f64::NEG_INFINITY,
+                leaf: None,
             },
             times: Vec::new(),
         }
@@ -267,12 +267,12 @@ struct Search<'a, T: LevelSetValue> {
     time: f64,
     /// Where all crossings go, when all are wanted.
     collect: Option<Vec<f64>>,
-    /// The leaf being walked, read directly.
-    leaf: Option<&'a Leaf3<T>>,
     /// When collecting: the time of the last crossing's exit sample if that sample was
     /// exactly on the surface (else -inf). An interval starting there on a zero sample
     /// holds the same crossing again, not a new one.
     zero_exit: f64,
+    /// The leaf being walked, read directly.
+    leaf: Option<&'a Leaf3<T>>,
 }
 
 impl<T: LevelSetValue> Search<'_, T> {
@@ -353,7 +353,13 @@ impl<T: LevelSetValue> Search<'_, T> {
     #[inline]
     fn interpolate_time(&self) -> f64 {
         let (t, v) = (self.t, self.v);
-        t[0] + (t[1] - t[0]) * v[0].to_f64() / (v[0] - v[1]).to_f64()
+        let dv = v[0] - v[1];
+        // Two samples exactly on the surface (a ray along a flat zero set): the crossing
+        // is the first; OpenVDB divides 0 by 0 there and reports a NaN time.
+        if dv == T::default() {
+            return t[0];
+        }
+        t[0] + (t[1] - t[0]) * v[0].to_f64() / dv.to_f64()
     }
 }
 
