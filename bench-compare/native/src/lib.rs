@@ -2,14 +2,18 @@
 //! Every `oxbn_*` function runs one whole workload and returns a checksum.
 #![allow(clippy::missing_safety_doc)]
 
-use glam::Vec3;
+use glam::{DVec3, Vec3};
 use oxvdb::io::{Compression, FileWriter, VdbReader, WriteOptions};
+use oxvdb::math::Ray;
 use oxvdb::math::stencil::{SevenPoint, Stencil, Weno19};
 use oxvdb::prelude::*;
+use oxvdb::tools::ray::{LevelSetRayIntersector, VolumeRayIntersector};
+use oxvdb::tools::render::{Camera, DiffuseShader, Film, PixelSamples, Rgba, render_level_set};
 use oxvdb::tools::{
     NearestNeighbors, TilePolicy, csg_union, dilate_active_values, level_set_sphere,
     narrow_band_sphere, operators, signed_flood_fill,
 };
+use rayon::prelude::*;
 use std::ffi::{CStr, c_char};
 use std::fs::File;
 use std::io::BufWriter;
@@ -483,4 +487,252 @@ pub unsafe extern "C" fn oxbn_vec_sum_length(v: *const BnVec) -> f64 {
             ((w.x * w.x + w.y * w.y + w.z * w.z) as f64).sqrt() * (it.dim as f64).powi(3)
         })
         .sum()
+}
+
+// ------------------------------------------------------------------- ray rows --
+// The rays of the ray rows: `n` world-space rays, `origins[i] + t * directions[i]` over
+// OpenVDB's default times, handed out to the pool's threads in image rows of `RAY_ROW`
+// rays, each rayon job with its own query state (`for_each_init`), as a C++ user gives
+// each TBB body its own intersector copy.
+
+/// Rays per rayon job: one image row of the 512x512 camera.
+const RAY_ROW: usize = 512;
+
+unsafe fn items<'a, T>(p: *const T, n: usize) -> &'a [T] {
+    if n == 0 {
+        &[]
+    } else {
+        // SAFETY: the caller passes `n` readable items.
+        unsafe { slice::from_raw_parts(p, n) }
+    }
+}
+unsafe fn out<'a, T>(p: *mut T, n: usize) -> &'a mut [T] {
+    if n == 0 {
+        &mut []
+    } else {
+        // SAFETY: the caller passes `n` writable items.
+        unsafe { slice::from_raw_parts_mut(p, n) }
+    }
+}
+fn world_ray(o: &[f64; 3], d: &[f64; 3]) -> Ray {
+    Ray::new(DVec3::from_array(*o), DVec3::from_array(*d))
+}
+
+/// The nearest level-set crossing of each of `n` world-space rays with `t` (isovalue 0;
+/// `tools::ray::LevelSetRayIntersector`, OpenVDB's `intersectsWS(ray, xyz, normal,
+/// time)`), in pool `p`, the intersector built inside: `hit[i]` 1 or 0 and, on a hit,
+/// the ray time, the world position and the unit normal. Returns the number of hits, or
+/// -1 if the grid is no level set the intersector accepts.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_ls_intersect_rays(
+    p: *const BnPool,
+    t: *const Bn,
+    n: usize,
+    origins: *const [f64; 3],
+    directions: *const [f64; 3],
+    hit: *mut u8,
+    time: *mut f64,
+    position: *mut [f64; 3],
+    normal: *mut [f64; 3],
+) -> f64 {
+    let grid = &unsafe { &*t }.0;
+    let (o, d) = unsafe { (items(origins, n), items(directions, n)) };
+    let (hit, time) = unsafe { (out(hit, n), out(time, n)) };
+    let (position, normal) = unsafe { (out(position, n), out(normal, n)) };
+    pool(p).install(|| {
+        let int = match LevelSetRayIntersector::new(grid, 0.0) {
+            Ok(int) => int,
+            Err(e) => {
+                eprintln!("oxbn_ls_intersect_rays: {e}");
+                return -1.0;
+            }
+        };
+        hit.par_chunks_mut(RAY_ROW)
+            .zip(time.par_chunks_mut(RAY_ROW))
+            .zip(position.par_chunks_mut(RAY_ROW))
+            .zip(normal.par_chunks_mut(RAY_ROW))
+            .enumerate()
+            .for_each_init(
+                || int.query(),
+                |q, (row, (((h, t), x), nm))| {
+                    let first = row * RAY_ROW;
+                    for k in 0..h.len() {
+                        let i = first + k;
+                        match q.intersect_world(&world_ray(&o[i], &d[i])) {
+                            Some(r) => {
+                                h[k] = 1;
+                                t[k] = r.t;
+                                x[k] = r.position.to_array();
+                                nm[k] = r.normal.to_array();
+                            }
+                            None => h[k] = 0,
+                        }
+                    }
+                },
+            );
+        hit.iter().map(|&h| h as f64).sum()
+    })
+}
+
+/// Every span over active regions (leaves and active tiles) of each of `n` world-space
+/// rays through `t`, its active voxels first dilated by `dilation`
+/// (`tools::ray::VolumeRayIntersector::hits`, OpenVDB's `VolumeRayIntersector::hits`), in
+/// pool `p`, the intersector built inside. The spans of ray `i`, as index-space times
+/// `[t0, t1]`, go to `spans[offsets[i]..offsets[i + 1]]` (`offsets` holds `n + 1`
+/// entries). Returns the number of spans, or -1 if they exceed `capacity` or the grid
+/// is empty.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_volume_spans(
+    p: *const BnPool,
+    t: *const Bn,
+    dilation: u32,
+    n: usize,
+    origins: *const [f64; 3],
+    directions: *const [f64; 3],
+    spans: *mut [f64; 2],
+    capacity: usize,
+    offsets: *mut usize,
+) -> f64 {
+    let grid = &unsafe { &*t }.0;
+    let (o, d) = unsafe { (items(origins, n), items(directions, n)) };
+    let (spans, offsets) = unsafe { (out(spans, capacity), out(offsets, n + 1)) };
+    pool(p).install(|| {
+        let int = match VolumeRayIntersector::new(grid, dilation) {
+            Ok(int) => int,
+            Err(e) => {
+                eprintln!("oxbn_volume_spans: {e}");
+                return -1.0;
+            }
+        };
+        // Each row's spans and per-ray counts, then one pass that lays them out in order.
+        let rows: Vec<(Vec<[f64; 2]>, Vec<usize>)> = (0..n.div_ceil(RAY_ROW))
+            .into_par_iter()
+            .map_init(
+                || (int.query(), Vec::new()),
+                |(q, found), row| {
+                    let (mut all, mut counts) = (Vec::new(), Vec::with_capacity(RAY_ROW));
+                    for i in row * RAY_ROW..n.min((row + 1) * RAY_ROW) {
+                        found.clear();
+                        if q.set_world_ray(&world_ray(&o[i], &d[i])) {
+                            q.hits(found);
+                        }
+                        counts.push(found.len());
+                        all.extend(found.iter().map(|s| [s.t0, s.t1]));
+                    }
+                    (all, counts)
+                },
+            )
+            .collect();
+        let total: usize = rows.iter().map(|(all, _)| all.len()).sum();
+        if total > capacity {
+            return -1.0;
+        }
+        let (mut at, mut i) = (0, 0);
+        offsets[0] = 0;
+        for (all, counts) in &rows {
+            spans[at..at + all.len()].copy_from_slice(all);
+            at += all.len();
+            for &c in counts {
+                offsets[i + 1] = offsets[i] + c;
+                i += 1;
+            }
+        }
+        total as f64
+    })
+}
+
+/// A grid (background `background`) holding the active voxels `voxels`/`values` and
+/// the active tiles of `tiles` (boxes whose size is a node's: each becomes one tile of
+/// `tile_values`), as `tree.fill` makes them (free with oxbn_free).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_voxels_and_tiles(
+    background: f32,
+    voxels: *const [i32; 3],
+    values: *const f32,
+    n: usize,
+    tiles: *const [[i32; 3]; 2],
+    tile_values: *const f32,
+    m: usize,
+) -> *mut Bn {
+    let mut tree = Tree543::<f32>::new(background);
+    let (vals, boxes) = unsafe { (items(values, n), items(tiles, m)) };
+    let tvals = unsafe { items(tile_values, m) };
+    for (b, &v) in boxes.iter().zip(tvals.iter()) {
+        tree.fill(&CoordBBox::new(c(&b[0]), c(&b[1])), v, true)
+            .expect("a tile inside the index space");
+    }
+    {
+        let mut acc = tree.write_accessor();
+        for (q, &v) in unsafe { coords(voxels, n) }.iter().zip(vals.iter()) {
+            acc.set_value(c(q), v);
+        }
+    }
+    boxed(tree)
+}
+
+// ---------------------------------------------------------------- render row --
+
+/// The image of the render row (`tools::render::Film`).
+pub struct BnFilm(Film);
+
+/// A black `width x height` film (free with oxbn_film_free).
+#[unsafe(no_mangle)]
+pub extern "C" fn oxbn_film_new(width: usize, height: usize) -> *mut BnFilm {
+    Box::into_raw(Box::new(BnFilm(Film::new(width, height))))
+}
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_film_free(f: *mut BnFilm) {
+    if !f.is_null() {
+        drop(unsafe { Box::from_raw(f) });
+    }
+}
+/// Every pixel back to opaque black (what the render leaves where no ray hits).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_film_clear(f: *mut BnFilm) {
+    unsafe { &mut *f }.0.pixels_mut().fill(Rgba::BLACK);
+}
+/// The pixels as RGBA floats, row after row from the top, into `rgba` (4 per pixel).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_film_rgba(f: *const BnFilm, rgba: *mut f32) {
+    let film = &unsafe { &*f }.0;
+    let out = unsafe { out(rgba, 4 * film.pixels().len()) };
+    for (o, p) in out.chunks_exact_mut(4).zip(film.pixels()) {
+        o.copy_from_slice(&[p.r, p.g, p.b, p.a]);
+    }
+}
+/// Renders the level set `t` into `film` (one ray per pixel, diffuse shader in white,
+/// `tools::render::render_level_set`) through a perspective camera of `focal` and
+/// `aperture` mm at `eye` looking at `target` with `up` up, in pool `p`, the intersector
+/// built inside (as OpenVDB's `tools::rayTrace` builds its own). Returns 0, or -1 if the
+/// grid is no level set or the camera cannot look at the target.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_render_diffuse(
+    p: *const BnPool,
+    t: *const Bn,
+    film: *mut BnFilm,
+    eye: *const [f64; 3],
+    target: *const [f64; 3],
+    up: *const [f64; 3],
+    focal: f64,
+    aperture: f64,
+) -> f64 {
+    let grid = &unsafe { &*t }.0;
+    let film = &mut unsafe { &mut *film }.0;
+    let v = |q: *const [f64; 3]| DVec3::from_array(unsafe { *q });
+    let mut camera = Camera::perspective(film.width(), film.height(), focal, aperture)
+        .with_placement(DVec3::ZERO, v(eye));
+    if !camera.look_at(v(target), v(up)) {
+        return -1.0;
+    }
+    pool(p).install(|| match LevelSetRayIntersector::new(grid, 0.0) {
+        Ok(int) => {
+            let shader = DiffuseShader::default();
+            render_level_set(&int, &shader, &camera, &PixelSamples::one(), film, &|| {});
+            0.0
+        }
+        Err(e) => {
+            eprintln!("oxbn_render_diffuse: {e}");
+            -1.0
+        }
+    })
 }
