@@ -26,12 +26,15 @@ NATIVE_LINK = $(NATIVE_OBJ) -ldl -lm
 NATIVE_DEP  = $(NATIVE_OBJ)
 endif
 
-# OpenVDB's level-set tools compiled here with CXXFLAGS (openvdb_local.cpp), for the tool
-# rows' "compiled here" column: Debian's libopenvdb.so holds them pre-instantiated for
-# generic x86-64. Several minutes of compile, so built once and kept under build/ (it
-# depends only on its sources and the flags). The version script keeps only ovl_* global,
-# so its template copies and the library's never replace each other.
+# OpenVDB's level-set tools (openvdb_local.cpp) and its level-set ray tracer
+# (openvdb_local_ray.cpp) compiled here with CXXFLAGS, for the "compiled here" column of
+# the tool rows and of render_diffuse: Debian's libopenvdb.so holds them pre-instantiated
+# for generic x86-64. Several minutes of compile (the tools), so each translation unit is
+# built once and kept under build/ (it depends only on its source, the header and the
+# flags). The version script keeps only ovl_* global, so its template copies and the
+# library's never replace each other.
 OVL_LIB = build/libovlocal.so
+OVL_OBJS = build/ovl_tools.o build/ovl_ray.o
 
 # The PNG bar chart of the ratios (plot/, a small Rust binary; shares native's target dir).
 PLOT    = native/target/release/bench-plot
@@ -65,8 +68,14 @@ build/ovl_flags: FORCE
 	@mkdir -p build
 	@echo '$(CXX) $(CXXFLAGS)' | cmp -s - $@ || echo '$(CXX) $(CXXFLAGS)' > $@
 
-$(OVL_LIB): openvdb_local.cpp openvdb_local.h openvdb_local.map build/ovl_flags
-	$(CXX) $(CXXFLAGS) -fPIC -shared openvdb_local.cpp -o $@ \
+build/ovl_tools.o: openvdb_local.cpp openvdb_local.h build/ovl_flags
+	$(CXX) $(CXXFLAGS) -fPIC -c openvdb_local.cpp -o $@
+
+build/ovl_ray.o: openvdb_local_ray.cpp openvdb_local.h build/ovl_flags
+	$(CXX) $(CXXFLAGS) -fPIC -c openvdb_local_ray.cpp -o $@
+
+$(OVL_LIB): $(OVL_OBJS) openvdb_local.map
+	$(CXX) $(CXXFLAGS) -fPIC -shared $(OVL_OBJS) -o $@ \
 	  -Wl,-soname,libovlocal.so -Wl,--version-script=openvdb_local.map -Wl,-Bsymbolic \
 	  -lopenvdb -ltbb
 

@@ -1,9 +1,20 @@
-// OpenVDB's level-set tools compiled in the harness (openvdb_local.cpp, built into
-// build/libovlocal.so with the harness's own flags), beside the copies Debian's
-// libopenvdb.so carries pre-instantiated for generic x86-64. Each function runs one tool
-// exactly as bench_compare.cpp's library side calls it.
+// OpenVDB's level-set tools and its level-set ray tracer compiled in the harness
+// (openvdb_local.cpp and openvdb_local_ray.cpp, built into build/libovlocal.so with the
+// harness's own flags), beside the copies Debian's libopenvdb.so carries pre-instantiated
+// for generic x86-64. Each function runs one tool exactly as bench_compare.cpp's library
+// side calls it.
 #pragma once
 #include <openvdb/openvdb.h>
+
+namespace openvdb {
+OPENVDB_USE_VERSION_NAMESPACE
+namespace OPENVDB_VERSION_NAME {
+namespace tools {
+class BaseShader;
+class BaseCamera;
+}  // namespace tools
+}  // namespace OPENVDB_VERSION_NAME
+}  // namespace openvdb
 
 extern "C" {
 /// tools::createLevelSetSphere<FloatGrid>(radius, centre, voxel size, half width).
@@ -19,4 +30,7 @@ void ovl_dilate(openvdb::FloatTree* tree, int iterations);
 void ovl_gradient(openvdb::Vec3SGrid::Ptr* out, const openvdb::FloatGrid* grid);
 /// tools::meanCurvature(grid).
 void ovl_mean_curvature(openvdb::FloatGrid::Ptr* out, const openvdb::FloatGrid* grid);
+/// tools::rayTrace(grid, shader, camera): one sample per pixel, threaded (openvdb_local_ray.cpp).
+void ovl_ray_trace(const openvdb::FloatGrid* grid, const openvdb::tools::BaseShader* shader,
+                   openvdb::tools::BaseCamera* camera);
 }
