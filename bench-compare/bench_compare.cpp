@@ -14,9 +14,14 @@
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
+#include <openvdb/tools/RayIntersector.h>
+#include <openvdb/tools/RayTracer.h>
 #include <openvdb/tools/SignedFloodFill.h>
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include "openvdb_local.h"
 
@@ -40,10 +45,14 @@ extern "C" {
 #include <unistd.h>
 #include <vector>
 
-#ifdef OXBN_NATIVE
-// bench-compare/native: the Rust engine itself (staticlib), for the "native" rows.
+// bench-compare/native: the Rust engine itself (staticlib), for the "native" rows. (Its
+// handles are declared without it too, so that rows can name them.)
 extern "C" {
 struct Bn;
+struct BnPool;
+}
+#ifdef OXBN_NATIVE
+extern "C" {
 Bn* oxbn_sphere_new(float radius, float half_width);
 void oxbn_free(Bn*);
 uint64_t oxbn_active_voxel_count(const Bn*);
@@ -58,7 +67,6 @@ Bn* oxbn_clone(const Bn*);
 double oxbn_set_off_prune(Bn*, const oxvdb_coord*, size_t);
 double oxbn_grad_cd(const Bn*);
 double oxbn_weno_norm(const Bn*);
-struct BnPool;
 double oxbn_file_write(const BnPool*, const Bn*, const char* path, uint32_t codec);
 double oxbn_file_read(const BnPool*, const char* path);
 double oxbn_fill_root_tiles(const oxvdb_coord*, const float* values, size_t, Bn**);
@@ -81,6 +89,24 @@ double oxbn_sum_active(const Bn*);
 double oxbn_negative_count(const Bn*);
 uint64_t oxbn_vec_active_voxel_count(const BnVec*);
 double oxbn_vec_sum_length(const BnVec*);
+// ray rows (in the pool given; the intersector built inside)
+double oxbn_ls_intersect_rays(const BnPool*, const Bn*, size_t n, const double (*origins)[3],
+                              const double (*directions)[3], uint8_t* hit, double* t,
+                              double (*position)[3], double (*normal)[3]);
+double oxbn_volume_spans(const BnPool*, const Bn*, uint32_t dilation, size_t n,
+                         const double (*origins)[3], const double (*directions)[3],
+                         double (*spans)[2], size_t capacity, size_t* offsets);
+Bn* oxbn_voxels_and_tiles(float background, const oxvdb_coord* voxels, const float* values,
+                          size_t n, const oxvdb_bbox* tiles, const float* tile_values, size_t m);
+// render row
+struct BnFilm;
+BnFilm* oxbn_film_new(size_t width, size_t height);
+void oxbn_film_free(BnFilm*);
+void oxbn_film_clear(BnFilm*);
+void oxbn_film_rgba(const BnFilm*, float* rgba);
+double oxbn_render_diffuse(const BnPool*, const Bn*, BnFilm*, const double (*eye)[3],
+                           const double (*target)[3], const double (*up)[3], double focal,
+                           double aperture);
 }
 #define NATIVE(...) __VA_ARGS__
 #else
@@ -481,6 +507,225 @@ static double ov_stencil_sum_leaves(const FloatGrid& g, const int (*off)[3], F f
         }
     }
     return s;
+}
+
+// ----------------------------------------------------------------- rays --
+// The rays of the ray rows: the primary rays of a pinhole camera, one through each pixel
+// centre, origin at the eye, unit direction, OpenVDB's default times [1e-9, max]. Rows
+// of the image are rows of the arrays (ray `j * w + i` is pixel (i, j), j = 0 at the top).
+struct RaySet {
+    size_t w = 0, h = 0;
+    std::vector<double> origins, dirs;  // 3 per ray
+    size_t size() const { return w * h; }
+    const double (*o3() const)[3] { return reinterpret_cast<const double(*)[3]>(origins.data()); }
+    const double (*d3() const)[3] { return reinterpret_cast<const double(*)[3]>(dirs.data()); }
+};
+// A camera at `eye` looking at `target`, `up` the image's up, the image's half width at
+// unit distance `tan_half` (its half height in proportion).
+static RaySet pinhole_rays(size_t w, size_t h, openvdb::Vec3d eye, openvdb::Vec3d target,
+                           openvdb::Vec3d up, double tan_half) {
+    using openvdb::Vec3d;
+    const Vec3d f = (target - eye).unitSafe(), r = f.cross(up).unitSafe(), u = r.cross(f);
+    const double th = tan_half * (double)h / (double)w;
+    RaySet rs;
+    rs.w = w;
+    rs.h = h;
+    rs.origins.reserve(3 * w * h);
+    rs.dirs.reserve(3 * w * h);
+    for (size_t j = 0; j < h; ++j)
+        for (size_t i = 0; i < w; ++i) {
+            const double x = (2.0 * ((double)i + 0.5) / (double)w - 1.0) * tan_half;
+            const double y = (1.0 - 2.0 * ((double)j + 0.5) / (double)h) * th;
+            const Vec3d d = (f + r * x + u * y).unitSafe();
+            for (int k = 0; k < 3; ++k) {
+                rs.origins.push_back(eye[k]);
+                rs.dirs.push_back(d[k]);
+            }
+        }
+    return rs;
+}
+
+// What a level-set ray row computes per ray: hit or miss and, on a hit, the world-space
+// time, position and unit normal.
+struct RayHits {
+    std::vector<uint8_t> hit;
+    std::vector<double> t, pos, nml;  // pos, nml: 3 per ray
+    explicit RayHits(size_t n) : hit(n), t(n), pos(3 * n), nml(3 * n) {}
+    double (*pos3())[3] { return reinterpret_cast<double(*)[3]>(pos.data()); }
+    double (*nml3())[3] { return reinterpret_cast<double(*)[3]>(nml.data()); }
+    // Before each run, untimed: no result of an earlier run can pass for this one's.
+    void reset() {
+        std::fill(hit.begin(), hit.end(), 2);
+        const double nan = std::nan("");
+        std::fill(t.begin(), t.end(), nan);
+        std::fill(pos.begin(), pos.end(), nan);
+        std::fill(nml.begin(), nml.end(), nan);
+    }
+    double hits() const {
+        size_t n = 0;
+        for (uint8_t h : hit) n += h == 1;
+        return (double)n;
+    }
+};
+// How far a row's results may be from OpenVDB's and still agree (see ray_mismatches).
+struct RayTol {
+    double t, pos, nml;
+};
+// The largest difference from OpenVDB's result seen in a row's runs (printed after it).
+struct RayDev {
+    double t = 0, pos = 0, nml = 0;
+};
+// The number of rays whose result differs from `ref`: hit against miss, or on a hit the
+// time, a coordinate of the position or of the normal off by more than `tol`. A run
+// agrees with OpenVDB when that is 0; `dev` keeps the largest differences.
+static double ray_mismatches(const RayHits& a, const RayHits& ref, RayTol tol, RayDev& dev) {
+    size_t bad = 0;
+    for (size_t i = 0; i < ref.hit.size(); ++i) {
+        if (a.hit[i] != ref.hit[i]) {
+            bad++;
+            continue;
+        }
+        if (ref.hit[i] != 1) continue;
+        double dt = std::fabs(a.t[i] - ref.t[i]), dp = 0, dn = 0;
+        for (int k = 0; k < 3; ++k) {
+            dp = std::max(dp, std::fabs(a.pos[3 * i + k] - ref.pos[3 * i + k]));
+            dn = std::max(dn, std::fabs(a.nml[3 * i + k] - ref.nml[3 * i + k]));
+        }
+        // NaN (a value never written) fails every comparison.
+        if (!(dt <= tol.t && dp <= tol.pos && dn <= tol.nml)) bad++;
+        if (dt == dt) dev.t = std::max(dev.t, dt);
+        if (dp == dp) dev.pos = std::max(dev.pos, dp);
+        if (dn == dn) dev.nml = std::max(dev.nml, dn);
+    }
+    return (double)bad;
+}
+
+// What a volume ray row computes: every ray's spans over active regions, as index-space
+// times, laid out ray after ray (ray i's are spans[2 offsets[i] .. 2 offsets[i+1])).
+struct RaySpans {
+    std::vector<double> spans;    // 2 per span, `capacity` spans
+    std::vector<size_t> offsets;  // n + 1
+    RaySpans(size_t n, size_t capacity) : spans(2 * capacity), offsets(n + 1) {}
+    double (*spans2())[2] { return reinterpret_cast<double(*)[2]>(spans.data()); }
+    void reset() {
+        std::fill(offsets.begin(), offsets.end(), SIZE_MAX);
+        std::fill(spans.begin(), spans.end(), std::nan(""));
+    }
+    double count() const { return offsets.back() == SIZE_MAX ? -1.0 : (double)offsets.back(); }
+};
+// The number of rays whose spans differ from `ref`: another count, or a time off by more
+// than `tol`; `dev` keeps the largest time difference.
+static double span_mismatches(const RaySpans& a, const RaySpans& ref, double tol, double& dev) {
+    size_t bad = 0;
+    const size_t n = ref.offsets.size() - 1;
+    for (size_t i = 0; i < n; ++i) {
+        const size_t b = ref.offsets[i], e = ref.offsets[i + 1];
+        if (a.offsets[i] != b || a.offsets[i + 1] != e) {
+            bad++;
+            continue;
+        }
+        bool ok = true;
+        for (size_t k = 2 * b; k < 2 * e; ++k) {
+            const double d = std::fabs(a.spans[k] - ref.spans[k]);
+            ok = ok && d <= tol;
+            if (d == d) dev = std::max(dev, d);
+        }
+        bad += !ok;
+    }
+    return (double)bad;
+}
+
+// OpenVDB's level-set ray intersection of every ray as a C++ user writes it: one
+// LevelSetRayIntersector for the grid, a copy of it in each TBB body (TBB copies the body
+// for each task it splits off, so every task has its own accessor: what
+// tools::LevelSetRayTracer does), parallel over image rows; intersectsWS(ray, xyz,
+// normal, time) per ray.
+struct OvLsBody {
+    openvdb::tools::LevelSetRayIntersector<FloatGrid> inter;
+    const RaySet* rs;
+    RayHits* out;
+    void operator()(const tbb::blocked_range<size_t>& rows) const {
+        using openvdb::Vec3d;
+        const double *o = rs->origins.data(), *d = rs->dirs.data();
+        for (size_t j = rows.begin(); j < rows.end(); ++j)
+            for (size_t i = j * rs->w; i < (j + 1) * rs->w; ++i) {
+                const openvdb::math::Ray<double> ray(Vec3d(o[3 * i], o[3 * i + 1], o[3 * i + 2]),
+                                                     Vec3d(d[3 * i], d[3 * i + 1], d[3 * i + 2]));
+                Vec3d xyz, nml;
+                double t;
+                if (inter.intersectsWS(ray, xyz, nml, t)) {
+                    out->hit[i] = 1;
+                    out->t[i] = t;
+                    for (int k = 0; k < 3; ++k) {
+                        out->pos[3 * i + k] = xyz[k];
+                        out->nml[3 * i + k] = nml[k];
+                    }
+                } else {
+                    out->hit[i] = 0;
+                }
+            }
+    }
+};
+static void ov_ls_rays(const FloatGrid& grid, const RaySet& rs, RayHits& out) {
+    OvLsBody body{openvdb::tools::LevelSetRayIntersector<FloatGrid>(grid), &rs, &out};
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, rs.h), body);
+}
+
+// OpenVDB's span marching of every ray (VolumeRayIntersector::hits), as a C++ user writes
+// it: one intersector (the topology copy, built here), a shallow copy in each TBB body
+// (its own accessor), parallel over image rows; each row's spans into a list of its own,
+// then laid out in ray order.
+struct OvSpanRows {
+    std::vector<std::vector<openvdb::math::Ray<double>::TimeSpan>> spans;
+    std::vector<std::vector<size_t>> counts;
+};
+struct OvSpanBody {
+    mutable openvdb::tools::VolumeRayIntersector<FloatGrid> inter;
+    const RaySet* rs;
+    OvSpanRows* rows;
+    void operator()(const tbb::blocked_range<size_t>& r) const {
+        using openvdb::Vec3d;
+        const double *o = rs->origins.data(), *d = rs->dirs.data();
+        std::vector<openvdb::math::Ray<double>::TimeSpan> found;
+        for (size_t j = r.begin(); j < r.end(); ++j) {
+            auto& all = rows->spans[j];
+            auto& counts = rows->counts[j];
+            all.clear();
+            counts.clear();
+            for (size_t i = j * rs->w; i < (j + 1) * rs->w; ++i) {
+                const openvdb::math::Ray<double> ray(Vec3d(o[3 * i], o[3 * i + 1], o[3 * i + 2]),
+                                                     Vec3d(d[3 * i], d[3 * i + 1], d[3 * i + 2]));
+                found.clear();
+                if (inter.setWorldRay(ray)) inter.hits(found);
+                counts.push_back(found.size());
+                all.insert(all.end(), found.begin(), found.end());
+            }
+        }
+    }
+};
+static void ov_volume_spans(const FloatGrid& grid, const RaySet& rs, RaySpans& out) {
+    OvSpanRows rows;
+    rows.spans.resize(rs.h);
+    rows.counts.resize(rs.h);
+    OvSpanBody body{openvdb::tools::VolumeRayIntersector<FloatGrid>(grid), &rs, &rows};
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, rs.h), body);
+    size_t at = 0, i = 0;
+    out.offsets[0] = 0;
+    for (size_t j = 0; j < rs.h; ++j) {
+        if (at + rows.spans[j].size() > out.spans.size() / 2) {
+            out.offsets.back() = SIZE_MAX;  // over capacity: fails the check
+            return;
+        }
+        for (const auto& s : rows.spans[j]) {
+            out.spans[2 * at] = s.t0;
+            out.spans[2 * at + 1] = s.t1;
+            at++;
+        }
+        for (size_t c : rows.counts[j]) {
+            out.offsets[i + 1] = out.offsets[i] + c;
+            i++;
+        }
+    }
 }
 
 static std::string machine_desc() {
@@ -1718,6 +1963,297 @@ int main(int argc, char** argv) {
             oxvdb_grid_f32_free(cs_b);
             oxvdb_grid_f32_free(cs_u);
         }
+    }
+
+    // ------------------------------------------------------------------ rays --
+    // Issue 16's rows, on the level-set sphere of --tool-radius (default 300, each side's
+    // own creation tool, as the ls_* rows): 512x512 primary rays of a pinhole camera at
+    // 10/3 radii from the centre, from a direction off every axis, looking at the centre,
+    // the image's half width a little less than the sphere's apparent radius (84% of the
+    // rays hit). ray_ls_sphere: the nearest crossing of each ray (isovalue 0, no
+    // refinement); ray_volume_spans: every ray's spans over the leaves and active tiles of
+    // the sphere turned into a fog volume (tools::sdfToFogVolume, copied to oxvdb voxel
+    // for voxel and tile for tile), no dilation. Each run builds its intersector (OpenVDB's
+    // constructor, oxvdb's inside the call) and writes every ray's result into arrays;
+    // ns/op is per ray. native: at 1 and 2 threads, OpenVDB's TBB limited around it, the
+    // engine inside a rayon pool of as many threads; per_call: one batched C call for all
+    // the rays at both libraries' default threads. Checked after every run, ray by ray,
+    // against OpenVDB's result (computed once, untimed): see kRayTol and kSpanTol.
+    if (wanted({"ray_ls_sphere", "ray_volume_spans", "render_diffuse"})) {
+        const float tr = (float)tool_radius;
+        std::fprintf(stderr, "rays: sphere R=%d ...\n", tool_radius);
+        FloatGrid::Ptr ls =
+            openvdb::tools::createLevelSetSphere<FloatGrid>(tr, openvdb::Vec3f(0.f), 1.f, 3.f);
+        const double dist = 10.0 / 3.0 * tool_radius;
+        const openvdb::Vec3d view = openvdb::Vec3d(0.31, 0.23, 0.92).unitSafe();
+        const openvdb::Vec3d eye = view * dist;
+        const RaySet rs = pinhole_rays(512, 512, eye, openvdb::Vec3d(0.0),
+                                       openvdb::Vec3d(0.0, 1.0, 0.0), 0.3);
+        const size_t n = rs.size();
+#ifdef OXBN_NATIVE
+        const int lib_threads = (int)oxbn_threads();
+#else
+        const int lib_threads = (int)std::thread::hardware_concurrency();
+#endif
+        auto push = [&](Row r, int threads) {
+            r.threads = threads;
+            if (r.check != "skipped") rows.push_back(r);
+        };
+        NATIVE(Bn* xs = oxbn_level_set_sphere(pools[2], tr, 0.f, 0.f, 0.f, 1.f, 3.f);)
+        // A workload's rows: `native(pool)` at 1 and 2 threads (OpenVDB's TBB limited to
+        // the same count), then `per_call`, if given, at the libraries' defaults; `note`
+        // after each (the largest difference from OpenVDB seen).
+        auto thread_rows = [&](const std::string& name, Side ov,
+                               std::function<Side(const BnPool*)> native, Side* per_call,
+                               std::function<void()> note) {
+            if (name.find(g_only) == std::string::npos) return;
+            g_settle = true;
+#ifdef OXBN_NATIVE
+            for (int k : {1, 2}) {
+                tbb::global_control gc(tbb::global_control::max_allowed_parallelism, k);
+                g_threads_label = k;
+                push(compare(name, "native", (double)n, ov, native(pools[k])), k);
+                note();
+            }
+#else
+            (void)native;
+#endif
+            if (per_call) {
+                g_threads_label = lib_threads;
+                push(compare(name, "per_call", (double)n, ov, *per_call), lib_threads);
+                note();
+            }
+            g_threads_label = 0;
+            g_settle = false;
+        };
+
+        if (wanted({"ray_ls_sphere"})) {
+            // Tolerances, in voxels (voxel size 1: world units), per ray. Both sides run
+            // the same algorithm in the same precisions (DDA and times in double, the
+            // trilinear samples in float, the root by linear interpolation in double); they
+            // differ only in how the float expressions round (the C++ side contracts a*b+c
+            // into fused multiply-adds under -march=native, the Rust side never does),
+            // about 1e-7 in a sample of the band's values, which the interpolation
+            // v0 / (v0 - v1) turns into some 1e-7 voxel along the ray unless the two
+            // samples nearly agree (grazing rays). 1e-4 voxel (the issue's tolerance for t)
+            // bounds the time and the position; the normal, a normalized trilinear gradient
+            // in float, to 1e-4 per component. Hit or miss must agree on every ray.
+            const RayTol kRayTol{1e-4, 1e-4, 1e-4};
+            RayHits ref(n), out(n);
+            ref.reset();
+            ov_ls_rays(*ls, rs, ref);
+            std::fprintf(stderr, "  (ray_ls_sphere: %zu rays, %.0f hits)\n", n, ref.hits());
+            RayDev dev;
+            auto verify = [&]() { return std::make_pair(out.hits(), ray_mismatches(out, ref, kRayTol, dev)); };
+            auto reset = [&]() { out.reset(); };
+            auto note = [&]() {
+                std::fprintf(stderr,
+                             "    largest difference from OpenVDB: t %.3g, position %.3g, "
+                             "normal %.3g\n",
+                             dev.t, dev.pos, dev.nml);
+                dev = RayDev{};
+            };
+            Side ov{reset, [&]() {
+                        ov_ls_rays(*ls, rs, out);
+                        return 0.0;
+                    }, {}, verify};
+            std::function<Side(const BnPool*)> native;
+#ifdef OXBN_NATIVE
+            native = [&](const BnPool* p) {
+                return Side{reset, [&, p]() {
+                                if (oxbn_ls_intersect_rays(p, xs, n, rs.o3(), rs.d3(), out.hit.data(),
+                                                           out.t.data(), out.pos3(), out.nml3()) < 0)
+                                    std::exit(2);
+                                return 0.0;
+                            }, {}, verify};
+            };
+#endif
+            thread_rows(
+                "ray_ls_sphere", ov, native,
+                nullptr, note);
+        }
+
+        if (wanted({"ray_volume_spans"})) {
+            // Span times are node boundaries found by the same double DDA on both sides;
+            // only the rounding of a*b+c (fused on the C++ side) differs, some 1e-13 of
+            // times of a few thousand voxels. 1e-6 voxel per time; counts exactly.
+            const double kSpanTol = 1e-6;
+            FloatGrid::Ptr fog = ls->deepCopy();
+            openvdb::tools::sdfToFogVolume(*fog);
+            // The same grid on the oxvdb sides: the fog's active voxels (every leaf of
+            // sdfToFogVolume's result has some) and its active tiles.
+            std::vector<oxvdb_coord> fc;
+            std::vector<float> fv, tv;
+            std::vector<oxvdb_bbox> tiles;
+            for (auto it = fog->cbeginValueOn(); it; ++it) {
+                const Coord p = it.getCoord();
+                if (it.isVoxelValue()) {
+                    fc.push_back({p.x(), p.y(), p.z()});
+                    fv.push_back(*it);
+                } else {
+                    openvdb::CoordBBox b;
+                    it.getBoundingBox(b);
+                    tiles.push_back({{b.min().x(), b.min().y(), b.min().z()},
+                                     {b.max().x(), b.max().y(), b.max().z()}});
+                    tv.push_back(*it);
+                }
+            }
+            oxvdb_grid_f32* cf = nullptr;
+            CK(oxvdb_grid_f32_new(0.f, &cf));
+            CK(oxvdb_grid_f32_set_batch(cf, fc.data(), fv.data(), fc.size()));
+            for (size_t i = 0; i < tiles.size(); ++i) CK(oxvdb_grid_f32_fill(cf, tiles[i], tv[i], true));
+            uint64_t cf_count = 0, cf_leaves = 0;
+            CK(oxvdb_grid_f32_active_voxel_count(cf, &cf_count));
+            CK(oxvdb_grid_f32_leaf_count(cf, &cf_leaves));
+            NATIVE(Bn* xf = oxbn_voxels_and_tiles(0.f, fc.data(), fv.data(), fc.size(), tiles.data(),
+                                                  tv.data(), tiles.size());)
+            if (cf_count != fog->activeVoxelCount() || cf_leaves != fog->tree().leafCount()
+                    NATIVE(|| oxbn_active_voxel_count(xf) != fog->activeVoxelCount())) {
+                std::fprintf(stderr, "error: the oxvdb fog volumes differ from OpenVDB's\n");
+                return 3;
+            }
+            const size_t capacity = 4 * n;
+            RaySpans ref(n, capacity), out(n, capacity);
+            ref.reset();
+            ov_volume_spans(*fog, rs, ref);
+            if (ref.count() < 0) {
+                std::fprintf(stderr, "error: more than %zu spans\n", capacity);
+                return 3;
+            }
+            std::fprintf(stderr,
+                         "  (ray_volume_spans: fog of %zu leaves, %zu active tiles; %zu rays, "
+                         "%.0f spans)\n",
+                         (size_t)fog->tree().leafCount(), tiles.size(), n, ref.count());
+            double dev = 0;
+            auto verify = [&]() { return std::make_pair(out.count(), span_mismatches(out, ref, kSpanTol, dev)); };
+            auto reset = [&]() { out.reset(); };
+            auto note = [&]() {
+                std::fprintf(stderr, "    largest difference from OpenVDB: %.3g\n", dev);
+                dev = 0;
+            };
+            Side ov{reset, [&]() {
+                        ov_volume_spans(*fog, rs, out);
+                        return 0.0;
+                    }, {}, verify};
+            std::function<Side(const BnPool*)> native;
+#ifdef OXBN_NATIVE
+            native = [&](const BnPool* p) {
+                return Side{reset, [&, p]() {
+                                if (oxbn_volume_spans(p, xf, 0, n, rs.o3(), rs.d3(), out.spans2(),
+                                                      capacity, out.offsets.data()) < 0)
+                                    std::exit(2);
+                                return 0.0;
+                            }, {}, verify};
+            };
+#endif
+            thread_rows(
+                "ray_volume_spans", ov, native,
+                nullptr, note);
+            NATIVE(oxbn_free(xf);)
+            oxvdb_grid_f32_free(cf);
+        }
+
+        if (wanted({"render_diffuse"})) {
+            // A 640x480 image of the sphere, one ray per pixel at its centre:
+            // tools::rayTrace(grid, DiffuseShader (white), PerspectiveCamera) against the
+            // engine's tools::render::render_level_set with DiffuseShader::default(), both
+            // through vdb_render's lens (focal length 50 mm, aperture 41.2136 mm) from the
+            // rays' direction at 11/3 radii, lookAt(centre, +y): the whole sphere in the
+            // frame, about half the pixels on it. Each run builds its intersector inside
+            // (rayTrace does) and writes a film cleared, untimed, before it; ns/op is per
+            // pixel. OpenVDB twice, as the ls_* rows: libopenvdb.so's generic x86-64
+            // rayTrace and the same template compiled here (openvdb_local_ray.cpp), the
+            // target's reference.
+            //
+            // Check: the mean absolute difference of each channel (floats in [0, 1]) from
+            // the library's image (rendered once, untimed), the largest of the four, at most
+            // kImageTol. A pixel is |normal . dir| of its hit on both sides, whose normals
+            // agree to some 1e-7 (ray_ls_sphere); a pixel that one side hits and the other
+            // misses (a ray grazing the silhouette, where |normal . dir| is near 0 anyway)
+            // adds at most 1 / 307200 = 3.3e-6. 1e-5 admits such a pixel or two, and
+            // rounding, and nothing a reader could see (an 8-bit level is 3.9e-3).
+            const double kImageTol = 1e-5;
+            const size_t W = 640, H = 480;
+            using openvdb::Vec3d;
+            const Vec3d reye = view * (11.0 / 3.0 * tool_radius), target(0.0), up(0.0, 1.0, 0.0);
+            const double focal = 50.0, aperture = 41.2136;
+            openvdb::tools::Film film(W, H);
+            openvdb::tools::PerspectiveCamera camera(film, Vec3d(0.0), reye, focal, aperture);
+            camera.lookAt(target, up);
+            const openvdb::tools::DiffuseShader<> shader;
+            std::vector<float> ref(4 * W * H), img(4 * W * H);
+            auto grab = [&](std::vector<float>& v) {
+                const openvdb::tools::Film::RGBA* p = film.pixels();
+                for (size_t i = 0; i < W * H; ++i) {
+                    v[4 * i] = p[i].r;
+                    v[4 * i + 1] = p[i].g;
+                    v[4 * i + 2] = p[i].b;
+                    v[4 * i + 3] = p[i].a;
+                }
+            };
+            film.fill();
+            openvdb::tools::rayTrace(*ls, shader, camera);
+            grab(ref);
+            double max_diff = 0;
+            auto mad = [&]() {
+                double sum[4] = {0, 0, 0, 0};
+                for (size_t i = 0; i < 4 * W * H; ++i) {
+                    const double d = std::fabs((double)img[i] - (double)ref[i]);
+                    sum[i & 3] += d;
+                    if (d == d) max_diff = std::max(max_diff, d);
+                    else sum[i & 3] = std::nan("");
+                }
+                double m = 0;
+                for (double c : sum) m = !(c == c) || !(m == m) ? std::nan("") : std::max(m, c);
+                return m / (double)(W * H);
+            };
+            size_t on = 0;
+            for (size_t i = 0; i < W * H; ++i) on += ref[4 * i] > 0.f;
+            std::fprintf(stderr, "  (render_diffuse: %zux%zu, %zu pixels on the sphere)\n", W, H, on);
+            auto ov_verify = [&]() {
+                grab(img);
+                return std::make_pair(0.0, mad());
+            };
+            Side ov{[&]() { film.fill(); },
+                    [&]() {
+                        openvdb::tools::rayTrace(*ls, shader, camera);
+                        return 0.0;
+                    }, {}, ov_verify};
+            Side ovl{[&]() { film.fill(); },
+                     [&]() {
+                         ovl_ray_trace(ls.get(), &shader, &camera);
+                         return 0.0;
+                     }, {}, ov_verify};
+#ifdef OXBN_NATIVE
+            BnFilm* xfilm = oxbn_film_new(W, H);
+            const double e3[3] = {reye[0], reye[1], reye[2]}, t3[3] = {0, 0, 0}, u3[3] = {0, 1, 0};
+            if (std::string("render_diffuse").find(g_only) != std::string::npos) {
+                g_settle = true;
+                for (int k : {1, 2}) {
+                    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, k);
+                    g_threads_label = k;
+                    Side nx{[&]() { oxbn_film_clear(xfilm); },
+                            [&, k]() {
+                                if (oxbn_render_diffuse(pools[k], xs, xfilm, &e3, &t3, &u3, focal,
+                                                        aperture) < 0)
+                                    std::exit(2);
+                                return 0.0;
+                            },
+                            {}, [&]() {
+                                oxbn_film_rgba(xfilm, img.data());
+                                return std::make_pair(0.0, mad());
+                            }};
+                    max_diff = 0;
+                    push(compare("render_diffuse", "native", (double)(W * H), ov, nx, kImageTol, 0, &ovl), k);
+                    std::fprintf(stderr, "    largest pixel difference from OpenVDB: %.3g\n", max_diff);
+                }
+                g_threads_label = 0;
+                g_settle = false;
+            }
+            oxbn_film_free(xfilm);
+#endif
+        }
+        NATIVE(oxbn_free(xs);)
     }
 
     // ----------------------------------------------------------- report --

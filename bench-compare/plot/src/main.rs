@@ -35,7 +35,8 @@ struct Family {
 
 /// The families, first match wins. Targets: 1.0 (parity with OpenVDB) for the engine's
 /// access, insert, iteration, stencil and file rows; 0.7 for the level-set tool rows
-/// (`ls_*`) and the root-table rows (`root_*`), as issue 19 sets them.
+/// (`ls_*`) and the root-table rows (`root_*`), as issue 19 sets them; 0.5 for the ray
+/// and render rows (`ray_*`, `render_*`), as issue 16 sets them.
 const FAMILIES: &[Family] = &[
     Family {
         prefixes: &["random_lookup", "coherent_"],
@@ -71,6 +72,11 @@ const FAMILIES: &[Family] = &[
         prefixes: &["root_"],
         title: "Root table (root_*)",
         target: 0.7,
+    },
+    Family {
+        prefixes: &["ray_", "render_"],
+        title: "Rays and rendering (ray_*, render_*)",
+        target: 0.5,
     },
 ];
 
@@ -703,6 +709,11 @@ mod tests {
         );
         assert_eq!(family_of("coherent_scan_accessor").0, "Voxel lookups");
         assert_eq!(family_of("set_off_then_prune").0, "Inserts and set_off");
+        assert_eq!(
+            family_of("render_diffuse"),
+            ("Rays and rendering (ray_*, render_*)".into(), 0.5)
+        );
+        assert_eq!(family_of("ray_volume_spans").1, 0.5);
         assert_eq!(
             family_of("brand_new_row"),
             ("brand_*".into(), DEFAULT_TARGET)
