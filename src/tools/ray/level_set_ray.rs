@@ -114,9 +114,11 @@ impl<'a, T: LevelSetValue> LevelSetRayIntersector<'a, T> {
                 corners: [T::default(); 8],
                 t: [0.0; 2],
                 v: [T::default(); 2],
+                v0_pending: false,
                 time: 0.0,
                 collect: None,
                 leaf: None,
+                zero_exit: f64::NEG_INFINITY,
             },
             times: Vec::new(),
         }
@@ -213,6 +215,7 @@ impl<T: LevelSetValue> LevelSetRayQuery<'_, T> {
         let s = &mut self.search;
         if s.clip(ray) {
             s.collect = Some(std::mem::take(&mut self.times));
+            s.zero_exit = f64::NEG_INFINITY;
             level_set_walk(s.int.grid.tree.root(), s);
             self.times = s.collect.take().unwrap_or_default();
         }
@@ -257,12 +260,19 @@ struct Search<'a, T: LevelSetValue> {
     /// The last two samples: times and values minus the isovalue.
     t: [f64; 2],
     v: [T; 2],
+    /// `v[0]` is not yet sampled at `t[0]`: a leaf's entry sample is taken only once
+    /// the leaf has a voxel near the surface (the same value, sampled later).
+    v0_pending: bool,
     /// The crossing found.
     time: f64,
     /// Where all crossings go, when all are wanted.
     collect: Option<Vec<f64>>,
     /// The leaf being walked, read directly.
     leaf: Option<&'a Leaf3<T>>,
+    /// When collecting: the time of the last crossing's exit sample if that sample was
+    /// exactly on the surface (else -inf). An interval starting there on a zero sample
+    /// holds the same crossing again, not a new one.
+    zero_exit: f64,
 }
 
 impl<T: LevelSetValue> Search<'_, T> {
@@ -368,7 +378,7 @@ impl<'a, T: LevelSetValue> VoxelSearch<'a, T> for Search<'a, T> {
     fn start(&mut self, t0: f64, leaf: &'a Leaf3<T>) {
         self.leaf = Some(leaf);
         self.t[0] = t0;
-        self.v[0] = self.sample(t0);
+        self.v0_pending = true;
     }
 
     #[inline]
@@ -380,9 +390,14 @@ impl<'a, T: LevelSetValue> VoxelSearch<'a, T> for Search<'a, T> {
         if !(on && value > self.int.min && value < self.int.max) {
             return false;
         }
+        if self.v0_pending {
+            self.v0_pending = false;
+            self.v[0] = self.sample(self.t[0]);
+        }
         self.t[1] = t1;
         self.v[1] = self.sample(t1);
         if crossing(self.v[0], self.v[1]) {
+            let (entry_t, entry_v) = (self.t[0], self.v[0]);
             let (exit_t, exit_v) = (self.t[1], self.v[1]);
             self.time = self.interpolate_time();
             for _ in 0..self.int.iterations {
@@ -395,8 +410,15 @@ impl<'a, T: LevelSetValue> VoxelSearch<'a, T> for Search<'a, T> {
             let Some(all) = self.collect.as_mut() else {
                 return true;
             };
-            all.push(self.time);
+            // `a * b <= 0` holds on both sides of an exact zero sample: the crossing
+            // it ends is counted once.
+            if !(entry_v == T::default() && entry_t <= self.zero_exit) {
+                all.push(self.time);
+            }
             (self.t[1], self.v[1]) = (exit_t, exit_v);
+            if exit_v == T::default() {
+                self.zero_exit = exit_t;
+            }
         }
         self.t[0] = self.t[1];
         self.v[0] = self.v[1];
