@@ -6,7 +6,8 @@
 //
 // Default: sphere radius 100 voxels. --full: radius 300 and larger op counts (10^7
 // inserts). The level-set tool rows (ls_*) use spheres of --tool-radius (default 300)
-// at 1 and 2 threads. Writes DIR/STEM.json and DIR/STEM.md (default results/latest).
+// at 1 and 2 threads, and so do the ray and render rows (ray_*, render_diffuse). Writes
+// DIR/STEM.json and DIR/STEM.md (default results/latest).
 #include <openvdb/openvdb.h>
 #include <openvdb/math/Stencils.h>
 #include <openvdb/math/FiniteDifference.h>
@@ -2068,9 +2069,18 @@ int main(int argc, char** argv) {
                             }, {}, verify};
             };
 #endif
-            thread_rows(
-                "ray_ls_sphere", ov, native,
-                nullptr, note);
+            // per_call: the batched C call for all the rays (NULL options: world space,
+            // the nearest crossing, isovalue 0, no refinement).
+            oxvdb_grid_f32* cs = nullptr;
+            CK(oxvdb_level_set_sphere_f32(tr, {0.f, 0.f, 0.f}, 1.f, 3.f, &cs));
+            Side per_call{reset, [&]() {
+                              CK(oxvdb_grid_f32_intersect_rays(cs, nullptr, n, rs.o3(), rs.d3(),
+                                                               out.hit.data(), out.t.data(),
+                                                               out.pos3(), out.nml3()));
+                              return 0.0;
+                          }, {}, verify};
+            thread_rows("ray_ls_sphere", ov, native, &per_call, note);
+            oxvdb_grid_f32_free(cs);
         }
 
         if (wanted({"ray_volume_spans"})) {
@@ -2146,9 +2156,15 @@ int main(int argc, char** argv) {
                             }, {}, verify};
             };
 #endif
-            thread_rows(
-                "ray_volume_spans", ov, native,
-                nullptr, note);
+            // per_call: the batched C call for all the rays, in world space (unit
+            // directions and voxel size 1: the times are OpenVDB's index-space times).
+            Side per_call{reset, [&]() {
+                              CK(oxvdb_grid_f32_volume_spans(cf, OXVDB_RAY_WORLD, 0, n, rs.o3(),
+                                                             rs.d3(), out.spans2(), capacity,
+                                                             out.offsets.data()));
+                              return 0.0;
+                          }, {}, verify};
+            thread_rows("ray_volume_spans", ov, native, &per_call, note);
             NATIVE(oxbn_free(xf);)
             oxvdb_grid_f32_free(cf);
         }
@@ -2343,6 +2359,10 @@ int main(int argc, char** argv) {
         "(openvdb_local.cpp) instead of libopenvdb.so's generic x86-64 copies; the tool rows' "
         "target is the ratio against it. root_* rows: root tables of 20,000 children or 5,000 "
         "tiles over [-2^30, 2^30)^3, and lookups without an accessor on the tool-radius sphere. "
+        "ray_* and render_diffuse rows: 512x512 primary rays (ns per ray) and a 640x480 "
+        "diffuse image (ns per pixel) of the tool-radius sphere (spans: the sphere as a fog "
+        "volume), native at 1 and 2 threads, per_call one batched C call; checked ray by ray, "
+        "span by span and by image against OpenVDB (bench-compare/README.md). "
         "Every run of every side is checked: values read unchanged by an exact sum of their "
         "bits, counts exactly, float results to 1e-6 per result; each timed round starts "
         "with the next side in turn";
