@@ -63,7 +63,8 @@ VALUES = {
     ("uint32_t", "filter"): "OXVDB_VALUE_FILTER_ALL",
     ("uint32_t", "compression"): "OXVDB_COMPRESSION_ZIP", ("uint32_t", "faces"): "4",
     ("uint32_t", "checks"): "9", ("uint32_t", "status"): "0",
-    ("uint32_t", "dilation"): "1",
+    ("uint32_t", "dilation"): "1", ("uint32_t", "voxels"): "0",
+    ("uint32_t", "half_width"): "1",
     ("size_t", "n"): "2", ("size_t", "capacity"): "64", ("size_t", "bins"): "4",
     ("size_t", "meta_index"): "0",
 }
@@ -79,13 +80,13 @@ FN_VALUES = {
 INPUTS = {"oxvdb_coord": "IN_ZERO", "oxvdb_vec3d": "IN_ZERO", "oxvdb_mat34": "IN_IDENTITY",
           "float": "IN_ZERO", "double": "IN_ZERO", "int32_t": "IN_ZERO", "int64_t": "IN_ZERO",
           "bool": "IN_ZERO", "oxvdb_vec3f": "IN_ZERO", "double[3]": "IN_ZERO",
-          "oxvdb_ray_options": "IN_ZERO"}
+          "oxvdb_ray_options": "IN_ZERO", "oxvdb_tracker_options": "IN_ZERO"}
 
 # Output pointed-to types (written by the call; buffers of 16 KiB each).
 OUTPUTS = {"bool", "size_t", "uint32_t", "uint64_t", "int32_t", "int64_t", "float",
            "double", "char", "oxvdb_coord", "oxvdb_vec3f", "oxvdb_vec3d", "oxvdb_bbox",
            "oxvdb_mat34", "oxvdb_stats", "oxvdb_level_set_issue", "uint8_t", "double[2]",
-           "double[3]"} | \
+           "double[3]", "oxvdb_tracker_options"} | \
           {f"oxvdb_leaf_{t}" for t in TYPES} | {f"oxvdb_value_item_{t}" for t in TYPES}
 
 # Output pointers that may be NULL (documented in the function's comment: "unless NULL"):
@@ -95,18 +96,22 @@ OPTIONAL = {
     r"oxvdb_value_iter_\w+_next_chunk_full": {"levels_out", "active_out"},
     r"oxvdb_grid_f(32|64)_intersect_rays": {"hit_out", "t_out", "position_out",
                                             "normal_out"},
+    r"oxvdb_grid_f(32|64)_level_set_resize": {"changed_out"},
 }
 
 # Inputs that may be NULL (documented: "NULL `options`: ..."): function pattern ->
 # argument names. NULL there must succeed.
 OPTIONAL_IN = {
     r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings)": {"options"},
+    r"oxvdb_grid_f(32|64)_level_set_(normalize|trim|track|dilate|erode|resize)": {"options",
+                                                                               "mask"},
 }
 
 # What a valid call needs of its grid handles beyond test_misuse.c's grid (one active
 # voxel, 0.5 over background 1): function pattern -> preparation in test_misuse.c.
 PREP = {
     r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings)": "P_LEVEL_SET",  # class "level set"
+    r"oxvdb_grid_f(32|64)_level_set_(normalize|trim|track|dilate|erode|resize)": "P_LEVEL_SET",
 }
 
 # Functions not swept, with the reason. Keep it short: each entry is a function whose

@@ -696,6 +696,107 @@ typedef uint32_t oxvdb_crossing;
 #endif // __cplusplus
 
 /**
+ * The one-sided differences of Hamilton-Jacobi level-set schemes (OpenVDB's
+ * `BiasedGradientScheme`, same values).
+ */
+enum oxvdb_biased_scheme
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * First order.
+   */
+  OXVDB_BIAS_FIRST = 0,
+  /**
+   * Second order.
+   */
+  OXVDB_BIAS_SECOND = 1,
+  /**
+   * Third order.
+   */
+  OXVDB_BIAS_THIRD = 2,
+  /**
+   * Fifth-order WENO of the values.
+   */
+  OXVDB_BIAS_WENO5 = 3,
+  /**
+   * Fifth-order Hamilton-Jacobi WENO of the differences (OpenVDB's default).
+   */
+  OXVDB_BIAS_HJWENO5 = 4,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_biased_scheme oxvdb_biased_scheme;
+#else
+typedef uint32_t oxvdb_biased_scheme;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Time integration of level-set schemes (OpenVDB's `TemporalIntegrationScheme`, same
+ * values): TVD Runge-Kutta of order 1, 2 or 3.
+ */
+enum oxvdb_temporal_scheme
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Forward Euler, pseudo time step 0.3 voxel (OpenVDB's default for tracking).
+   */
+  OXVDB_TVD_RK1 = 0,
+  /**
+   * Second order, step 0.9 voxel.
+   */
+  OXVDB_TVD_RK2 = 1,
+  /**
+   * Third order, step 1.0 voxel.
+   */
+  OXVDB_TVD_RK3 = 2,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_temporal_scheme oxvdb_temporal_scheme;
+#else
+typedef uint32_t oxvdb_temporal_scheme;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Which voxels outside the band trimming turns off (OpenVDB's `lstrack::TrimMode`).
+ */
+enum oxvdb_trim_mode
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * None.
+   */
+  OXVDB_TRIM_NONE = 0,
+  /**
+   * Those at or below -background.
+   */
+  OXVDB_TRIM_INTERIOR = 1,
+  /**
+   * Those at or above background.
+   */
+  OXVDB_TRIM_EXTERIOR = 2,
+  /**
+   * Both (OpenVDB's default).
+   */
+  OXVDB_TRIM_ALL = 3,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_trim_mode oxvdb_trim_mode;
+#else
+typedef uint32_t oxvdb_trim_mode;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A cached accessor of an `oxvdb_grid_bool`: remembers the nodes
  * of its last lookup so that nearby lookups skip the root (OpenVDB's
  * ValueAccessor).
@@ -1445,6 +1546,36 @@ typedef struct {
    */
   double variance;
 } oxvdb_stats;
+
+/**
+ * How the level-set tracking calls renormalize and trim. NULL options mean
+ * `oxvdb_tracker_options_default`'s: HJWENO5, TVD-RK1, 3 iterations, trim all (OpenVDB's
+ * defaults, no sub-cell fix).
+ */
+typedef struct {
+  /**
+   * An `oxvdb_biased_scheme`.
+   */
+  uint32_t spatial_scheme;
+  /**
+   * An `oxvdb_temporal_scheme`.
+   */
+  uint32_t temporal_scheme;
+  /**
+   * Pseudo-time iterations of each renormalization (OpenVDB's `normCount`), at most
+   * 10000.
+   */
+  uint32_t iterations;
+  /**
+   * An `oxvdb_trim_mode`.
+   */
+  uint32_t trim;
+  /**
+   * Beyond OpenVDB: Russo and Smereka's sub-cell fix, which keeps the surface in
+   * place and thin features alive through renormalization (false: OpenVDB's scheme).
+   */
+  bool subcell;
+} oxvdb_tracker_options;
 
 /**
  * Options of the level-set ray calls. A NULL pointer stands for all zeros: world
@@ -7058,6 +7189,172 @@ oxvdb_status oxvdb_grid_vec3f_histogram(const oxvdb_grid_vec3f *grid,
                                         double max,
                                         size_t bins,
                                         uint64_t *counts_out);
+
+/**
+ * Writes OpenVDB's tracker defaults (HJWENO5, TVD-RK1, 3 iterations, trim all) to
+ * `*options_out`.
+ *
+ * Ownership: writes the caller's struct. Threads: any thread.
+ */
+oxvdb_status oxvdb_tracker_options_default(oxvdb_tracker_options *options_out);
+
+/**
+ * Renormalizes the level set `grid` toward a signed distance field: `iterations`
+ * pseudo-time steps of `phi_t + S(phi) (|grad phi| - 1) = 0` with the options'
+ * schemes, at every active voxel, or if `mask` is not NULL only at the active
+ * voxels of `mask`'s leaves (whatever their state in `grid`; the mask's tiles
+ * count for nothing), as OpenVDB's `LevelSetTracker::normalize`. Nothing is
+ * trimmed. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has class
+ * "level set", uniform voxels and a non-negative background; unknown enum
+ * values fail with OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` and `mask` for the call. Threads: writes `grid`;
+ * runs on the library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_normalize(oxvdb_grid_f32 *grid,
+                                                const oxvdb_tracker_options *options,
+                                                const oxvdb_grid_mask *mask);
+
+/**
+ * Turns off the active voxels outside the band as `options->trim` says (at or
+ * below -background, at or above background, or both), setting them to
+ * -+background, then prunes the level set (OpenVDB's `LevelSetTracker::prune`).
+ * Fails as `_level_set_normalize`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_trim(oxvdb_grid_f32 *grid,
+                                           const oxvdb_tracker_options *options);
+
+/**
+ * One step of interface tracking: dilates the active voxels by one face
+ * neighbour, renormalizes and trims (OpenVDB's `LevelSetTracker::track`, what
+ * level-set tools run after moving the surface). Fails as
+ * `_level_set_normalize`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_track(oxvdb_grid_f32 *grid,
+                                            const oxvdb_tracker_options *options);
+
+/**
+ * Widens the band by `voxels` (at most 1000): per voxel, one face-neighbour
+ * dilation, the background raised by one voxel size (inactive values follow
+ * by sign) and the new voxels renormalized with the options (not at all with 0
+ * iterations: they keep their old inactive values), as OpenVDB's
+ * `LevelSetTracker::dilate`. Fails as `_level_set_normalize`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_dilate(oxvdb_grid_f32 *grid,
+                                             const oxvdb_tracker_options *options,
+                                             uint32_t voxels);
+
+/**
+ * Narrows the band by `voxels` (at most 1000): face-neighbour erosion, level-set
+ * pruning and the background lowered by `voxels` voxel sizes (OpenVDB's
+ * `LevelSetTracker::erode`). Fails as `_level_set_normalize`, and with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, if the band is not wider
+ * than `voxels`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_erode(oxvdb_grid_f32 *grid,
+                                            const oxvdb_tracker_options *options,
+                                            uint32_t voxels);
+
+/**
+ * Dilates or erodes the band to `half_width` voxels (1 to 1000; the current
+ * width `background / voxel size` rounded down), as OpenVDB's
+ * `LevelSetTracker::resize`; `*changed_out` (may be NULL) says whether it
+ * changed. Fails as `_level_set_normalize`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_resize(oxvdb_grid_f32 *grid,
+                                             const oxvdb_tracker_options *options,
+                                             uint32_t half_width,
+                                             bool *changed_out);
+
+/**
+ * Renormalizes the level set `grid` toward a signed distance field: `iterations`
+ * pseudo-time steps of `phi_t + S(phi) (|grad phi| - 1) = 0` with the options'
+ * schemes, at every active voxel, or if `mask` is not NULL only at the active
+ * voxels of `mask`'s leaves (whatever their state in `grid`; the mask's tiles
+ * count for nothing), as OpenVDB's `LevelSetTracker::normalize`. Nothing is
+ * trimmed. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has class
+ * "level set", uniform voxels and a non-negative background; unknown enum
+ * values fail with OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` and `mask` for the call. Threads: writes `grid`;
+ * runs on the library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_normalize(oxvdb_grid_f64 *grid,
+                                                const oxvdb_tracker_options *options,
+                                                const oxvdb_grid_mask *mask);
+
+/**
+ * Turns off the active voxels outside the band as `options->trim` says (at or
+ * below -background, at or above background, or both), setting them to
+ * -+background, then prunes the level set (OpenVDB's `LevelSetTracker::prune`).
+ * Fails as `_level_set_normalize`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_trim(oxvdb_grid_f64 *grid,
+                                           const oxvdb_tracker_options *options);
+
+/**
+ * One step of interface tracking: dilates the active voxels by one face
+ * neighbour, renormalizes and trims (OpenVDB's `LevelSetTracker::track`, what
+ * level-set tools run after moving the surface). Fails as
+ * `_level_set_normalize`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_track(oxvdb_grid_f64 *grid,
+                                            const oxvdb_tracker_options *options);
+
+/**
+ * Widens the band by `voxels` (at most 1000): per voxel, one face-neighbour
+ * dilation, the background raised by one voxel size (inactive values follow
+ * by sign) and the new voxels renormalized with the options (not at all with 0
+ * iterations: they keep their old inactive values), as OpenVDB's
+ * `LevelSetTracker::dilate`. Fails as `_level_set_normalize`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_dilate(oxvdb_grid_f64 *grid,
+                                             const oxvdb_tracker_options *options,
+                                             uint32_t voxels);
+
+/**
+ * Narrows the band by `voxels` (at most 1000): face-neighbour erosion, level-set
+ * pruning and the background lowered by `voxels` voxel sizes (OpenVDB's
+ * `LevelSetTracker::erode`). Fails as `_level_set_normalize`, and with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, if the band is not wider
+ * than `voxels`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_erode(oxvdb_grid_f64 *grid,
+                                            const oxvdb_tracker_options *options,
+                                            uint32_t voxels);
+
+/**
+ * Dilates or erodes the band to `half_width` voxels (1 to 1000; the current
+ * width `background / voxel size` rounded down), as OpenVDB's
+ * `LevelSetTracker::resize`; `*changed_out` (may be NULL) says whether it
+ * changed. Fails as `_level_set_normalize`.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_resize(oxvdb_grid_f64 *grid,
+                                             const oxvdb_tracker_options *options,
+                                             uint32_t half_width,
+                                             bool *changed_out);
 
 /**
  * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND

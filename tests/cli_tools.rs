@@ -11,12 +11,14 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 
 use oxvdb::io::{AnyGrid, FileWriter, MetaMap, MetaValue, VdbReader, WriteOptions};
+use oxvdb::math::finite_difference::BiasedScheme;
 use oxvdb::math::{Coord, Transform};
 use oxvdb::tools::{
-    CsgOp, csg, level_set_platonic, level_set_sphere, narrow_band_sphere, prune_level_set,
-    signed_flood_fill, topology_difference, topology_intersection, topology_union,
+    CsgOp, LevelSetTracker, TrackerOptions, csg, level_set_platonic, level_set_sphere,
+    narrow_band_sphere, prune_level_set, signed_flood_fill, topology_difference,
+    topology_intersection, topology_union,
 };
-use oxvdb::tree::{Grid, ValueWrite};
+use oxvdb::tree::{Grid, Leaf, ValueWrite};
 
 /// A fresh scratch directory for one test.
 fn scratch(test: &str) -> PathBuf {
@@ -447,6 +449,96 @@ fn topology_between_value_types() {
     fails(
         oxvdb(&["topology", "xor", s(&pa), s(&pb), s(&out)]),
         &["xor"],
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn renormalize_makes_a_distance_field_again() {
+    let dir = scratch("renormalize");
+    let (input, out) = (dir.join("stretched.vdb"), dir.join("sdf.vdb"));
+    // A sphere whose values are 1.5 times the distance: the same surface, not a
+    // distance field.
+    let mut grid = level_set_sphere::<f32>(6.0, [0.0; 3], 0.5, 3.0).unwrap();
+    grid.name = "ball".into();
+    grid.tree.leaves_mut().for_each(|leaf| {
+        for i in 0..512 {
+            if leaf.value_mask().is_on(i) {
+                leaf.set_value_at(i, leaf.value_at(i) * 1.5);
+            }
+        }
+    });
+    write(&input, &grid, file_meta());
+
+    for (scheme, subcell) in [("hjweno5", false), ("first", false), ("weno5", true)] {
+        let mut args = vec![
+            "renormalize",
+            s(&input),
+            s(&out),
+            "--iterations",
+            "6",
+            "--scheme",
+            scheme,
+        ];
+        if subcell {
+            args.push("--subcell");
+        }
+        ok(oxvdb(&args));
+        let (g, meta) = read_f32(&out);
+        let mut want = grid.clone();
+        let options = TrackerOptions {
+            spatial: match scheme {
+                "first" => BiasedScheme::First,
+                "weno5" => BiasedScheme::Weno5,
+                _ => BiasedScheme::HjWeno5,
+            },
+            iterations: 6,
+            subcell,
+            ..TrackerOptions::default()
+        };
+        let mut tracker = LevelSetTracker::new(&mut want, options).unwrap();
+        tracker.normalize();
+        tracker.prune();
+        assert!(
+            g.tree == want.tree,
+            "{scheme}: the engine's renormalization"
+        );
+        assert_eq!(
+            (g.name.as_str(), meta.get_str("creator")),
+            ("ball", Some("cli test"))
+        );
+        // Near the surface the values are distances again (within a fifth of a voxel,
+        // first order included).
+        for v in g.tree.iter_value_on().filter(|v| v.value.abs() < 0.5) {
+            let c = v.coord;
+            let d = 0.5 * ((c.x * c.x + c.y * c.y + c.z * c.z) as f64).sqrt() - 6.0;
+            assert!(
+                (v.value as f64 - d).abs() < 0.1,
+                "{scheme} at {c}: {} vs {d}",
+                v.value
+            );
+        }
+    }
+
+    fails(
+        oxvdb(&["renormalize", s(&dir.join("missing.vdb")), s(&out)]),
+        &["missing.vdb"],
+    );
+    fails(
+        oxvdb(&["renormalize", s(&input), s(&out), "--scheme", "sixth"]),
+        &["sixth"],
+    );
+    fails(
+        oxvdb(&["renormalize", s(&input), s(&out), "--iterations", "x"]),
+        &["x"],
+    );
+    let mut fog = grid.clone();
+    fog.metadata.insert("class", "fog volume".to_owned());
+    let fog_path = dir.join("fog.vdb");
+    write(&fog_path, &fog, MetaMap::new());
+    fails(
+        oxvdb(&["renormalize", s(&fog_path), s(&out)]),
+        &["fog.vdb", "level set"],
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -134,6 +134,28 @@ impl Error {
     }
 }
 
+/// The engine value the C enum value `raw` stands for in `table` (pairs of C value and
+/// engine value), or OXVDB_STATUS_INVALID_ENUM saying that the argument `what` is not a
+/// `ty` and which values are.
+pub(crate) fn enum_arg<E: Copy>(
+    raw: u32,
+    table: &[(u32, E)],
+    what: &str,
+    ty: &str,
+) -> Result<E, Error> {
+    table
+        .iter()
+        .find(|(c, _)| *c == raw)
+        .map(|(_, e)| *e)
+        .ok_or_else(|| {
+            let values: Vec<String> = table.iter().map(|(c, _)| c.to_string()).collect();
+            Error::new(
+                OXVDB_STATUS_INVALID_ENUM,
+                format!("{what} {raw} is not an {ty} ({})", values.join(", ")),
+            )
+        })
+}
+
 impl From<TreeError> for Error {
     fn from(e: TreeError) -> Error {
         let status = match e {

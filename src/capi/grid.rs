@@ -43,6 +43,13 @@ impl<T: CValue> GridBody<T> {
         &mut self.grid.tree
     }
 
+    /// The whole grid, for any change (as [`GridBody::tree_mut`]).
+    #[inline(always)]
+    pub(crate) fn grid_mut(&mut self) -> &mut Grid<T> {
+        self.epoch += 1;
+        &mut self.grid
+    }
+
     /// The root, for accessor writes (which only add nodes).
     #[inline(always)]
     pub(crate) fn root_mut(&mut self) -> &mut RootNode<Upper<T>> {

@@ -14,6 +14,7 @@ mod print;
 mod progress;
 mod prune;
 mod render;
+mod renormalize;
 mod sphere;
 mod topology;
 
@@ -79,6 +80,11 @@ pub enum Command {
     /// Ray-trace a level set (or, with --volume, render a fog volume) to a PNG or PPM
     /// image, with vdb_render's options and defaults (OpenVDB's tools/RayTracer.h).
     Render(Box<render::RenderArgs>),
+    /// Renormalize the first grid of IN, a float or double level set, into a signed
+    /// distance field on its band (OpenVDB's LevelSetTracker::normalize: Godunov upwind
+    /// differences, TVD-RK1 steps of 0.3 voxel), trim voxels that left the band, prune,
+    /// and write it to OUT.
+    Renormalize(renormalize::RenormalizeArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -109,6 +115,7 @@ where
         Command::Csg(a) => csg::run(&a),
         Command::Topology(a) => topology::run(&a),
         Command::Render(a) => render::run(&a),
+        Command::Renormalize(a) => renormalize::run(&a),
     }
 }
 

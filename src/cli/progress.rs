@@ -45,29 +45,32 @@ impl Drop for Bar {
     }
 }
 
-/// A progress bar over the rows of an image being rendered; hidden unless stderr is a
-/// terminal. [`RowBar::inc`] may be called from any thread.
-pub(crate) struct RowBar {
+/// A progress bar over counted steps of work (rows of an image being rendered,
+/// iterations of a solver); hidden unless stderr is a terminal. [`CountBar::inc`] may be
+/// called from any thread.
+pub(crate) struct CountBar {
     bar: Option<ProgressBar>,
 }
 
-impl RowBar {
-    /// A bar of `rows` rows labelled `msg`.
-    pub(crate) fn new(msg: String, rows: u64) -> Self {
+impl CountBar {
+    /// A bar of `total` steps called `unit` ("rows"), labelled `msg`.
+    pub(crate) fn new(msg: String, total: u64, unit: &str) -> Self {
         if !std::io::stderr().is_terminal() {
-            return RowBar { bar: None };
+            return CountBar { bar: None };
         }
-        let bar = ProgressBar::new(rows);
+        let bar = ProgressBar::new(total);
         bar.set_style(
-            ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} rows ({eta})")
-                .unwrap_or_else(|_| ProgressStyle::default_bar())
-                .progress_chars("=> "),
+            ProgressStyle::with_template(&format!(
+                "{{msg}} [{{bar:30}}] {{pos}}/{{len}} {unit} ({{eta}})"
+            ))
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
         );
         bar.set_message(msg);
-        RowBar { bar: Some(bar) }
+        CountBar { bar: Some(bar) }
     }
 
-    /// One more row done.
+    /// One more step done.
     pub(crate) fn inc(&self) {
         if let Some(b) = &self.bar {
             b.inc(1);
@@ -75,7 +78,7 @@ impl RowBar {
     }
 }
 
-impl Drop for RowBar {
+impl Drop for CountBar {
     fn drop(&mut self) {
         if let Some(b) = &self.bar {
             b.finish_and_clear();

@@ -28,7 +28,7 @@ use oxvdb::tools::sampler::Interpolate;
 use oxvdb::tree::Grid;
 
 use super::CliResult;
-use super::progress::{Bar, RowBar};
+use super::progress::{Bar, CountBar};
 
 /// Parses a comma-separated list of exactly `N` finite numbers.
 fn parse_numbers<const N: usize>(s: &str) -> Result<[f64; N], String> {
@@ -327,7 +327,11 @@ where
         camera.look_at(target, args.up);
     }
     let mut film = Film::new(camera.width(), camera.height());
-    let bar = RowBar::new(format!("rendering {:?}", grid.name), camera.height() as u64);
+    let bar = CountBar::new(
+        format!("rendering {:?}", grid.name),
+        camera.height() as u64,
+        "rows",
+    );
     let on_row = || bar.inc();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)

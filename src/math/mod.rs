@@ -2,6 +2,7 @@
 
 mod bbox;
 pub(crate) mod coord;
+pub mod finite_difference;
 pub mod operators;
 mod ray;
 pub mod stencil;

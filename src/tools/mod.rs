@@ -1,10 +1,13 @@
 //! Algorithms built on the tree, one file per family.
 
+mod change_background;
 mod composite;
 mod csg;
 mod flood_fill;
+mod halo;
 mod level_set;
 mod level_set_check;
+mod level_set_tracker;
 mod morphology;
 mod prune;
 mod statistics;
@@ -15,6 +18,7 @@ pub mod ray;
 pub mod render;
 pub mod sampler;
 
+pub use change_background::{ChangeBackgroundNode, change_level_set_background};
 pub use composite::{
     CompositeNode, CompositeOp, CompositeValue, comp_max, comp_min, comp_mul, comp_replace,
     comp_sum, composite, composite_borrowed,
@@ -32,6 +36,9 @@ pub use level_set::{
     narrow_band_sphere,
 };
 pub use level_set_check::{LEVEL_SET_HALF_WIDTH, LevelSetIssue, check_level_set};
+pub use level_set_tracker::{
+    LevelSetTracker, TemporalScheme, TrackerError, TrackerOptions, TrimMode,
+};
 pub use morphology::{
     MorphNode, NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values,
 };

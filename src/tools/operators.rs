@@ -18,118 +18,14 @@
 use glam::Vec3;
 use rayon::prelude::*;
 
-use crate::math::Coord;
-use crate::math::operators::{self, Map, Neighbours};
+use crate::math::operators::{self, Map};
 use crate::math::stencil::Real;
 use crate::tree::{
-    BitIter, Block, Grid, Leaf, Leaf3, Lower, MetaMap, Node, ReadAccessor, RootSlot, Tree543,
-    Upper, Value, ValueFilter, ValueItem,
+    BitIter, Block, Grid, Leaf, Leaf3, Lower, MetaMap, Node, RootSlot, Tree543, Value, ValueFilter,
+    ValueItem,
 };
 
-/// Side of a leaf in voxels.
-const DIM: usize = <Leaf3<f32> as Node>::DIM as usize;
-
-/// A leaf's values with a halo of `r` voxels on every side, x-major (z fastest).
-struct Halo<T> {
-    r: usize,
-    p: usize,
-    buf: Vec<T>,
-}
-
-impl<T: Value> Halo<T> {
-    fn new(r: usize) -> Self {
-        assert!(r <= DIM, "a halo wider than a leaf");
-        let p = DIM + 2 * r;
-        Halo {
-            r,
-            p,
-            buf: vec![T::default(); p * p * p],
-        }
-    }
-
-    /// Index in `buf` of leaf-local coordinate `(x, y, z)` (each in `-r .. DIM + r`).
-    #[inline(always)]
-    fn idx(&self, x: i32, y: i32, z: i32) -> usize {
-        let r = self.r as i32;
-        (((x + r) as usize * self.p) + (y + r) as usize) * self.p + (z + r) as usize
-    }
-
-    /// Loads the leaf at `origin` and its halo: for each of the 27 leaf-sized blocks
-    /// around it, the values of the block's leaf, or the tile or background value that
-    /// covers the whole block when there is no leaf.
-    fn load(&mut self, acc: &mut ReadAccessor<'_, Upper<T>>, origin: Coord) {
-        let (r, d) = (self.r as i32, DIM as i32);
-        let ranges = [(-r, 0), (0, d), (d, d + r)];
-        for (bx, &(x0, x1)) in ranges.iter().enumerate() {
-            for (by, &(y0, y1)) in ranges.iter().enumerate() {
-                for (bz, &(z0, z1)) in ranges.iter().enumerate() {
-                    if x0 == x1 || y0 == y1 || z0 == z1 {
-                        continue;
-                    }
-                    let shift = [bx as i32 - 1, by as i32 - 1, bz as i32 - 1].map(|b| b * d);
-                    let block = origin.offset(shift[0], shift[1], shift[2]);
-                    match acc.probe_leaf(block) {
-                        Some(leaf) => {
-                            for x in x0..x1 {
-                                for y in y0..y1 {
-                                    let dst = self.idx(x, y, z0);
-                                    let src = Leaf3::<T>::coord_to_offset(Coord::new(
-                                        x - shift[0],
-                                        y - shift[1],
-                                        z0 - shift[2],
-                                    ));
-                                    let n = (z1 - z0) as usize;
-                                    match leaf.values_slice() {
-                                        // A whole row: a fixed-size copy the compiler
-                                        // inlines (a call to memmove per row costs more).
-                                        Some(values) if n == DIM => {
-                                            let row: &mut [T; DIM] = (&mut self.buf
-                                                [dst..dst + DIM])
-                                                .try_into()
-                                                .expect("a row of DIM values");
-                                            *row = values[src..src + DIM]
-                                                .try_into()
-                                                .expect("a row of DIM values");
-                                        }
-                                        _ => {
-                                            for k in 0..n {
-                                                self.buf[dst + k] = leaf.value_at(src + k);
-                                            }
-                                        }
-                                    }
-                                }
-                            }
-                        }
-                        None => {
-                            let v = acc.get_value(block);
-                            for x in x0..x1 {
-                                for y in y0..y1 {
-                                    let dst = self.idx(x, y, z0);
-                                    self.buf[dst..dst + (z1 - z0) as usize].fill(v);
-                                }
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// The neighbours of one voxel in a loaded [`Halo`].
-struct At<'a, T> {
-    buf: &'a [T],
-    base: usize,
-    p: usize,
-}
-
-impl<T: Copy> Neighbours<T> for At<'_, T> {
-    #[inline(always)]
-    fn at(&self, dx: i32, dy: i32, dz: i32) -> T {
-        let d = (dx as isize * self.p as isize + dy as isize) * self.p as isize + dz as isize;
-        self.buf[self.base.wrapping_add_signed(d)]
-    }
-}
+use super::halo::{At, Halo};
 
 /// A tree with the leaves and leaf value masks of `input`, every value `background`,
 /// and the active tiles of `input` (returned, not copied). Each lower internal node is
@@ -199,17 +95,7 @@ fn apply<S: Value, T: Value>(
                 }
                 halo.load(acc, leaf.origin());
                 for i in BitIter::new(words.len(), |w| words[w]) {
-                    let (x, y, z) = (
-                        (i / (DIM * DIM)) as i32,
-                        ((i / DIM) % DIM) as i32,
-                        (i % DIM) as i32,
-                    );
-                    let at = At {
-                        buf: &halo.buf,
-                        base: halo.idx(x, y, z),
-                        p: halo.p,
-                    };
-                    leaf.set_value_at(i, op(&at));
+                    leaf.set_value_at(i, op(&halo.at(i)));
                 }
                 words.iter().all(|&w| w == !0) && is_uniform(leaf)
             },
@@ -329,44 +215,5 @@ pub fn magnitude(grid: &Grid<Vec3>) -> Grid<f32> {
         transform: grid.transform,
         name: String::new(),
         metadata: MetaMap::new(),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::tree::ValueWrite;
-
-    #[test]
-    fn halo_matches_tree_lookups() {
-        let mut t = Tree543::<f32>::new(-2.0);
-        for x in -9..18 {
-            for y in -3..12 {
-                for z in -12..4 {
-                    t.set_value(Coord::new(x, y, z), (x * 1000 + y * 31 + z) as f32);
-                }
-            }
-        }
-        t.add_tile(1, Coord::new(16, 0, 0), 7.0, false).unwrap();
-        let mut acc = t.read_accessor();
-        for r in [1usize, 3] {
-            let mut h = Halo::<f32>::new(r);
-            for origin in [
-                Coord::new(8, 0, -8),
-                Coord::new(0, 8, 0),
-                Coord::new(-8, -8, -16),
-            ] {
-                h.load(&mut acc, origin);
-                let r = r as i32;
-                for x in -r..8 + r {
-                    for y in -r..8 + r {
-                        for z in -r..8 + r {
-                            let c = origin.offset(x, y, z);
-                            assert_eq!(h.buf[h.idx(x, y, z)], t.get_value(c), "{c}");
-                        }
-                    }
-                }
-            }
-        }
     }
 }
