@@ -5,7 +5,8 @@
 use crate::tools::{CompositeOp, comp_replace, composite_borrowed};
 
 use super::boundary::boundary;
-use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
+use super::error::enum_arg;
+use super::error::{Error, oxvdb_status};
 use super::grid::{
     oxvdb_grid_bool, oxvdb_grid_f32, oxvdb_grid_f64, oxvdb_grid_i32, oxvdb_grid_i64,
     oxvdb_grid_vec3f,
@@ -31,22 +32,18 @@ pub enum oxvdb_composite_op {
 /// The operation `raw` names: a combining op, or `None` for replace.
 fn composite_op(raw: u32) -> Result<Option<CompositeOp>, Error> {
     use oxvdb_composite_op::*;
-    [
-        (OXVDB_COMPOSITE_MAX, Some(CompositeOp::Max)),
-        (OXVDB_COMPOSITE_MIN, Some(CompositeOp::Min)),
-        (OXVDB_COMPOSITE_SUM, Some(CompositeOp::Sum)),
-        (OXVDB_COMPOSITE_MUL, Some(CompositeOp::Mul)),
-        (OXVDB_COMPOSITE_REPLACE, None),
-    ]
-    .into_iter()
-    .find(|(c, _)| *c as u32 == raw)
-    .map(|(_, op)| op)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("op {raw} is not an oxvdb_composite_op (0 max ... 4 replace)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_COMPOSITE_MAX as u32, Some(CompositeOp::Max)),
+            (OXVDB_COMPOSITE_MIN as u32, Some(CompositeOp::Min)),
+            (OXVDB_COMPOSITE_SUM as u32, Some(CompositeOp::Sum)),
+            (OXVDB_COMPOSITE_MUL as u32, Some(CompositeOp::Mul)),
+            (OXVDB_COMPOSITE_REPLACE as u32, None),
+        ],
+        "op",
+        "an oxvdb_composite_op (0 max ... 4 replace)",
+    )
 }
 
 macro_rules! composite_api {

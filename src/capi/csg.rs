@@ -5,7 +5,8 @@ use crate::tools::{CsgOp, csg_borrowed, csg_copy, csg_steal};
 use crate::tree::Grid;
 
 use super::boundary::{Out, boundary};
-use super::error::{Error, OXVDB_STATUS_INVALID_ARGUMENT, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
+use super::error::enum_arg;
+use super::error::{Error, OXVDB_STATUS_INVALID_ARGUMENT, oxvdb_status};
 use super::grid::{GridBody, oxvdb_grid_f32, oxvdb_grid_f64};
 use super::handle::{body_mut, body_ref, new_handle};
 use super::topology::{Operands, operands};
@@ -24,20 +25,16 @@ pub enum oxvdb_csg_op {
 
 fn csg_op(raw: u32) -> Result<CsgOp, Error> {
     use oxvdb_csg_op::*;
-    [
-        (OXVDB_CSG_UNION, CsgOp::Union),
-        (OXVDB_CSG_INTERSECTION, CsgOp::Intersection),
-        (OXVDB_CSG_DIFFERENCE, CsgOp::Difference),
-    ]
-    .into_iter()
-    .find(|(c, _)| *c as u32 == raw)
-    .map(|(_, op)| op)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("op {raw} is not an oxvdb_csg_op (0 union, 1 intersection, 2 difference)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_CSG_UNION as u32, CsgOp::Union),
+            (OXVDB_CSG_INTERSECTION as u32, CsgOp::Intersection),
+            (OXVDB_CSG_DIFFERENCE as u32, CsgOp::Difference),
+        ],
+        "op",
+        "an oxvdb_csg_op (0 union, 1 intersection, 2 difference)",
+    )
 }
 
 fn csg_error(e: crate::tools::CsgError) -> Error {

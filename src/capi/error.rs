@@ -135,23 +135,22 @@ impl Error {
 }
 
 /// The engine value the C enum value `raw` stands for in `table` (pairs of C value and
-/// engine value), or OXVDB_STATUS_INVALID_ENUM saying that the argument `what` is not a
-/// `ty` and which values are.
+/// engine value), or OXVDB_STATUS_INVALID_ENUM: "`what` `raw` is not `expected`"
+/// (`expected` names the C enum and its values).
 pub(crate) fn enum_arg<E: Copy>(
     raw: u32,
     table: &[(u32, E)],
     what: &str,
-    ty: &str,
+    expected: &str,
 ) -> Result<E, Error> {
     table
         .iter()
         .find(|(c, _)| *c == raw)
         .map(|(_, e)| *e)
         .ok_or_else(|| {
-            let values: Vec<String> = table.iter().map(|(c, _)| c.to_string()).collect();
             Error::new(
                 OXVDB_STATUS_INVALID_ENUM,
-                format!("{what} {raw} is not an {ty} ({})", values.join(", ")),
+                format!("{what} {raw} is not {expected}"),
             )
         })
 }

@@ -7,9 +7,10 @@ use crate::io::{Compression, FileWriter, GridRef, ValueType, WriteOptions};
 use crate::tree::{Grid, MetaMap};
 
 use super::boundary::{Out, boundary, utf8};
+use super::error::enum_arg;
 use super::error::{
-    Error, OXVDB_STATUS_INVALID_ARGUMENT, OXVDB_STATUS_INVALID_ENUM, OXVDB_STATUS_NOT_FOUND,
-    OXVDB_STATUS_OUT_OF_RANGE, OXVDB_STATUS_TYPE_MISMATCH, oxvdb_status,
+    Error, OXVDB_STATUS_INVALID_ARGUMENT, OXVDB_STATUS_NOT_FOUND, OXVDB_STATUS_OUT_OF_RANGE,
+    OXVDB_STATUS_TYPE_MISMATCH, oxvdb_status,
 };
 use super::file::oxvdb_file;
 use super::grid::GridBody;
@@ -34,20 +35,16 @@ pub enum oxvdb_compression {
 
 fn compression(raw: u32) -> Result<Compression, Error> {
     use oxvdb_compression::*;
-    [
-        (OXVDB_COMPRESSION_NONE, Compression::None),
-        (OXVDB_COMPRESSION_ZIP, Compression::Zip),
-        (OXVDB_COMPRESSION_BLOSC, Compression::Blosc),
-    ]
-    .into_iter()
-    .find(|(c, _)| *c as u32 == raw)
-    .map(|(_, c)| c)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("compression {raw} is not an oxvdb_compression (0, 1 or 2)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_COMPRESSION_NONE as u32, Compression::None),
+            (OXVDB_COMPRESSION_ZIP as u32, Compression::Zip),
+            (OXVDB_COMPRESSION_BLOSC as u32, Compression::Blosc),
+        ],
+        "compression",
+        "an oxvdb_compression (0, 1 or 2)",
+    )
 }
 
 /// A file writer: a list of grids and the file's metadata.

@@ -6,9 +6,8 @@ use std::mem::MaybeUninit;
 use crate::tree::{BoxedBlocks, Leaf3, ValueFilter, ValueItem, ValueIter};
 
 use super::boundary::{Out, boundary, slice_out};
-use super::error::{
-    Error, OXVDB_STATUS_INVALID_ENUM, OXVDB_STATUS_OK, OXVDB_STATUS_STALE, oxvdb_status,
-};
+use super::error::enum_arg;
+use super::error::{Error, OXVDB_STATUS_OK, OXVDB_STATUS_STALE, oxvdb_status};
 use super::grid::GridBody;
 use super::handle::{Kind, Link, body_mut, body_ref, free, live_body_mut, new_handle};
 use super::types::{CValue, for_each_value_type, oxvdb_coord, oxvdb_vec3f};
@@ -28,20 +27,16 @@ pub enum oxvdb_value_filter {
 
 fn value_filter(raw: u32) -> Result<ValueFilter, Error> {
     use oxvdb_value_filter::*;
-    [
-        (OXVDB_VALUE_FILTER_ON, ValueFilter::On),
-        (OXVDB_VALUE_FILTER_OFF, ValueFilter::Off),
-        (OXVDB_VALUE_FILTER_ALL, ValueFilter::All),
-    ]
-    .into_iter()
-    .find(|(c, _)| *c as u32 == raw)
-    .map(|(_, f)| f)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("filter {raw} is not an oxvdb_value_filter (0, 1 or 2)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_VALUE_FILTER_ON as u32, ValueFilter::On),
+            (OXVDB_VALUE_FILTER_OFF as u32, ValueFilter::Off),
+            (OXVDB_VALUE_FILTER_ALL as u32, ValueFilter::All),
+        ],
+        "filter",
+        "an oxvdb_value_filter (0, 1 or 2)",
+    )
 }
 
 /// The engine iterator a C value iterator holds: over the standard tree, its node walk

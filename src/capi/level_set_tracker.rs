@@ -128,7 +128,7 @@ fn tracker_options(o: Option<&oxvdb_tracker_options>) -> Result<TrackerOptions, 
             (OXVDB_BIAS_HJWENO5 as u32, BiasedScheme::HjWeno5),
         ],
         "spatial scheme",
-        "oxvdb_biased_scheme",
+        "an oxvdb_biased_scheme (0 to 4)",
     )?;
     let temporal = enum_arg(
         o.temporal_scheme,
@@ -138,7 +138,7 @@ fn tracker_options(o: Option<&oxvdb_tracker_options>) -> Result<TrackerOptions, 
             (OXVDB_TVD_RK3 as u32, TemporalScheme::Rk3),
         ],
         "temporal scheme",
-        "oxvdb_temporal_scheme",
+        "an oxvdb_temporal_scheme (0, 1 or 2)",
     )?;
     let trim = enum_arg(
         o.trim,
@@ -149,7 +149,7 @@ fn tracker_options(o: Option<&oxvdb_tracker_options>) -> Result<TrackerOptions, 
             (OXVDB_TRIM_ALL as u32, TrimMode::All),
         ],
         "trim",
-        "oxvdb_trim_mode",
+        "an oxvdb_trim_mode (0 to 3)",
     )?;
     if o.iterations > MAX_ITERATIONS {
         return Err(Error::new(

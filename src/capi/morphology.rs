@@ -4,7 +4,8 @@
 use crate::tools::{NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values};
 
 use super::boundary::boundary;
-use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
+use super::error::enum_arg;
+use super::error::{Error, oxvdb_status};
 use super::handle::body_mut;
 use super::types::for_each_value_type;
 
@@ -39,41 +40,33 @@ pub enum oxvdb_tile_policy {
 
 fn neighbors(raw: u32) -> Result<NearestNeighbors, Error> {
     use oxvdb_neighbors::*;
-    [
-        (OXVDB_NEIGHBORS_FACE, NearestNeighbors::Face),
-        (OXVDB_NEIGHBORS_FACE_EDGE, NearestNeighbors::FaceEdge),
-        (
-            OXVDB_NEIGHBORS_FACE_EDGE_VERTEX,
-            NearestNeighbors::FaceEdgeVertex,
-        ),
-    ]
-    .into_iter()
-    .find(|(c, _)| *c as u32 == raw)
-    .map(|(_, n)| n)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("neighbors {raw} is not an oxvdb_neighbors (6, 18 or 26)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_NEIGHBORS_FACE as u32, NearestNeighbors::Face),
+            (OXVDB_NEIGHBORS_FACE_EDGE as u32, NearestNeighbors::FaceEdge),
+            (
+                OXVDB_NEIGHBORS_FACE_EDGE_VERTEX as u32,
+                NearestNeighbors::FaceEdgeVertex,
+            ),
+        ],
+        "neighbors",
+        "an oxvdb_neighbors (6, 18 or 26)",
+    )
 }
 
 fn tile_policy(raw: u32) -> Result<TilePolicy, Error> {
     use oxvdb_tile_policy::*;
-    [
-        (OXVDB_TILE_POLICY_IGNORE, TilePolicy::IgnoreTiles),
-        (OXVDB_TILE_POLICY_EXPAND, TilePolicy::ExpandTiles),
-        (OXVDB_TILE_POLICY_PRESERVE, TilePolicy::PreserveTiles),
-    ]
-    .into_iter()
-    .find(|(c, _)| *c as u32 == raw)
-    .map(|(_, p)| p)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("tile policy {raw} is not an oxvdb_tile_policy (0, 1 or 2)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_TILE_POLICY_IGNORE as u32, TilePolicy::IgnoreTiles),
+            (OXVDB_TILE_POLICY_EXPAND as u32, TilePolicy::ExpandTiles),
+            (OXVDB_TILE_POLICY_PRESERVE as u32, TilePolicy::PreserveTiles),
+        ],
+        "tile policy",
+        "an oxvdb_tile_policy (0, 1 or 2)",
+    )
 }
 
 macro_rules! morphology_api {

@@ -17,9 +17,9 @@ use crate::tools::ray::{Crossing, LevelSetRayIntersector, RayError, RayHit, Volu
 use crate::tree::{Grid, Value};
 
 use super::boundary::{Out, boundary, slice, slice_out};
+use super::error::enum_arg;
 use super::error::{
-    Error, OXVDB_STATUS_BUFFER_TOO_SMALL, OXVDB_STATUS_INVALID_ARGUMENT, OXVDB_STATUS_INVALID_ENUM,
-    oxvdb_status,
+    Error, OXVDB_STATUS_BUFFER_TOO_SMALL, OXVDB_STATUS_INVALID_ARGUMENT, oxvdb_status,
 };
 use super::handle::body_ref;
 use super::types::for_each_value_type;
@@ -79,32 +79,28 @@ impl From<RayError> for Error {
 
 fn ray_space(raw: u32) -> Result<oxvdb_ray_space, Error> {
     use oxvdb_ray_space::*;
-    [OXVDB_RAY_WORLD, OXVDB_RAY_INDEX]
-        .into_iter()
-        .find(|s| *s as u32 == raw)
-        .ok_or_else(|| {
-            Error::new(
-                OXVDB_STATUS_INVALID_ENUM,
-                format!("space {raw} is not an oxvdb_ray_space (0 or 1)"),
-            )
-        })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_RAY_WORLD as u32, OXVDB_RAY_WORLD),
+            (OXVDB_RAY_INDEX as u32, OXVDB_RAY_INDEX),
+        ],
+        "space",
+        "an oxvdb_ray_space (0 or 1)",
+    )
 }
 
 fn crossing(raw: u32) -> Result<Crossing, Error> {
     use oxvdb_crossing::*;
-    [
-        (OXVDB_CROSSING_NEAREST, Crossing::Nearest),
-        (OXVDB_CROSSING_FARTHEST, Crossing::Farthest),
-    ]
-    .into_iter()
-    .find(|(c, _)| *c as u32 == raw)
-    .map(|(_, k)| k)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("crossing {raw} is not an oxvdb_crossing (0 or 1)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_CROSSING_NEAREST as u32, Crossing::Nearest),
+            (OXVDB_CROSSING_FARTHEST as u32, Crossing::Farthest),
+        ],
+        "crossing",
+        "an oxvdb_crossing (0 or 1)",
+    )
 }
 
 /// Checked options.
@@ -539,6 +535,7 @@ for_each_value_type!(volume_ray_api);
 
 #[cfg(test)]
 mod tests {
+    use crate::capi::error::OXVDB_STATUS_INVALID_ENUM;
     use std::ffi::CStr;
     use std::ptr;
 

@@ -8,7 +8,8 @@ use glam::DVec3;
 use crate::tools::sampler::{self, SamplerKind, Space};
 
 use super::boundary::{Out, boundary, slice, slice_out};
-use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
+use super::error::enum_arg;
+use super::error::{Error, oxvdb_status};
 use super::grid::{oxvdb_grid_f32, oxvdb_grid_f64, oxvdb_grid_vec3f};
 use super::handle::body_ref;
 use super::types::{CValue, oxvdb_vec3d, oxvdb_vec3f};
@@ -38,37 +39,29 @@ pub enum oxvdb_space {
 
 fn sampler_kind(raw: u32) -> Result<SamplerKind, Error> {
     use oxvdb_sampler::*;
-    [
-        (OXVDB_SAMPLER_POINT, SamplerKind::Point),
-        (OXVDB_SAMPLER_BOX, SamplerKind::Box),
-        (OXVDB_SAMPLER_QUADRATIC, SamplerKind::Quadratic),
-    ]
-    .into_iter()
-    .find(|(c, _)| *c as u32 == raw)
-    .map(|(_, k)| k)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("sampler {raw} is not an oxvdb_sampler (0, 1 or 2)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_SAMPLER_POINT as u32, SamplerKind::Point),
+            (OXVDB_SAMPLER_BOX as u32, SamplerKind::Box),
+            (OXVDB_SAMPLER_QUADRATIC as u32, SamplerKind::Quadratic),
+        ],
+        "sampler",
+        "an oxvdb_sampler (0, 1 or 2)",
+    )
 }
 
 fn space(raw: u32) -> Result<Space, Error> {
     use oxvdb_space::*;
-    [
-        (OXVDB_SPACE_INDEX, Space::Index),
-        (OXVDB_SPACE_WORLD, Space::World),
-    ]
-    .into_iter()
-    .find(|(c, _)| *c as u32 == raw)
-    .map(|(_, s)| s)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("space {raw} is not an oxvdb_space (0 or 1)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_SPACE_INDEX as u32, Space::Index),
+            (OXVDB_SPACE_WORLD as u32, Space::World),
+        ],
+        "space",
+        "an oxvdb_space (0 or 1)",
+    )
 }
 
 macro_rules! sampler_api {
@@ -136,6 +129,7 @@ sampler_api!(vec3f, glam::Vec3, oxvdb_vec3f);
 
 #[cfg(test)]
 mod tests {
+    use crate::capi::error::OXVDB_STATUS_INVALID_ENUM;
     use std::ptr;
 
     use super::super::error::{

@@ -7,7 +7,8 @@ use crate::tools::{topology_difference, topology_intersection, topology_union};
 use crate::tree::{Tree543, Value, ValueMask};
 
 use super::boundary::boundary;
-use super::error::{Error, OXVDB_STATUS_INVALID_ENUM, oxvdb_status};
+use super::error::enum_arg;
+use super::error::{Error, oxvdb_status};
 use super::grid::*;
 use super::handle::{Kind, MutGuard, body_mut, body_ref};
 
@@ -56,19 +57,19 @@ pub enum oxvdb_topology_op {
 
 fn topology_op(raw: u32) -> Result<oxvdb_topology_op, Error> {
     use oxvdb_topology_op::*;
-    [
-        OXVDB_TOPOLOGY_UNION,
-        OXVDB_TOPOLOGY_INTERSECTION,
-        OXVDB_TOPOLOGY_DIFFERENCE,
-    ]
-    .into_iter()
-    .find(|c| *c as u32 == raw)
-    .ok_or_else(|| {
-        Error::new(
-            OXVDB_STATUS_INVALID_ENUM,
-            format!("op {raw} is not an oxvdb_topology_op (0 union, 1 intersection, 2 difference)"),
-        )
-    })
+    enum_arg(
+        raw,
+        &[
+            (OXVDB_TOPOLOGY_UNION as u32, OXVDB_TOPOLOGY_UNION),
+            (
+                OXVDB_TOPOLOGY_INTERSECTION as u32,
+                OXVDB_TOPOLOGY_INTERSECTION,
+            ),
+            (OXVDB_TOPOLOGY_DIFFERENCE as u32, OXVDB_TOPOLOGY_DIFFERENCE),
+        ],
+        "op",
+        "an oxvdb_topology_op (0 union, 1 intersection, 2 difference)",
+    )
 }
 
 /// The topology of `tree` as a mask tree (its children, active tiles and active voxels).
