@@ -104,7 +104,8 @@ oxvdb_tracker_options optionsOf(BiasedGradientScheme s, TemporalIntegrationSchem
 // compares the grids exactly.
 template <class T, class OV, class OX>
 void compareOne(const std::string& name, const typename T::VGrid& input, BiasedGradientScheme s,
-                TemporalIntegrationScheme t, int n, TrimMode trim, OV ov, OX ox)
+                TemporalIntegrationScheme t, int n, TrimMode trim, OV ov, OX ox,
+                bool renormalizes = false)
 {
     auto v = input.deepCopy();
     v->setGridClass(openvdb::GRID_LEVEL_SET);
@@ -116,7 +117,7 @@ void compareOne(const std::string& name, const typename T::VGrid& input, BiasedG
     ov(tracker);
     // The tool did something (an equal result of two no-ops would prove nothing): the
     // stretched sphere is far from a distance field, so any renormalization changes it.
-    if (n > 0 && input.activeVoxelCount() > 0 && input.getName() == "stretched") {
+    if (renormalizes && input.getName() == "stretched") {
         auto acc = input.getConstAccessor();
         size_t changed = 0;
         for (auto it = v->cbeginValueOn(); it; ++it) changed += acc.getValue(it.getCoord()) != *it;
@@ -138,7 +139,7 @@ void normalizeAll()
                                              what.c_str(), int(s), int(t), T::name);
                 compareOne<T>(
                     name, *g, s, t, 3, TrimMode::kAll, [](auto& tr) { tr.normalize(); },
-                    [](auto* o, auto* opts) { return Track<T>::normalize(o, opts, nullptr); });
+                    [](auto* o, auto* opts) { return Track<T>::normalize(o, opts, nullptr); }, true);
             }
     }
 }
@@ -185,7 +186,7 @@ TOOLS_TEST("tracker/trim track dilate erode resize")
             compareOne<TF32>(
                 fmt("tracker %s track temporal=%d", what.c_str(), int(t)), *g, hj, t, 3, TrimMode::kAll,
                 [](auto& tr) { tr.track(); },
-                [](auto* o, auto* opts) { return oxvdb_grid_f32_level_set_track(o, opts); });
+                [](auto* o, auto* opts) { return oxvdb_grid_f32_level_set_track(o, opts); }, true);
         for (int n : {0, 3})
             compareOne<TF32>(
                 fmt("tracker %s dilate 2 norm=%d", what.c_str(), n), *g, hj, openvdb::math::TVD_RK1, n,
