@@ -15,6 +15,7 @@
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/RayIntersector.h>
@@ -85,6 +86,8 @@ double oxbn_csg_union(const BnPool*, Bn* a, Bn* b);  // frees b
 void oxbn_dilate(const BnPool*, Bn*, uint32_t iterations);
 BnVec* oxbn_gradient(const BnPool*, const Bn*);
 Bn* oxbn_mean_curvature(const BnPool*, const Bn*);
+void oxbn_level_set_normalize(const BnPool*, Bn*);
+void oxbn_level_set_track(const BnPool*, Bn*);
 void oxbn_vec_free(BnVec*);
 double oxbn_sum_active(const Bn*);
 double oxbn_negative_count(const Bn*);
@@ -1604,7 +1607,8 @@ int main(int argc, char** argv) {
     {
         const std::vector<std::string> tool_names = {
             "ls_sphere_create", "ls_signed_flood_fill", "ls_csg_union", "ls_dilate_26nn_x1",
-            "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature"};
+            "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature", "ls_normalize",
+            "ls_track"};
         bool any_tool = false;
         for (auto& n : tool_names) any_tool |= n.find(g_only) != std::string::npos;
         if (any_tool) {
@@ -1702,6 +1706,20 @@ int main(int argc, char** argv) {
                              g = meanCurvature(*ls);
                              return 0.0;
                          }, ov_reset, ov_verify_sum};
+            // The level-set tracker in its default state (HJWENO5, TVD-RK1, 3 steps):
+            // renormalization alone, and one tracking step (dilate, renormalize, trim).
+            Side ov_norm{[&]() { g = ls->deepCopy(); },
+                         [&]() {
+                             LevelSetTracker<FloatGrid>(*g).normalize();
+                             return 0.0;
+                         },
+                         ov_reset, ov_verify_sum};
+            Side ov_track{[&]() { g = ls->deepCopy(); },
+                          [&]() {
+                              LevelSetTracker<FloatGrid>(*g).track();
+                              return 0.0;
+                          },
+                          ov_reset, ov_verify_sum};
             // The same tools compiled here (openvdb_local.cpp), on the same inputs.
             const openvdb::Vec3f c0(0.f);
             Side ovl_sphere{{}, [&]() {
@@ -1736,6 +1754,18 @@ int main(int argc, char** argv) {
                               ovl_mean_curvature(&g, ls.get());
                               return 0.0;
                           }, ov_reset, ov_verify_sum};
+            Side ovl_norm{ov_norm.setup,
+                          [&]() {
+                              ovl_level_set_normalize(g.get());
+                              return 0.0;
+                          },
+                          ov_reset, ov_verify_sum};
+            Side ovl_track{ov_track.setup,
+                           [&]() {
+                               ovl_level_set_track(g.get());
+                               return 0.0;
+                           },
+                           ov_reset, ov_verify_sum};
             // Tolerances: creation, flood fill, dilation and the union copy or compute
             // values exactly as OpenVDB does (exact Bits checksums); the operators are the
             // same float stencils, whose expressions may round differently.
@@ -1833,6 +1863,22 @@ int main(int argc, char** argv) {
                                 x = oxbn_mean_curvature(p, xs);
                                 return 0.0;
                             }, nx_reset, nx_verify_sum};
+            }, ops);
+            native_rows("ls_normalize", ov_norm, ovl_norm, [&](const BnPool* p) {
+                return Side{[&]() { x = oxbn_clone(xs); },
+                            [&, p]() {
+                                oxbn_level_set_normalize(p, x);
+                                return 0.0;
+                            },
+                            nx_reset, nx_verify_sum};
+            }, ops);
+            native_rows("ls_track", ov_track, ovl_track, [&](const BnPool* p) {
+                return Side{[&]() { x = oxbn_clone(xs); },
+                            [&, p]() {
+                                oxbn_level_set_track(p, x);
+                                return 0.0;
+                            },
+                            nx_reset, nx_verify_sum};
             }, ops);
             oxbn_free(xs);
             oxbn_free(xs_b);
@@ -1959,6 +2005,20 @@ int main(int argc, char** argv) {
                     CK(oxvdb_grid_f32_mean_curvature(cs, &c));
                     return 0.0;
                 }, cx_reset, cx_verify_sum}, ops);
+            pc("ls_normalize", ov_norm, ovl_norm,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_level_set_normalize(c, nullptr, nullptr));
+                    return 0.0;
+                },
+                cx_reset, cx_verify_sum}, ops);
+            pc("ls_track", ov_track, ovl_track,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_level_set_track(c, nullptr));
+                    return 0.0;
+                },
+                cx_reset, cx_verify_sum}, ops);
             g_settle = false;
             oxvdb_grid_f32_free(cs);
             oxvdb_grid_f32_free(cs_b);

@@ -11,6 +11,7 @@
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/SignedFloodFill.h>
 
@@ -31,5 +32,13 @@ void ovl_dilate(FloatTree* tree, int iterations) {
 void ovl_gradient(Vec3SGrid::Ptr* out, const FloatGrid* grid) { *out = tools::gradient(*grid); }
 void ovl_mean_curvature(FloatGrid::Ptr* out, const FloatGrid* grid) {
     *out = tools::meanCurvature(*grid);
+}
+void ovl_level_set_normalize(FloatGrid* grid) {
+    tools::LevelSetTracker<FloatGrid> tracker(*grid);
+    tracker.normalize();
+}
+void ovl_level_set_track(FloatGrid* grid) {
+    tools::LevelSetTracker<FloatGrid> tracker(*grid);
+    tracker.track();
 }
 }

@@ -30,6 +30,10 @@ void ovl_dilate(openvdb::FloatTree* tree, int iterations);
 void ovl_gradient(openvdb::Vec3SGrid::Ptr* out, const openvdb::FloatGrid* grid);
 /// tools::meanCurvature(grid).
 void ovl_mean_curvature(openvdb::FloatGrid::Ptr* out, const openvdb::FloatGrid* grid);
+/// LevelSetTracker(grid).normalize() in its default state (HJWENO5, TVD-RK1, 3 steps).
+void ovl_level_set_normalize(openvdb::FloatGrid* grid);
+/// LevelSetTracker(grid).track() in its default state.
+void ovl_level_set_track(openvdb::FloatGrid* grid);
 /// tools::rayTrace(grid, shader, camera): one sample per pixel, threaded (openvdb_local_ray.cpp).
 void ovl_ray_trace(const openvdb::FloatGrid* grid, const openvdb::tools::BaseShader* shader,
                    openvdb::tools::BaseCamera* camera);

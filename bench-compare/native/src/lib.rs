@@ -10,7 +10,7 @@ use oxvdb::prelude::*;
 use oxvdb::tools::ray::{LevelSetRayIntersector, VolumeRayIntersector};
 use oxvdb::tools::render::{Camera, DiffuseShader, Film, PixelSamples, Rgba, render_level_set};
 use oxvdb::tools::{
-    NearestNeighbors, TilePolicy, csg_union, dilate_active_values, level_set_sphere,
+    LevelSetTracker, NearestNeighbors, TilePolicy, TrackerOptions, csg_union, dilate_active_values, level_set_sphere,
     narrow_band_sphere, operators, signed_flood_fill,
 };
 use rayon::prelude::*;
@@ -211,7 +211,7 @@ pub unsafe extern "C" fn oxbn_laplacian(t: *const Bn) -> f64 {
 /// A deep copy (free with oxbn_free).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_clone(t: *const Bn) -> *mut Bn {
-    boxed(unsafe { &*t }.0.tree.clone())
+    Box::into_raw(Box::new(Bn(unsafe { &*t }.0.clone())))
 }
 /// Deactivates the voxels at `p` through a write accessor, then prunes (tolerance 0);
 /// returns the active voxel count left.
@@ -430,6 +430,26 @@ pub unsafe extern "C" fn oxbn_dilate(p: *const BnPool, t: *mut Bn, iterations: u
             NearestNeighbors::FaceEdgeVertex,
             TilePolicy::IgnoreTiles,
         )
+    });
+}
+/// `LevelSetTracker::normalize` of `t` in OpenVDB's default state.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_level_set_normalize(p: *const BnPool, t: *mut Bn) {
+    let grid = &mut unsafe { &mut *t }.0;
+    pool(p).install(|| {
+        LevelSetTracker::new(grid, TrackerOptions::default())
+            .expect("a level set")
+            .normalize()
+    });
+}
+/// `LevelSetTracker::track` of `t` in OpenVDB's default state.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_level_set_track(p: *const BnPool, t: *mut Bn) {
+    let grid = &mut unsafe { &mut *t }.0;
+    pool(p).install(|| {
+        LevelSetTracker::new(grid, TrackerOptions::default())
+            .expect("a level set")
+            .track()
     });
 }
 /// `tools::operators::gradient` of `t` (free with oxbn_vec_free).
