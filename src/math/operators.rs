@@ -232,6 +232,78 @@ pub fn mean_curvature<T: Real, N: Neighbours<T>>(n: &N, map: &Map) -> T {
     T::from_f64(alpha / (2.0 * beta * beta * beta))
 }
 
+/// The length of a vector as OpenVDB's `Vec3<T>::length`: the squared length summed in
+/// the value type, its square root taken in double and rounded back.
+#[inline(always)]
+pub fn length<T: Real>(v: [T; 3]) -> T {
+    T::from_f64((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).to_f64().sqrt())
+}
+
+/// The mean curvature `(k1 + k2) / 2` and the Gaussian curvature `k1 k2` of the level sets
+/// through the centre, in world units (`inv_dx` = 1 / voxel size), as OpenVDB's
+/// `math::CurvatureStencil::curvatures` computes them (the stencil of
+/// `tools::LevelSetMeasure`); both 0 where the index-space |grad|^2 is at most 1e-15.
+///
+/// Not [`mean_curvature`]'s arithmetic (OpenVDB's `math::MeanCurvature`, which
+/// `tools::meanCurvature` uses): here only the differences of the values are taken in the
+/// value type, in the stencil's own order (`(p - 2c) + m`; `((pp - pm) + mm) - mp`), and
+/// everything after them in double, the tolerance always double's; the results round to
+/// the value type.
+#[inline]
+pub fn curvatures<T: Real, N: Neighbours<T>>(n: &N, inv_dx: f64) -> (T, T) {
+    let d = central(n);
+    let [dx, dy, dz] = d.map(|v| 0.5 * v.to_f64());
+    let (dx2, dy2, dz2) = (dx * dx, dy * dy, dz * dz);
+    let norm2 = dx2 + dy2 + dz2;
+    let zero = T::from_f64(0.0);
+    if norm2 <= f64::TOLERANCE {
+        return (zero, zero);
+    }
+    let c = n.at(0, 0, 0);
+    let two = T::from_f64(2.0);
+    let pure = |p: T, m: T| (p - two * c + m).to_f64();
+    let cross = |pp: T, pm: T, mm: T, mp: T| 0.25 * (pp - pm + mm - mp).to_f64();
+    let dxx = pure(n.at(1, 0, 0), n.at(-1, 0, 0));
+    let dyy = pure(n.at(0, 1, 0), n.at(0, -1, 0));
+    let dzz = pure(n.at(0, 0, 1), n.at(0, 0, -1));
+    let dxy = cross(
+        n.at(1, 1, 0),
+        n.at(1, -1, 0),
+        n.at(-1, -1, 0),
+        n.at(-1, 1, 0),
+    );
+    let dxz = cross(
+        n.at(1, 0, 1),
+        n.at(1, 0, -1),
+        n.at(-1, 0, -1),
+        n.at(-1, 0, 1),
+    );
+    let dyz = cross(
+        n.at(0, 1, 1),
+        n.at(0, 1, -1),
+        n.at(0, -1, -1),
+        n.at(0, -1, 1),
+    );
+    let alpha_m = dx2 * (dyy + dzz) + dy2 * (dxx + dzz) + dz2 * (dxx + dyy)
+        - 2.0 * (dx * (dy * dxy + dz * dxz) + dy * dz * dyz);
+    let alpha_g = dx2 * (dyy * dzz - dyz * dyz)
+        + dy2 * (dxx * dzz - dxz * dxz)
+        + dz2 * (dxx * dyy - dxy * dxy)
+        + 2.0
+            * (dy * dz * (dxy * dxz - dyz * dxx)
+                + dx * dz * (dxy * dyz - dxz * dyy)
+                + dx * dy * (dxz * dyz - dxy * dzz));
+    let norm = norm2.sqrt();
+    // The stencil's scales, held in the value type: 1 / (2 dx) and 1 / dx^2.
+    let inv_2dx = T::from_f64(0.5 * inv_dx).to_f64();
+    let inv_dx2 = T::from_f64(4.0 * inv_2dx * inv_2dx).to_f64();
+    let norm_sq = norm * norm;
+    (
+        T::from_f64(alpha_m * inv_2dx / (norm_sq * norm)),
+        T::from_f64(alpha_g * inv_dx2 / (norm_sq * norm_sq)),
+    )
+}
+
 /// The world-space divergence of a vector field by second-order central differences.
 #[inline]
 pub fn divergence<N: Neighbours<Vec3>>(n: &N, map: &Map) -> f32 {
@@ -400,6 +472,25 @@ mod tests {
         // (k1 + k2) / 2 of a sphere of radius r is 1 / r.
         assert!((u - 1.0 / r).abs() < 1e-3 / r, "{u} vs {}", 1.0 / r);
         assert!((u - s).abs() < 1e-12 && (u - a).abs() < 1e-12);
+    }
+
+    #[test]
+    fn curvatures_of_a_sphere_and_a_flat_field() {
+        let f = Field(
+            |x: f64, y: f64, z: f64| (x * x + y * y + z * z).sqrt() - 20.0,
+            [12, -9, 13],
+        );
+        let r = (12.0f64 * 12.0 + 81.0 + 169.0).sqrt();
+        let (mean, gauss) = curvatures(&f, 1.0);
+        assert!((mean - 1.0 / r).abs() < 1e-3 / r, "{mean} vs {}", 1.0 / r);
+        assert!((gauss - 1.0 / (r * r)).abs() < 2e-3 / (r * r), "{gauss}");
+        // The same field over voxels of 1/2: the index-space radius is twice the world's.
+        let (m2, g2) = curvatures(&f, 2.0);
+        assert!((m2 - 2.0 * mean).abs() < 1e-12 && (g2 - 4.0 * gauss).abs() < 1e-12);
+        // |grad|^2 <= 1e-15 in index space: no curvature.
+        let flat = Field(|_: f64, _: f64, _: f64| 3.0f32, [0, 0, 0]);
+        assert_eq!(curvatures(&flat, 1.0), (0.0, 0.0));
+        assert_eq!(length([3.0f32, 4.0, 12.0]), 13.0);
     }
 
     #[test]

@@ -5,6 +5,7 @@ mod csg;
 mod flood_fill;
 mod level_set;
 mod level_set_check;
+mod level_set_measure;
 mod morphology;
 mod prune;
 mod statistics;
@@ -32,6 +33,10 @@ pub use level_set::{
     narrow_band_sphere,
 };
 pub use level_set_check::{LEVEL_SET_HALF_WIDTH, LevelSetIssue, check_level_set};
+pub use level_set_measure::{
+    LevelSetMeasure, LevelSetMeasureError, LevelSetMeasures, level_set_area,
+    level_set_euler_characteristic, level_set_genus, level_set_volume,
+};
 pub use morphology::{
     MorphNode, NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values,
 };

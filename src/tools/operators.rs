@@ -30,14 +30,15 @@ use crate::tree::{
 const DIM: usize = <Leaf3<f32> as Node>::DIM as usize;
 
 /// A leaf's values with a halo of `r` voxels on every side, x-major (z fastest).
-struct Halo<T> {
+pub(crate) struct Halo<T> {
     r: usize,
     p: usize,
     buf: Vec<T>,
 }
 
 impl<T: Value> Halo<T> {
-    fn new(r: usize) -> Self {
+    /// An unloaded halo of `r` voxels (at most a leaf's side).
+    pub(crate) fn new(r: usize) -> Self {
         assert!(r <= DIM, "a halo wider than a leaf");
         let p = DIM + 2 * r;
         Halo {
@@ -57,7 +58,7 @@ impl<T: Value> Halo<T> {
     /// Loads the leaf at `origin` and its halo: for each of the 27 leaf-sized blocks
     /// around it, the values of the block's leaf, or the tile or background value that
     /// covers the whole block when there is no leaf.
-    fn load(&mut self, acc: &mut ReadAccessor<'_, Upper<T>>, origin: Coord) {
+    pub(crate) fn load(&mut self, acc: &mut ReadAccessor<'_, Upper<T>>, origin: Coord) {
         let (r, d) = (self.r as i32, DIM as i32);
         let ranges = [(-r, 0), (0, d), (d, d + r)];
         for (bx, &(x0, x1)) in ranges.iter().enumerate() {
@@ -114,10 +115,21 @@ impl<T: Value> Halo<T> {
             }
         }
     }
+
+    /// The neighbours of the voxel at buffer offset `offset` of the loaded leaf.
+    #[inline(always)]
+    pub(crate) fn at(&self, offset: usize) -> At<'_, T> {
+        let (x, y, z) = (offset / (DIM * DIM), (offset / DIM) % DIM, offset % DIM);
+        At {
+            buf: &self.buf,
+            base: self.idx(x as i32, y as i32, z as i32),
+            p: self.p,
+        }
+    }
 }
 
 /// The neighbours of one voxel in a loaded [`Halo`].
-struct At<'a, T> {
+pub(crate) struct At<'a, T> {
     buf: &'a [T],
     base: usize,
     p: usize,
@@ -199,17 +211,7 @@ fn apply<S: Value, T: Value>(
                 }
                 halo.load(acc, leaf.origin());
                 for i in BitIter::new(words.len(), |w| words[w]) {
-                    let (x, y, z) = (
-                        (i / (DIM * DIM)) as i32,
-                        ((i / DIM) % DIM) as i32,
-                        (i % DIM) as i32,
-                    );
-                    let at = At {
-                        buf: &halo.buf,
-                        base: halo.idx(x, y, z),
-                        p: halo.p,
-                    };
-                    leaf.set_value_at(i, op(&at));
+                    leaf.set_value_at(i, op(&halo.at(i)));
                 }
                 words.iter().all(|&w| w == !0) && is_uniform(leaf)
             },
@@ -300,7 +302,7 @@ pub fn curl(grid: &Grid<Vec3>) -> Grid<Vec3> {
 /// OpenVDB's `Vec3s::length`: the squared length in float, its root in double.
 #[inline(always)]
 fn length(v: Vec3) -> f32 {
-    ((v.x * v.x + v.y * v.y + v.z * v.z) as f64).sqrt() as f32
+    operators::length(v.to_array())
 }
 
 /// The length of every active vector (OpenVDB's `tools::magnitude`): active tiles stay

@@ -105,6 +105,14 @@ impl<C: Node> RootNode<C> {
         self.table.len()
     }
 
+    /// True if the table holds nothing but inactive tiles of the background (OpenVDB's
+    /// `RootNode::empty`): every coordinate reads the background, inactive.
+    pub fn is_empty(&self) -> bool {
+        self.table.values().all(|slot| {
+            matches!(slot, RootSlot::Tile { value, active: false } if *value == self.background)
+        })
+    }
+
     /// The table entries in ascending key order (OpenVDB's map order).
     pub fn entries(&self) -> Vec<(Coord, &RootSlot<C>)> {
         let mut v: Vec<_> = self.table.iter().map(|(k, s)| (*k, s)).collect();

@@ -159,6 +159,12 @@ impl<C: Node> Tree<C> {
         counts
     }
 
+    /// True if the tree holds no node and no tile but inactive background root tiles
+    /// (OpenVDB's `Tree::empty`).
+    pub fn is_empty(&self) -> bool {
+        self.root.is_empty()
+    }
+
     /// Number of leaf nodes.
     pub fn leaf_count(&self) -> u64 {
         self.leaves().count() as u64
