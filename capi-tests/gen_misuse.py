@@ -48,7 +48,7 @@ VALUES = {
     ("int64_t", "tolerance"): "0",
     ("bool", "value"): "true", ("bool", "background"): "false", ("bool", "active"): "true",
     ("bool", "tolerance"): "false", ("bool", "enabled"): "true",
-    ("bool", "half_float"): "false",
+    ("bool", "half_float"): "false", ("bool", "world_space"): "true",
     ("oxvdb_vec3f", "value"): "V3F(0.5f)", ("oxvdb_vec3f", "background"): "V3F(1.0f)",
     ("oxvdb_vec3f", "tolerance"): "V3F(0.0f)", ("oxvdb_vec3f", "center"): "V3F(0.0f)",
     ("oxvdb_vec3d", "value"): "V3D(1.0)", ("oxvdb_vec3d", "min"): "V3D(0.0)",
@@ -84,8 +84,8 @@ INPUTS = {"oxvdb_coord": "IN_ZERO", "oxvdb_vec3d": "IN_ZERO", "oxvdb_mat34": "IN
 # Output pointed-to types (written by the call; buffers of 16 KiB each).
 OUTPUTS = {"bool", "size_t", "uint32_t", "uint64_t", "int32_t", "int64_t", "float",
            "double", "char", "oxvdb_coord", "oxvdb_vec3f", "oxvdb_vec3d", "oxvdb_bbox",
-           "oxvdb_mat34", "oxvdb_stats", "oxvdb_level_set_issue", "uint8_t", "double[2]",
-           "double[3]"} | \
+           "oxvdb_mat34", "oxvdb_stats", "oxvdb_level_set_issue", "oxvdb_level_set_measures",
+           "uint8_t", "double[2]", "double[3]"} | \
           {f"oxvdb_leaf_{t}" for t in TYPES} | {f"oxvdb_value_item_{t}" for t in TYPES}
 
 # Output pointers that may be NULL (documented in the function's comment: "unless NULL"):
@@ -105,8 +105,8 @@ OPTIONAL_IN = {
 
 # What a valid call needs of its grid handles beyond test_misuse.c's grid (one active
 # voxel, 0.5 over background 1): function pattern -> preparation in test_misuse.c.
-PREP = {
-    r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings)": "P_LEVEL_SET",  # class "level set"
+PREP = {  # P_LEVEL_SET: the grid class "level set"
+    r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings|level_set_measure)": "P_LEVEL_SET",
 }
 
 # Functions not swept, with the reason. Keep it short: each entry is a function whose

@@ -2,9 +2,10 @@
  * against exact expectations on tiny grids: statistics and histograms of every value
  * type, prune_inactive (with a value), flood fill with values, dilate/erode of int64
  * grids, the WENO5 gradient of a double grid, the topology booleans of every pair of
- * value types and the CSG copy of double grids. (prune_inactive_with_value makes an
- * all-inactive leaf a tile of the given value; leaves with active voxels stay.) Run
- * under ASan+UBSan and valgrind. */
+ * value types and the CSG copy of double grids; and the level-set measures of a sphere
+ * against the analytic sphere (tools/measure.cpp compares them with OpenVDB's).
+ * (prune_inactive_with_value makes an all-inactive leaf a tile of the given value;
+ * leaves with active voxels stay.) Run under ASan+UBSan and valgrind. */
 #include <math.h>
 
 #include "check.h"
@@ -401,6 +402,48 @@ static void csg_copy_f64(void)
     OK(oxvdb_grid_f64_free(a));
 }
 
+/* Level-set measures of a sphere of radius 6 (voxel size 0.5, 12 voxels): the analytic
+ * area, volume and mean curvature within the smeared delta's error (about 0.1 / r^2,
+ * 0.7 / r^2 and 0.35 / r^2, r in voxels), Euler characteristic 2, genus 0; index units
+ * are world units over the voxel size's powers; f32 and f64 agree to float rounding;
+ * _level_set_area_volume gives the same area and volume; a grid that is not a level set
+ * fails and writes nothing. */
+static void measure_sphere(void)
+{
+    const oxvdb_vec3f c = {0.25f, -1.0f, 2.0f};
+    const double pi = 3.14159265358979323846, r = 6.0, r2 = 144.0; /* r2: r^2 in voxels */
+    oxvdb_grid_f32* g = NULL;
+    oxvdb_grid_f64* d = NULL;
+    oxvdb_level_set_measures w, i, wd;
+    double area = 0, volume = 0;
+    OK(oxvdb_level_set_sphere_f32((float)r, c, 0.5f, 3.0f, &g));
+    OK(oxvdb_level_set_sphere_f64((float)r, c, 0.5f, 3.0f, &d));
+    OK(oxvdb_grid_f32_level_set_measure(g, true, &w));
+    OK(oxvdb_grid_f32_level_set_measure(g, false, &i));
+    OK(oxvdb_grid_f64_level_set_measure(d, true, &wd));
+    CHECK(fabs(w.area / (4 * pi * r * r) - 1) < 0.2 / r2);
+    CHECK(fabs(w.volume / (4.0 / 3.0 * pi * r * r * r) - 1) < 1.0 / r2);
+    CHECK(fabs(w.average_mean_curvature * r - 1) < 0.5 / r2);
+    CHECK(fabs(w.total_gaussian_curvature / (4 * pi) - 1) < 0.5 / r2);
+    CHECK(w.euler_characteristic == 2 && w.genus == 0);
+    CHECK(fabs(i.area * 0.25 / w.area - 1) < 1e-12 && fabs(i.volume * 0.125 / w.volume - 1) < 1e-12);
+    CHECK(fabs(i.total_mean_curvature * 0.5 / w.total_mean_curvature - 1) < 1e-12);
+    CHECK(i.total_gaussian_curvature == w.total_gaussian_curvature);
+    CHECK(fabs(wd.area / w.area - 1) < 1e-5 && fabs(wd.volume / w.volume - 1) < 1e-5);
+    CHECK(wd.euler_characteristic == 2 && wd.genus == 0);
+    OK(oxvdb_grid_f32_level_set_area_volume(g, true, &area, &volume));
+    CHECK(area == w.area && volume == w.volume);
+    OK(oxvdb_grid_f64_level_set_area_volume(d, false, &area, &volume));
+    CHECK(fabs(area * 0.25 / wd.area - 1) < 1e-12 && fabs(volume * 0.125 / wd.volume - 1) < 1e-12);
+    OK(oxvdb_grid_f32_meta_set_string(g, "class", "fog volume"));
+    i.genus = 7;
+    EXPECT_STATUS(OXVDB_STATUS_INVALID_ARGUMENT, oxvdb_grid_f32_level_set_measure(g, true, &i));
+    CHECK(i.genus == 7);
+    EXPECT_STATUS(OXVDB_STATUS_NULL_POINTER, oxvdb_grid_f64_level_set_measure(d, true, NULL));
+    OK(oxvdb_grid_f64_free(d));
+    OK(oxvdb_grid_f32_free(g));
+}
+
 int main(void)
 {
     stats_i32();
@@ -421,6 +464,7 @@ int main(void)
     TOPO_CALLS(mask)
     topo_status();
     csg_copy_f64();
+    measure_sphere();
     printf("test_tools: %ld checks passed\n", checks_passed);
     return 0;
 }

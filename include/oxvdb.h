@@ -1447,6 +1447,46 @@ typedef struct {
 } oxvdb_stats;
 
 /**
+ * The measures of a level set (OpenVDB's `tools::LevelSetMeasure`), in world units
+ * (through the voxel size) or index units (one voxel = 1).
+ */
+typedef struct {
+  /**
+   * Surface area (`area`).
+   */
+  double area;
+  /**
+   * Enclosed volume (`volume`).
+   */
+  double volume;
+  /**
+   * Total mean curvature over area (`avgMeanCurvature`; 1 / r for a sphere of radius
+   * r; NaN if the area is 0).
+   */
+  double average_mean_curvature;
+  /**
+   * Integral of the mean curvature (k1 + k2) / 2 over the surface
+   * (`totMeanCurvature`).
+   */
+  double total_mean_curvature;
+  /**
+   * Integral of the Gaussian curvature k1 k2 over the surface, no unit
+   * (`totGaussianCurvature`; 4 pi for a sphere).
+   */
+  double total_gaussian_curvature;
+  /**
+   * Total Gaussian curvature over 2 pi, rounded (`eulerCharacteristic`: 2 for a
+   * sphere, 0 for a torus; summed over disjoint surfaces).
+   */
+  int64_t euler_characteristic;
+  /**
+   * 1 - euler_characteristic / 2, integer division (`genus`; meaningful for one
+   * connected surface).
+   */
+  int64_t genus;
+} oxvdb_level_set_measures;
+
+/**
  * Options of the level-set ray calls. A NULL pointer stands for all zeros: world
  * space, the nearest crossing, isovalue 0, no refinement iterations.
  */
@@ -7058,6 +7098,68 @@ oxvdb_status oxvdb_grid_vec3f_histogram(const oxvdb_grid_vec3f *grid,
                                         double max,
                                         size_t bins,
                                         uint64_t *counts_out);
+
+/**
+ * Measures the `f32` level set `grid` (OpenVDB's `tools::LevelSetMeasure`):
+ * area, volume, mean and Gaussian curvatures, Euler characteristic and genus,
+ * with OpenVDB's smeared Dirac delta of half width 1.5 voxels over the active
+ * leaf voxels (active tiles are ignored). `world_space`: world units (area
+ * times voxel size^2, volume times voxel size^3, total mean curvature times
+ * voxel size), else index units. The same bits at any thread count. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT if the voxels are not uniform, the grid class is
+ * not "level set" or the grid is empty.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
+ * library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_measure(const oxvdb_grid_f32 *grid,
+                                              bool world_space,
+                                              oxvdb_level_set_measures *measures_out);
+
+/**
+ * The area and volume of the `f32` level set `grid` alone, as
+ * `_level_set_measure` computes them (OpenVDB's `levelSetArea` and
+ * `levelSetVolume` in one pass), without its second pass over the leaves for the
+ * curvatures. Fails as `_level_set_measure` does.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
+ * library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_area_volume(const oxvdb_grid_f32 *grid,
+                                                  bool world_space,
+                                                  double *area_out,
+                                                  double *volume_out);
+
+/**
+ * Measures the `f64` level set `grid` (OpenVDB's `tools::LevelSetMeasure`):
+ * area, volume, mean and Gaussian curvatures, Euler characteristic and genus,
+ * with OpenVDB's smeared Dirac delta of half width 1.5 voxels over the active
+ * leaf voxels (active tiles are ignored). `world_space`: world units (area
+ * times voxel size^2, volume times voxel size^3, total mean curvature times
+ * voxel size), else index units. The same bits at any thread count. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT if the voxels are not uniform, the grid class is
+ * not "level set" or the grid is empty.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
+ * library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_measure(const oxvdb_grid_f64 *grid,
+                                              bool world_space,
+                                              oxvdb_level_set_measures *measures_out);
+
+/**
+ * The area and volume of the `f64` level set `grid` alone, as
+ * `_level_set_measure` computes them (OpenVDB's `levelSetArea` and
+ * `levelSetVolume` in one pass), without its second pass over the leaves for the
+ * curvatures. Fails as `_level_set_measure` does.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
+ * library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_area_volume(const oxvdb_grid_f64 *grid,
+                                                  bool world_space,
+                                                  double *area_out,
+                                                  double *volume_out);
 
 /**
  * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND
