@@ -8,6 +8,7 @@ mod csg;
 mod dump;
 mod files;
 mod flood_fill;
+mod measure;
 mod morphology;
 mod platonic;
 mod print;
@@ -76,6 +77,10 @@ pub enum Command {
     /// Topology boolean of the first grids of A and B (any value types): A's active set
     /// united with, intersected with or minus B's, written to OUT with A's values.
     Topology(topology::TopologyArgs),
+    /// Print the area, volume, average mean curvature, Euler characteristic and genus
+    /// (world units) of every float or double level set of IN, or of --grid NAME
+    /// (OpenVDB's tools::LevelSetMeasure).
+    Measure(measure::MeasureArgs),
     /// Ray-trace a level set (or, with --volume, render a fog volume) to a PNG or PPM
     /// image, with vdb_render's options and defaults (OpenVDB's tools/RayTracer.h).
     Render(Box<render::RenderArgs>),
@@ -109,6 +114,7 @@ where
         Command::Csg(a) => csg::run(&a),
         Command::Topology(a) => topology::run(&a),
         Command::Render(a) => render::run(&a),
+        Command::Measure(a) => measure::run(&a),
     }
 }
 

@@ -1,8 +1,10 @@
 //! Progress bars for long reads and writes, shown only when stderr is a terminal.
 
 use std::io::IsTerminal;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
 
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use oxvdb::io::{Progress, ProgressFn};
 
@@ -79,6 +81,50 @@ impl Drop for RowBar {
     fn drop(&mut self) {
         if let Some(b) = &self.bar {
             b.finish_and_clear();
+        }
+    }
+}
+
+/// A spinner for work that reports no progress of its own, drawn on stderr once the work
+/// has taken a second (and only if stderr is a terminal); cleared when dropped.
+pub(crate) struct Spinner {
+    bar: Option<(ProgressBar, Arc<Mutex<bool>>)>,
+}
+
+impl Spinner {
+    /// A spinner labelled `msg`.
+    pub(crate) fn new(msg: String) -> Self {
+        if !std::io::stderr().is_terminal() {
+            return Spinner { bar: None };
+        }
+        let bar = ProgressBar::with_draw_target(None, ProgressDrawTarget::hidden());
+        bar.set_style(
+            ProgressStyle::with_template("{spinner} {msg} ({elapsed})")
+                .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+        );
+        bar.set_message(msg);
+        // Set when the work is done: the spinner then never shows.
+        let done = Arc::new(Mutex::new(false));
+        let (b, d) = (bar.clone(), Arc::clone(&done));
+        std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_secs(1));
+            let done = d.lock().unwrap_or_else(|e| e.into_inner());
+            if !*done {
+                b.set_draw_target(ProgressDrawTarget::stderr());
+                b.enable_steady_tick(Duration::from_millis(100));
+            }
+        });
+        Spinner {
+            bar: Some((bar, done)),
+        }
+    }
+}
+
+impl Drop for Spinner {
+    fn drop(&mut self) {
+        if let Some((bar, done)) = &self.bar {
+            *done.lock().unwrap_or_else(|e| e.into_inner()) = true;
+            bar.finish_and_clear();
         }
     }
 }
