@@ -14,6 +14,7 @@
 #include <openvdb/io/File.h>
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/GridOperators.h>
+#include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
@@ -85,6 +86,7 @@ double oxbn_csg_union(const BnPool*, Bn* a, Bn* b);  // frees b
 void oxbn_dilate(const BnPool*, Bn*, uint32_t iterations);
 BnVec* oxbn_gradient(const BnPool*, const Bn*);
 Bn* oxbn_mean_curvature(const BnPool*, const Bn*);
+double oxbn_ls_measure(const BnPool*, const Bn*);
 void oxbn_vec_free(BnVec*);
 double oxbn_sum_active(const Bn*);
 double oxbn_negative_count(const Bn*);
@@ -1604,9 +1606,10 @@ int main(int argc, char** argv) {
     {
         const std::vector<std::string> tool_names = {
             "ls_sphere_create", "ls_signed_flood_fill", "ls_csg_union", "ls_dilate_26nn_x1",
-            "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature"};
+            "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature", "ls_measure"};
         bool any_tool = false;
         for (auto& n : tool_names) any_tool |= n.find(g_only) != std::string::npos;
+        const bool any_measure = std::string("ls_measure").find(g_only) != std::string::npos;
         if (any_tool) {
             using namespace openvdb::tools;
             const float tr = (float)tool_radius, hw = 3.f;
@@ -1702,6 +1705,12 @@ int main(int argc, char** argv) {
                              g = meanCurvature(*ls);
                              return 0.0;
                          }, ov_reset, ov_verify_sum};
+            // ls_measure: area and volume of one LevelSetMeasure (its first pass; the
+            // curvatures are a second), checksum area + volume.
+            Side ov_measure{{}, [&]() {
+                                openvdb::tools::LevelSetMeasure<FloatGrid> m(*ls);
+                                return m.area(true) + m.volume(true);
+                            }, {}, {}};
             // The same tools compiled here (openvdb_local.cpp), on the same inputs.
             const openvdb::Vec3f c0(0.f);
             Side ovl_sphere{{}, [&]() {
@@ -1736,10 +1745,15 @@ int main(int argc, char** argv) {
                               ovl_mean_curvature(&g, ls.get());
                               return 0.0;
                           }, ov_reset, ov_verify_sum};
+            Side ovl_measure{{}, [&]() { return ovl_level_set_measure(ls.get()); }, {}, {}};
             // Tolerances: creation, flood fill, dilation and the union copy or compute
             // values exactly as OpenVDB does (exact Bits checksums); the operators are the
             // same float stencils, whose expressions may round differently.
             const double exact = 0.0, ops = kPerResultTol * nops;
+            // The measures: OpenVDB's arithmetic in the same order on both sides (the same
+            // bits against libopenvdb.so), but the copy compiled here may fuse a*b+c
+            // (-march=native): 1e-6 of the result, the tolerance.
+            const double measure_tol = any_measure ? 1e-6 * std::fabs(ov_measure.body()) : 0.0;
 
 #ifdef OXBN_NATIVE
             Bn* xs = oxbn_level_set_sphere(pools[2], tr, 0.f, 0.f, 0.f, 1.f, hw);
@@ -1834,6 +1848,9 @@ int main(int argc, char** argv) {
                                 return 0.0;
                             }, nx_reset, nx_verify_sum};
             }, ops);
+            native_rows("ls_measure", ov_measure, ovl_measure, [&](const BnPool* p) {
+                return Side{{}, [&, p]() { return oxbn_ls_measure(p, xs); }, {}, {}};
+            }, measure_tol);
             oxbn_free(xs);
             oxbn_free(xs_b);
             oxbn_free(xs_u);
@@ -1959,6 +1976,12 @@ int main(int argc, char** argv) {
                     CK(oxvdb_grid_f32_mean_curvature(cs, &c));
                     return 0.0;
                 }, cx_reset, cx_verify_sum}, ops);
+            pc("ls_measure", ov_measure, ovl_measure,
+               {{}, [&]() {
+                    double area = 0, volume = 0;
+                    CK(oxvdb_grid_f32_level_set_area_volume(cs, true, &area, &volume));
+                    return area + volume;
+                }, {}, {}}, measure_tol);
             g_settle = false;
             oxvdb_grid_f32_free(cs);
             oxvdb_grid_f32_free(cs_b);

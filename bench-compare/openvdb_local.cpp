@@ -10,6 +10,7 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/GridOperators.h>
+#include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/SignedFloodFill.h>
@@ -31,5 +32,9 @@ void ovl_dilate(FloatTree* tree, int iterations) {
 void ovl_gradient(Vec3SGrid::Ptr* out, const FloatGrid* grid) { *out = tools::gradient(*grid); }
 void ovl_mean_curvature(FloatGrid::Ptr* out, const FloatGrid* grid) {
     *out = tools::meanCurvature(*grid);
+}
+double ovl_level_set_measure(const FloatGrid* grid) {
+    tools::LevelSetMeasure<FloatGrid> m(*grid);
+    return m.area(true) + m.volume(true);
 }
 }

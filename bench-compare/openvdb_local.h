@@ -30,6 +30,8 @@ void ovl_dilate(openvdb::FloatTree* tree, int iterations);
 void ovl_gradient(openvdb::Vec3SGrid::Ptr* out, const openvdb::FloatGrid* grid);
 /// tools::meanCurvature(grid).
 void ovl_mean_curvature(openvdb::FloatGrid::Ptr* out, const openvdb::FloatGrid* grid);
+/// tools::LevelSetMeasure<FloatGrid>(grid): area(true) + volume(true), one pass.
+double ovl_level_set_measure(const openvdb::FloatGrid* grid);
 /// tools::rayTrace(grid, shader, camera): one sample per pixel, threaded (openvdb_local_ray.cpp).
 void ovl_ray_trace(const openvdb::FloatGrid* grid, const openvdb::tools::BaseShader* shader,
                    openvdb::tools::BaseCamera* camera);

@@ -10,8 +10,8 @@ use oxvdb::prelude::*;
 use oxvdb::tools::ray::{LevelSetRayIntersector, VolumeRayIntersector};
 use oxvdb::tools::render::{Camera, DiffuseShader, Film, PixelSamples, Rgba, render_level_set};
 use oxvdb::tools::{
-    NearestNeighbors, TilePolicy, csg_union, dilate_active_values, level_set_sphere,
-    narrow_band_sphere, operators, signed_flood_fill,
+    LevelSetMeasure, NearestNeighbors, TilePolicy, csg_union, dilate_active_values,
+    level_set_sphere, narrow_band_sphere, operators, signed_flood_fill,
 };
 use rayon::prelude::*;
 use std::ffi::{CStr, c_char};
@@ -447,6 +447,19 @@ pub unsafe extern "C" fn oxbn_mean_curvature(p: *const BnPool, t: *const Bn) -> 
     Box::into_raw(Box::new(Bn(
         pool(p).install(|| operators::mean_curvature(grid))
     )))
+}
+/// `tools::LevelSetMeasure` of `t`: its world-space area plus volume (one pass over the
+/// leaves); -1 if `t` cannot be measured.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_ls_measure(p: *const BnPool, t: *const Bn) -> f64 {
+    let grid = &unsafe { &*t }.0;
+    pool(p).install(|| match LevelSetMeasure::new(grid) {
+        Ok(m) => m.area(true) + m.volume(true),
+        Err(e) => {
+            eprintln!("oxbn_ls_measure: {e}");
+            -1.0
+        }
+    })
 }
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_vec_free(v: *mut BnVec) {
