@@ -29,7 +29,8 @@
 //!
 //! Speed: the leaves run in parallel (rayon); a leaf with a voxel inside the delta's
 //! support first copies its values and a one-voxel halo into a padded block
-//! (`tools::operators`' halo), so the stencils read plain memory.
+//! (`tools::operators`' halo; for the area and volume only the face neighbours), so the
+//! stencils read plain memory.
 
 use std::f64::consts::PI;
 use std::sync::OnceLock;
@@ -135,7 +136,7 @@ impl<'a, T: LevelSetValue> LevelSetMeasure<'a, T> {
             let map = Map::Uniform {
                 inv_dx: 1.0 / self.dx,
             };
-            let [area, volume] = self.sum_over_band(|n, p, delta| {
+            let [area, volume] = self.sum_over_band(true, |n, p, delta| {
                 let g = operators::gradient(n, &map);
                 let x = [p.x, p.y, p.z].map(f64::from);
                 let g_dot_x = g[0].to_f64() * x[0] + g[1].to_f64() * x[1] + g[2].to_f64() * x[2];
@@ -150,7 +151,7 @@ impl<'a, T: LevelSetValue> LevelSetMeasure<'a, T> {
             let (dx, inv_dx) = (self.dx, 1.0 / self.dx);
             let dx2 = dx * dx;
             let map = Map::Uniform { inv_dx };
-            self.sum_over_band(|n, _, delta| {
+            self.sum_over_band(false, |n, _, delta| {
                 let da = delta * operators::length(operators::gradient(n, &map)).to_f64();
                 let (mean, gauss) = operators::curvatures(n, inv_dx);
                 [da * mean.to_f64() * dx, da * gauss.to_f64() * dx2]
@@ -161,7 +162,13 @@ impl<'a, T: LevelSetValue> LevelSetMeasure<'a, T> {
     /// The two sums of `term(neighbours, voxel, delta)` over the active leaf voxels where
     /// the delta is positive: each leaf's in voxel order, then the leaves' sums sorted
     /// ascending and added in that order (OpenVDB's `LevelSetMeasure::reduce`).
-    fn sum_over_band(&self, term: impl Fn(&At<'_, T>, Coord, f64) -> [f64; 2] + Sync) -> [f64; 2] {
+    /// `faces`: `term` reads the axis neighbours only, so the halo needs only the face
+    /// neighbours of the leaf.
+    fn sum_over_band(
+        &self,
+        faces: bool,
+        term: impl Fn(&At<'_, T>, Coord, f64) -> [f64; 2] + Sync,
+    ) -> [f64; 2] {
         let inv_dx = 1.0 / self.dx;
         let tree = &self.grid.tree;
         let leaves: Vec<[f64; 2]> = tree
@@ -176,7 +183,11 @@ impl<'a, T: LevelSetValue> LevelSetMeasure<'a, T> {
                         let delta = dirac_delta(inv_dx * leaf.value_at(i).to_f64());
                         if delta > 0.0 {
                             if !loaded {
-                                halo.load(acc, leaf.origin());
+                                if faces {
+                                    halo.load_faces(acc, leaf.origin());
+                                } else {
+                                    halo.load(acc, leaf.origin());
+                                }
                                 loaded = true;
                             }
                             let [a, b] = term(&halo.at(i), leaf.offset_to_coord(i), delta);

@@ -59,12 +59,27 @@ impl<T: Value> Halo<T> {
     /// around it, the values of the block's leaf, or the tile or background value that
     /// covers the whole block when there is no leaf.
     pub(crate) fn load(&mut self, acc: &mut ReadAccessor<'_, Upper<T>>, origin: Coord) {
+        self.load_blocks(acc, origin, false);
+    }
+
+    /// As [`Halo::load`], but only the leaf and its 6 face neighbours: what stencils on
+    /// the axes (the 7-point gradient) read. The edge and corner parts of the halo keep
+    /// whatever they held.
+    pub(crate) fn load_faces(&mut self, acc: &mut ReadAccessor<'_, Upper<T>>, origin: Coord) {
+        self.load_blocks(acc, origin, true);
+    }
+
+    fn load_blocks(&mut self, acc: &mut ReadAccessor<'_, Upper<T>>, origin: Coord, faces: bool) {
         let (r, d) = (self.r as i32, DIM as i32);
         let ranges = [(-r, 0), (0, d), (d, d + r)];
         for (bx, &(x0, x1)) in ranges.iter().enumerate() {
             for (by, &(y0, y1)) in ranges.iter().enumerate() {
                 for (bz, &(z0, z1)) in ranges.iter().enumerate() {
                     if x0 == x1 || y0 == y1 || z0 == z1 {
+                        continue;
+                    }
+                    let off_axis = (bx != 1) as u32 + (by != 1) as u32 + (bz != 1) as u32;
+                    if faces && off_axis > 1 {
                         continue;
                     }
                     let shift = [bx as i32 - 1, by as i32 - 1, bz as i32 - 1].map(|b| b * d);
@@ -360,11 +375,17 @@ mod tests {
             ] {
                 h.load(&mut acc, origin);
                 let r = r as i32;
+                let mut faces = Halo::<f32>::new(r as usize);
+                faces.load_faces(&mut acc, origin);
                 for x in -r..8 + r {
                     for y in -r..8 + r {
                         for z in -r..8 + r {
                             let c = origin.offset(x, y, z);
                             assert_eq!(h.buf[h.idx(x, y, z)], t.get_value(c), "{c}");
+                            let outside = [x, y, z].into_iter().filter(|v| !(0..8).contains(v));
+                            if outside.count() <= 1 {
+                                assert_eq!(faces.buf[faces.idx(x, y, z)], t.get_value(c), "{c}");
+                            }
                         }
                     }
                 }
