@@ -10,6 +10,7 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/GridOperators.h>
+#include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tools/Morphology.h>
@@ -40,5 +41,9 @@ void ovl_level_set_normalize(FloatGrid* grid) {
 void ovl_level_set_track(FloatGrid* grid) {
     tools::LevelSetTracker<FloatGrid> tracker(*grid);
     tracker.track();
+}
+double ovl_level_set_measure(const FloatGrid* grid) {
+    tools::LevelSetMeasure<FloatGrid> m(*grid);
+    return m.area(true) + m.volume(true);
 }
 }

@@ -34,6 +34,8 @@ void ovl_mean_curvature(openvdb::FloatGrid::Ptr* out, const openvdb::FloatGrid* 
 void ovl_level_set_normalize(openvdb::FloatGrid* grid);
 /// LevelSetTracker(grid).track() in its default state.
 void ovl_level_set_track(openvdb::FloatGrid* grid);
+/// tools::LevelSetMeasure<FloatGrid>(grid): area(true) + volume(true), one pass.
+double ovl_level_set_measure(const openvdb::FloatGrid* grid);
 /// tools::rayTrace(grid, shader, camera): one sample per pixel, threaded (openvdb_local_ray.cpp).
 void ovl_ray_trace(const openvdb::FloatGrid* grid, const openvdb::tools::BaseShader* shader,
                    openvdb::tools::BaseCamera* camera);

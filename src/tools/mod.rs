@@ -7,6 +7,7 @@ mod flood_fill;
 mod halo;
 mod level_set;
 mod level_set_check;
+mod level_set_measure;
 mod level_set_tracker;
 mod morphology;
 mod prune;
@@ -36,6 +37,10 @@ pub use level_set::{
     narrow_band_sphere,
 };
 pub use level_set_check::{LEVEL_SET_HALF_WIDTH, LevelSetIssue, check_level_set};
+pub use level_set_measure::{
+    LevelSetMeasure, LevelSetMeasureError, LevelSetMeasures, level_set_area,
+    level_set_euler_characteristic, level_set_genus, level_set_volume,
+};
 pub use level_set_tracker::{
     LevelSetTracker, TemporalScheme, TrackerError, TrackerOptions, TrimMode,
 };

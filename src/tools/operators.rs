@@ -186,7 +186,7 @@ pub fn curl(grid: &Grid<Vec3>) -> Grid<Vec3> {
 /// OpenVDB's `Vec3s::length`: the squared length in float, its root in double.
 #[inline(always)]
 fn length(v: Vec3) -> f32 {
-    ((v.x * v.x + v.y * v.y + v.z * v.z) as f64).sqrt() as f32
+    operators::length(v.to_array())
 }
 
 /// The length of every active vector (OpenVDB's `tools::magnitude`): active tiles stay
