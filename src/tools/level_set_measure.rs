@@ -29,7 +29,7 @@
 //!
 //! Speed: the leaves run in parallel (rayon); a leaf with a voxel inside the delta's
 //! support first copies its values and a one-voxel halo into a padded block
-//! (`tools::operators`' halo; for the area and volume only the face neighbours), so the
+//! (src/tools/halo.rs; for the area and volume only the face neighbours), so the
 //! stencils read plain memory.
 
 use std::f64::consts::PI;
