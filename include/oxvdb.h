@@ -1548,36 +1548,6 @@ typedef struct {
 } oxvdb_stats;
 
 /**
- * How the level-set tracking calls renormalize and trim. NULL options mean
- * `oxvdb_tracker_options_default`'s: HJWENO5, TVD-RK1, 3 iterations, trim all (OpenVDB's
- * defaults, no sub-cell fix).
- */
-typedef struct {
-  /**
-   * An `oxvdb_biased_scheme`.
-   */
-  uint32_t spatial_scheme;
-  /**
-   * An `oxvdb_temporal_scheme`.
-   */
-  uint32_t temporal_scheme;
-  /**
-   * Pseudo-time iterations of each renormalization (OpenVDB's `normCount`), at most
-   * 10000.
-   */
-  uint32_t iterations;
-  /**
-   * An `oxvdb_trim_mode`.
-   */
-  uint32_t trim;
-  /**
-   * Beyond OpenVDB: Russo and Smereka's sub-cell fix, which keeps the surface in
-   * place and thin features alive through renormalization (false: OpenVDB's scheme).
-   */
-  bool subcell;
-} oxvdb_tracker_options;
-
-/**
  * The measures of a level set (OpenVDB's `tools::LevelSetMeasure`), in world units
  * (through the voxel size) or index units (one voxel = 1).
  */
@@ -1616,6 +1586,36 @@ typedef struct {
    */
   int64_t genus;
 } oxvdb_level_set_measures;
+
+/**
+ * How the level-set tracking calls renormalize and trim. NULL options mean
+ * `oxvdb_tracker_options_default`'s: HJWENO5, TVD-RK1, 3 iterations, trim all (OpenVDB's
+ * defaults, no sub-cell fix).
+ */
+typedef struct {
+  /**
+   * An `oxvdb_biased_scheme`.
+   */
+  uint32_t spatial_scheme;
+  /**
+   * An `oxvdb_temporal_scheme`.
+   */
+  uint32_t temporal_scheme;
+  /**
+   * Pseudo-time iterations of each renormalization (OpenVDB's `normCount`), at most
+   * 10000.
+   */
+  uint32_t iterations;
+  /**
+   * An `oxvdb_trim_mode`.
+   */
+  uint32_t trim;
+  /**
+   * Beyond OpenVDB: Russo and Smereka's sub-cell fix, which keeps the surface in
+   * place and thin features alive through renormalization (false: OpenVDB's scheme).
+   */
+  bool subcell;
+} oxvdb_tracker_options;
 
 /**
  * Options of the level-set ray calls. A NULL pointer stands for all zeros: world
@@ -7231,6 +7231,68 @@ oxvdb_status oxvdb_grid_vec3f_histogram(const oxvdb_grid_vec3f *grid,
                                         uint64_t *counts_out);
 
 /**
+ * Measures the `f32` level set `grid` (OpenVDB's `tools::LevelSetMeasure`):
+ * area, volume, mean and Gaussian curvatures, Euler characteristic and genus,
+ * with OpenVDB's smeared Dirac delta of half width 1.5 voxels over the active
+ * leaf voxels (active tiles are ignored). `world_space`: world units (area
+ * times voxel size^2, volume times voxel size^3, total mean curvature times
+ * voxel size), else index units. The same bits at any thread count. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT if the voxels are not uniform, the grid class is
+ * not "level set" or the grid is empty.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
+ * library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_measure(const oxvdb_grid_f32 *grid,
+                                              bool world_space,
+                                              oxvdb_level_set_measures *measures_out);
+
+/**
+ * The area and volume of the `f32` level set `grid` alone, as
+ * `_level_set_measure` computes them (OpenVDB's `levelSetArea` and
+ * `levelSetVolume` in one pass), without its second pass over the leaves for the
+ * curvatures. Fails as `_level_set_measure` does.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
+ * library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_area_volume(const oxvdb_grid_f32 *grid,
+                                                  bool world_space,
+                                                  double *area_out,
+                                                  double *volume_out);
+
+/**
+ * Measures the `f64` level set `grid` (OpenVDB's `tools::LevelSetMeasure`):
+ * area, volume, mean and Gaussian curvatures, Euler characteristic and genus,
+ * with OpenVDB's smeared Dirac delta of half width 1.5 voxels over the active
+ * leaf voxels (active tiles are ignored). `world_space`: world units (area
+ * times voxel size^2, volume times voxel size^3, total mean curvature times
+ * voxel size), else index units. The same bits at any thread count. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT if the voxels are not uniform, the grid class is
+ * not "level set" or the grid is empty.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
+ * library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_measure(const oxvdb_grid_f64 *grid,
+                                              bool world_space,
+                                              oxvdb_level_set_measures *measures_out);
+
+/**
+ * The area and volume of the `f64` level set `grid` alone, as
+ * `_level_set_measure` computes them (OpenVDB's `levelSetArea` and
+ * `levelSetVolume` in one pass), without its second pass over the leaves for the
+ * curvatures. Fails as `_level_set_measure` does.
+ *
+ * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
+ * library's thread pool.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_area_volume(const oxvdb_grid_f64 *grid,
+                                                  bool world_space,
+                                                  double *area_out,
+                                                  double *volume_out);
+
+/**
  * Writes OpenVDB's tracker defaults (HJWENO5, TVD-RK1, 3 iterations, trim all) to
  * `*options_out`.
  *
@@ -7395,68 +7457,6 @@ oxvdb_status oxvdb_grid_f64_level_set_resize(oxvdb_grid_f64 *grid,
                                              const oxvdb_tracker_options *options,
                                              uint32_t half_width,
                                              bool *changed_out);
-
-/**
- * Measures the `f32` level set `grid` (OpenVDB's `tools::LevelSetMeasure`):
- * area, volume, mean and Gaussian curvatures, Euler characteristic and genus,
- * with OpenVDB's smeared Dirac delta of half width 1.5 voxels over the active
- * leaf voxels (active tiles are ignored). `world_space`: world units (area
- * times voxel size^2, volume times voxel size^3, total mean curvature times
- * voxel size), else index units. The same bits at any thread count. Fails with
- * OXVDB_STATUS_INVALID_ARGUMENT if the voxels are not uniform, the grid class is
- * not "level set" or the grid is empty.
- *
- * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
- * library's thread pool.
- */
-oxvdb_status oxvdb_grid_f32_level_set_measure(const oxvdb_grid_f32 *grid,
-                                              bool world_space,
-                                              oxvdb_level_set_measures *measures_out);
-
-/**
- * The area and volume of the `f32` level set `grid` alone, as
- * `_level_set_measure` computes them (OpenVDB's `levelSetArea` and
- * `levelSetVolume` in one pass), without its second pass over the leaves for the
- * curvatures. Fails as `_level_set_measure` does.
- *
- * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
- * library's thread pool.
- */
-oxvdb_status oxvdb_grid_f32_level_set_area_volume(const oxvdb_grid_f32 *grid,
-                                                  bool world_space,
-                                                  double *area_out,
-                                                  double *volume_out);
-
-/**
- * Measures the `f64` level set `grid` (OpenVDB's `tools::LevelSetMeasure`):
- * area, volume, mean and Gaussian curvatures, Euler characteristic and genus,
- * with OpenVDB's smeared Dirac delta of half width 1.5 voxels over the active
- * leaf voxels (active tiles are ignored). `world_space`: world units (area
- * times voxel size^2, volume times voxel size^3, total mean curvature times
- * voxel size), else index units. The same bits at any thread count. Fails with
- * OXVDB_STATUS_INVALID_ARGUMENT if the voxels are not uniform, the grid class is
- * not "level set" or the grid is empty.
- *
- * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
- * library's thread pool.
- */
-oxvdb_status oxvdb_grid_f64_level_set_measure(const oxvdb_grid_f64 *grid,
-                                              bool world_space,
-                                              oxvdb_level_set_measures *measures_out);
-
-/**
- * The area and volume of the `f64` level set `grid` alone, as
- * `_level_set_measure` computes them (OpenVDB's `levelSetArea` and
- * `levelSetVolume` in one pass), without its second pass over the leaves for the
- * curvatures. Fails as `_level_set_measure` does.
- *
- * Ownership: borrows `grid` for the call. Threads: reads `grid`; runs on the
- * library's thread pool.
- */
-oxvdb_status oxvdb_grid_f64_level_set_area_volume(const oxvdb_grid_f64 *grid,
-                                                  bool world_space,
-                                                  double *area_out,
-                                                  double *volume_out);
 
 /**
  * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND
