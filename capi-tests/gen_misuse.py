@@ -103,15 +103,16 @@ OPTIONAL = {
 # argument names. NULL there must succeed.
 OPTIONAL_IN = {
     r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings)": {"options"},
-    r"oxvdb_grid_f(32|64)_level_set_(normalize|trim|track|dilate|erode|resize)": {"options",
-                                                                               "mask"},
+    r"oxvdb_grid_f(32|64)_level_set_(normalize|normalize_masked|trim|track|dilate|erode|resize)":
+        {"options"},
 }
 
 # What a valid call needs of its grid handles beyond test_misuse.c's grid (one active
 # voxel, 0.5 over background 1): function pattern -> preparation in test_misuse.c.
 PREP = {  # P_LEVEL_SET: the grid class "level set"
     r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings|level_set_measure)": "P_LEVEL_SET",
-    r"oxvdb_grid_f(32|64)_level_set_(normalize|trim|track|dilate|erode|resize)": "P_LEVEL_SET",
+    r"oxvdb_grid_f(32|64)_level_set_(normalize|normalize_masked|trim|track|dilate|erode|resize)":
+        "P_LEVEL_SET",
 }
 
 # Functions not swept, with the reason. Keep it short: each entry is a function whose

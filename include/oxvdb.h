@@ -7303,19 +7303,28 @@ oxvdb_status oxvdb_tracker_options_default(oxvdb_tracker_options *options_out);
 /**
  * Renormalizes the level set `grid` toward a signed distance field: `iterations`
  * pseudo-time steps of `phi_t + S(phi) (|grad phi| - 1) = 0` with the options'
- * schemes, at every active voxel, or if `mask` is not NULL only at the active
- * voxels of `mask`'s leaves (whatever their state in `grid`; the mask's tiles
- * count for nothing), as OpenVDB's `LevelSetTracker::normalize`. Nothing is
- * trimmed. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has class
- * "level set", uniform voxels and a non-negative background; unknown enum
+ * schemes at every active voxel (OpenVDB's `LevelSetTracker::normalize`).
+ * Nothing is trimmed. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has
+ * class "level set", uniform voxels and a non-negative background; unknown enum
  * values fail with OXVDB_STATUS_INVALID_ENUM.
  *
- * Ownership: borrows `grid` and `mask` for the call. Threads: writes `grid`;
- * runs on the library's thread pool; the result is the same at any thread count.
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
  */
 oxvdb_status oxvdb_grid_f32_level_set_normalize(oxvdb_grid_f32 *grid,
-                                                const oxvdb_tracker_options *options,
-                                                const oxvdb_grid_mask *mask);
+                                                const oxvdb_tracker_options *options);
+
+/**
+ * As `_level_set_normalize`, but only at the active voxels of `mask`'s leaves
+ * (whatever their state in `grid`; the mask's tiles count for nothing), as
+ * OpenVDB's `LevelSetTracker::normalize(mask)`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call. Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_normalize_masked(oxvdb_grid_f32 *grid,
+                                                       const oxvdb_tracker_options *options,
+                                                       const oxvdb_grid_mask *mask);
 
 /**
  * Turns off the active voxels outside the band as `options->trim` says (at or
@@ -7382,19 +7391,28 @@ oxvdb_status oxvdb_grid_f32_level_set_resize(oxvdb_grid_f32 *grid,
 /**
  * Renormalizes the level set `grid` toward a signed distance field: `iterations`
  * pseudo-time steps of `phi_t + S(phi) (|grad phi| - 1) = 0` with the options'
- * schemes, at every active voxel, or if `mask` is not NULL only at the active
- * voxels of `mask`'s leaves (whatever their state in `grid`; the mask's tiles
- * count for nothing), as OpenVDB's `LevelSetTracker::normalize`. Nothing is
- * trimmed. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has class
- * "level set", uniform voxels and a non-negative background; unknown enum
+ * schemes at every active voxel (OpenVDB's `LevelSetTracker::normalize`).
+ * Nothing is trimmed. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has
+ * class "level set", uniform voxels and a non-negative background; unknown enum
  * values fail with OXVDB_STATUS_INVALID_ENUM.
  *
- * Ownership: borrows `grid` and `mask` for the call. Threads: writes `grid`;
- * runs on the library's thread pool; the result is the same at any thread count.
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
  */
 oxvdb_status oxvdb_grid_f64_level_set_normalize(oxvdb_grid_f64 *grid,
-                                                const oxvdb_tracker_options *options,
-                                                const oxvdb_grid_mask *mask);
+                                                const oxvdb_tracker_options *options);
+
+/**
+ * As `_level_set_normalize`, but only at the active voxels of `mask`'s leaves
+ * (whatever their state in `grid`; the mask's tiles count for nothing), as
+ * OpenVDB's `LevelSetTracker::normalize(mask)`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call. Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_normalize_masked(oxvdb_grid_f64 *grid,
+                                                       const oxvdb_tracker_options *options,
+                                                       const oxvdb_grid_mask *mask);
 
 /**
  * Turns off the active voxels outside the band as `options->trim` says (at or

@@ -26,7 +26,7 @@ struct Track;
 #define TRACK_API(TT, S)                                                      \
     template <>                                                               \
     struct Track<TT> {                                                        \
-        static constexpr auto normalize = &oxvdb_grid_##S##_level_set_normalize; \
+        static constexpr auto normalize = &oxvdb_grid_##S##_level_set_normalize;    \
         static constexpr auto trim = &oxvdb_grid_##S##_level_set_trim;        \
         static constexpr auto track = &oxvdb_grid_##S##_level_set_track;      \
         static constexpr auto dilate = &oxvdb_grid_##S##_level_set_dilate;    \
@@ -139,7 +139,7 @@ void normalizeAll()
                                              what.c_str(), int(s), int(t), T::name);
                 compareOne<T>(
                     name, *g, s, t, 3, TrimMode::kAll, [](auto& tr) { tr.normalize(); },
-                    [](auto* o, auto* opts) { return Track<T>::normalize(o, opts, nullptr); }, true);
+                    [](auto* o, auto* opts) { return Track<T>::normalize(o, opts); }, true);
             }
     }
 }
@@ -164,7 +164,7 @@ TOOLS_TEST("tracker/normalize masked")
             compareOne<TF32>(
                 name, *g, openvdb::math::HJWENO5_BIAS, t, 4, TrimMode::kAll,
                 [&](auto& tr) { tr.normalize(&mask.tree()); },
-                [&](auto* o, auto* opts) { return oxvdb_grid_f32_level_set_normalize(o, opts, m); });
+                [&](auto* o, auto* opts) { return oxvdb_grid_f32_level_set_normalize_masked(o, opts, m); });
         }
         oxvdb_grid_mask_free(m);
     }
@@ -229,7 +229,7 @@ TOOLS_TEST("tracker/errors")
     auto g = sphere<openvdb::FloatGrid>(5.0, {0.f, 0.f, 0.f}, 0.5f);
     oxvdb_grid_f32* o = toOxvdb<TF32>(*g);
     if (!o) return;
-    check(oxvdb_grid_f32_level_set_normalize(o, nullptr, nullptr) == OXVDB_STATUS_INVALID_ARGUMENT,
+    check(oxvdb_grid_f32_level_set_normalize(o, nullptr) == OXVDB_STATUS_INVALID_ARGUMENT,
           "tracker: no class is refused");
     okStatus(oxvdb_grid_f32_meta_set_string(o, "class", "level set"), "class");
     oxvdb_tracker_options opts;

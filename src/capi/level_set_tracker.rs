@@ -197,41 +197,49 @@ macro_rules! tracker_api {
             use super::grid::[<oxvdb_grid_ $s>];
 
             /// Renormalizes the level set `grid` toward a signed distance field: `iterations`
-            /// pseudo-time steps of `phi_t + S(phi) (|grad phi| - 1) = 0` with the options'
-            /// schemes, at every active voxel, or if `mask` is not NULL only at the active
-            /// voxels of `mask`'s leaves (whatever their state in `grid`; the mask's tiles
-            /// count for nothing), as OpenVDB's `LevelSetTracker::normalize`. Nothing is
-            /// trimmed. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has class
-            /// "level set", uniform voxels and a non-negative background; unknown enum
-            /// values fail with OXVDB_STATUS_INVALID_ENUM.
-            ///
-            /// Ownership: borrows `grid` and `mask` for the call. Threads: writes `grid`;
-            /// runs on the library's thread pool; the result is the same at any thread count.
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn [<oxvdb_grid_ $s _level_set_normalize>](
-                grid: *mut [<oxvdb_grid_ $s>],
-                options: *const oxvdb_tracker_options,
-                mask: *const super::grid::oxvdb_grid_mask,
-            ) -> oxvdb_status {
-                boundary(|| {
-                    // SAFETY: header rules 1 and 2: valid pointers, handles checked; `grid`
-                    // and `mask` are handles of different types, so never one body.
-                    let (options, mask) = unsafe {
-                        (
-                            options.as_ref(),
-                            if mask.is_null() { None } else { Some(body_ref(mask, "mask")?) },
-                        )
-                    };
-                    // SAFETY: as above.
-                    let mut g = unsafe { body_mut(grid, "grid")? };
-                    with_tracker(g.grid_mut(), options, |t| match mask {
-                        Some(m) => t.normalize_masked(&m.grid.tree),
-                        None => t.normalize(),
-                    })
-                })
-            }
+        /// pseudo-time steps of `phi_t + S(phi) (|grad phi| - 1) = 0` with the options'
+        /// schemes at every active voxel (OpenVDB's `LevelSetTracker::normalize`).
+        /// Nothing is trimmed. Fails with OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has
+        /// class "level set", uniform voxels and a non-negative background; unknown enum
+        /// values fail with OXVDB_STATUS_INVALID_ENUM.
+        ///
+        /// Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+        /// library's thread pool; the result is the same at any thread count.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_grid_ $s _level_set_normalize>](
+            grid: *mut [<oxvdb_grid_ $s>],
+            options: *const oxvdb_tracker_options,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked.
+                let (options, mut g) = unsafe { (options.as_ref(), body_mut(grid, "grid")?) };
+                with_tracker(g.grid_mut(), options, |t| t.normalize())
+            })
+        }
 
-            /// Turns off the active voxels outside the band as `options->trim` says (at or
+        /// As `_level_set_normalize`, but only at the active voxels of `mask`'s leaves
+        /// (whatever their state in `grid`; the mask's tiles count for nothing), as
+        /// OpenVDB's `LevelSetTracker::normalize(mask)`.
+        ///
+        /// Ownership: borrows `grid` and `mask` for the call. Threads: writes `grid`,
+        /// reads `mask`.
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn [<oxvdb_grid_ $s _level_set_normalize_masked>](
+            grid: *mut [<oxvdb_grid_ $s>],
+            options: *const oxvdb_tracker_options,
+            mask: *const super::grid::oxvdb_grid_mask,
+        ) -> oxvdb_status {
+            boundary(|| {
+                // SAFETY: header rules 1 and 2: valid pointers, handles checked; `grid`
+                // and `mask` are handles of different types, so never one body.
+                let (options, m, mut g) = unsafe {
+                    (options.as_ref(), body_ref(mask, "mask")?, body_mut(grid, "grid")?)
+                };
+                with_tracker(g.grid_mut(), options, |t| t.normalize_masked(&m.grid.tree))
+            })
+        }
+
+        /// Turns off the active voxels outside the band as `options->trim` says (at or
             /// below -background, at or above background, or both), setting them to
             /// -+background, then prunes the level set (OpenVDB's `LevelSetTracker::prune`).
             /// Fails as `_level_set_normalize`.
