@@ -168,6 +168,19 @@ TOOLS_TEST("tracker/normalize masked")
         }
         oxvdb_grid_mask_free(m);
     }
+    // A double grid once.
+    auto g = inputs<openvdb::DoubleGrid>()[3].second;
+    g->setGridClass(openvdb::GRID_LEVEL_SET);
+    openvdb::MaskGrid mask(false);
+    for (auto it = g->tree().cbeginValueOn(); it; ++it)
+        if (it.getCoord().z() < 0) mask.tree().setValueOn(it.getCoord());
+    oxvdb_grid_mask* m = toOxvdb<TMask>(mask);
+    if (!m) return;
+    compareOne<TF64>(
+        "tracker stretched masked f64", *g, openvdb::math::HJWENO5_BIAS, openvdb::math::TVD_RK2, 3,
+        TrimMode::kAll, [&](auto& tr) { tr.normalize(&mask.tree()); },
+        [&](auto* o, auto* opts) { return oxvdb_grid_f64_level_set_normalize_masked(o, opts, m); });
+    oxvdb_grid_mask_free(m);
 }
 
 // Trimming by each mode, tracking, and band resizing.
