@@ -1,14 +1,14 @@
 //! `oxvdb flood-fill`: signed flood fill of a level set (OpenVDB's `signedFloodFill`).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 
-use oxvdb::io::AnyGrid;
-use oxvdb::tools::signed_flood_fill;
+use oxvdb::tools::{LevelSetValue, signed_flood_fill};
+use oxvdb::tree::Grid;
 
 use super::CliResult;
-use super::files::{read_first_grid, write_grid};
+use super::files::{FloatGridEdit, edit_first_float_grid};
 
 /// Arguments of `oxvdb flood-fill`.
 #[derive(Args, Debug)]
@@ -21,25 +21,14 @@ pub struct FloodFillArgs {
     pub output: PathBuf,
 }
 
+impl FloatGridEdit for FloodFillArgs {
+    fn edit<T: LevelSetValue>(&self, grid: &mut Grid<T>, _input: &Path) -> CliResult {
+        signed_flood_fill(&mut grid.tree);
+        Ok(())
+    }
+}
+
 /// Runs `oxvdb flood-fill`.
 pub(crate) fn run(args: &FloodFillArgs) -> CliResult {
-    let mut first = read_first_grid(&args.input)?;
-    match &mut first.grid {
-        AnyGrid::Float(g) => signed_flood_fill(&mut g.tree),
-        AnyGrid::Double(g) => signed_flood_fill(&mut g.tree),
-        other => {
-            return Err(format!(
-                "{}: flood-fill needs a float or double grid, the first grid is {}",
-                args.input.display(),
-                other.value_type().name()
-            )
-            .into());
-        }
-    }
-    write_grid(
-        &args.output,
-        &first.grid,
-        Some(&first.info),
-        first.file_metadata,
-    )
+    edit_first_float_grid(&args.input, &args.output, "flood-fill", args)
 }

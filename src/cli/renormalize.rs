@@ -2,17 +2,16 @@
 //! signed distance field again on its band (OpenVDB's `LevelSetTracker::normalize`, then
 //! its `prune`: voxels that left the band are turned off and the tree pruned).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
 
-use oxvdb::io::AnyGrid;
 use oxvdb::math::finite_difference::BiasedScheme;
 use oxvdb::tools::{LevelSetTracker, LevelSetValue, TrackerOptions};
 use oxvdb::tree::Grid;
 
 use super::CliResult;
-use super::files::{read_first_grid, write_grid};
+use super::files::{FloatGridEdit, edit_first_float_grid};
 use super::progress::CountBar;
 
 /// The spatial schemes, by their command-line names.
@@ -63,47 +62,31 @@ pub struct RenormalizeArgs {
     pub subcell: bool,
 }
 
-/// Renormalizes `grid` with a progress bar over the iterations, then trims and prunes.
-fn renormalize<T: LevelSetValue>(grid: &mut Grid<T>, args: &RenormalizeArgs) -> CliResult {
-    let options = TrackerOptions {
-        spatial: args.scheme.into(),
-        iterations: args.iterations,
-        subcell: args.subcell,
-        ..TrackerOptions::default()
-    };
-    let name = grid.name.clone();
-    let bar = CountBar::new(
-        format!("renormalizing {name:?}"),
-        args.iterations as u64,
-        "iterations",
-    );
-    let shown = args.input.display();
-    let mut tracker =
-        LevelSetTracker::new(grid, options).map_err(|e| format!("{shown}: grid {name:?}: {e}"))?;
-    tracker.normalize_observed(&mut || bar.inc());
-    tracker.prune();
-    Ok(())
+impl FloatGridEdit for RenormalizeArgs {
+    /// Renormalizes `grid` with a progress bar over the iterations, then trims and prunes.
+    fn edit<T: LevelSetValue>(&self, grid: &mut Grid<T>, input: &Path) -> CliResult {
+        let options = TrackerOptions {
+            spatial: self.scheme.into(),
+            iterations: self.iterations,
+            subcell: self.subcell,
+            ..TrackerOptions::default()
+        };
+        let name = grid.name.clone();
+        let bar = CountBar::new(
+            format!("renormalizing {name:?}"),
+            self.iterations as u64,
+            "iterations",
+        );
+        let shown = input.display();
+        let mut tracker = LevelSetTracker::new(grid, options)
+            .map_err(|e| format!("{shown}: grid {name:?}: {e}"))?;
+        tracker.normalize_observed(&mut || bar.inc());
+        tracker.prune();
+        Ok(())
+    }
 }
 
 /// Runs `oxvdb renormalize`.
 pub(crate) fn run(args: &RenormalizeArgs) -> CliResult {
-    let mut first = read_first_grid(&args.input)?;
-    match &mut first.grid {
-        AnyGrid::Float(g) => renormalize(g, args)?,
-        AnyGrid::Double(g) => renormalize(g, args)?,
-        other => {
-            return Err(format!(
-                "{}: renormalize needs a float or double level set, the first grid is {}",
-                args.input.display(),
-                other.value_type().name()
-            )
-            .into());
-        }
-    }
-    write_grid(
-        &args.output,
-        &first.grid,
-        Some(&first.info),
-        first.file_metadata,
-    )
+    edit_first_float_grid(&args.input, &args.output, "renormalize", args)
 }
