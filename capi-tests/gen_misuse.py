@@ -115,6 +115,18 @@ PREP = {  # P_LEVEL_SET: the grid class "level set"
         "P_LEVEL_SET",
 }
 
+# The level-set filters and the generic filter (src/capi/level_set_filter.rs).
+VALUES.update({
+    ("uint32_t", "width"): "1", ("uint32_t", "iterations"): "1",
+    ("float", "distance"): "0.5f", ("double", "distance"): "0.5",
+    ("float", "mask_min"): "0.0f", ("float", "mask_max"): "1.0f",
+    ("bool", "invert_mask"): "false",
+})
+_LS_FILTERS = (r"oxvdb_grid_f(32|64)_level_set_(mean|median|gaussian|laplacian|"
+               r"mean_curvature|offset)(_masked)?")
+OPTIONAL_IN[_LS_FILTERS] = {"options"}
+PREP[_LS_FILTERS] = "P_LEVEL_SET"
+
 # Functions not swept, with the reason. Keep it short: each entry is a function whose
 # misuse nobody checks.
 SKIP = {}

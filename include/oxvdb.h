@@ -1548,6 +1548,36 @@ typedef struct {
 } oxvdb_stats;
 
 /**
+ * How the level-set tracking calls renormalize and trim. NULL options mean
+ * `oxvdb_tracker_options_default`'s: HJWENO5, TVD-RK1, 3 iterations, trim all (OpenVDB's
+ * defaults, no sub-cell fix).
+ */
+typedef struct {
+  /**
+   * An `oxvdb_biased_scheme`.
+   */
+  uint32_t spatial_scheme;
+  /**
+   * An `oxvdb_temporal_scheme`.
+   */
+  uint32_t temporal_scheme;
+  /**
+   * Pseudo-time iterations of each renormalization (OpenVDB's `normCount`), at most
+   * 10000.
+   */
+  uint32_t iterations;
+  /**
+   * An `oxvdb_trim_mode`.
+   */
+  uint32_t trim;
+  /**
+   * Beyond OpenVDB: Russo and Smereka's sub-cell fix, which keeps the surface in
+   * place and thin features alive through renormalization (false: OpenVDB's scheme).
+   */
+  bool subcell;
+} oxvdb_tracker_options;
+
+/**
  * The measures of a level set (OpenVDB's `tools::LevelSetMeasure`), in world units
  * (through the voxel size) or index units (one voxel = 1).
  */
@@ -1586,36 +1616,6 @@ typedef struct {
    */
   int64_t genus;
 } oxvdb_level_set_measures;
-
-/**
- * How the level-set tracking calls renormalize and trim. NULL options mean
- * `oxvdb_tracker_options_default`'s: HJWENO5, TVD-RK1, 3 iterations, trim all (OpenVDB's
- * defaults, no sub-cell fix).
- */
-typedef struct {
-  /**
-   * An `oxvdb_biased_scheme`.
-   */
-  uint32_t spatial_scheme;
-  /**
-   * An `oxvdb_temporal_scheme`.
-   */
-  uint32_t temporal_scheme;
-  /**
-   * Pseudo-time iterations of each renormalization (OpenVDB's `normCount`), at most
-   * 10000.
-   */
-  uint32_t iterations;
-  /**
-   * An `oxvdb_trim_mode`.
-   */
-  uint32_t trim;
-  /**
-   * Beyond OpenVDB: Russo and Smereka's sub-cell fix, which keeps the surface in
-   * place and thin features alive through renormalization (false: OpenVDB's scheme).
-   */
-  bool subcell;
-} oxvdb_tracker_options;
 
 /**
  * Options of the level-set ray calls. A NULL pointer stands for all zeros: world
@@ -7229,6 +7229,604 @@ oxvdb_status oxvdb_grid_vec3f_histogram(const oxvdb_grid_vec3f *grid,
                                         double max,
                                         size_t bins,
                                         uint64_t *counts_out);
+
+/**
+ *Mean-value flow: the mean of `2 width + 1` values along x, then z, then y (width 1 to 64 voxels), then one track (OpenVDB's `LevelSetFilter::mean`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_mean(oxvdb_grid_f32 *grid,
+                                           const oxvdb_tracker_options *options,
+                                           uint32_t width);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_mean_masked(oxvdb_grid_f32 *grid,
+                                                  const oxvdb_tracker_options *options,
+                                                  uint32_t width,
+                                                  const oxvdb_grid_f32 *mask,
+                                                  float mask_min,
+                                                  float mask_max,
+                                                  bool invert_mask);
+
+/**
+ *Median-value flow: the median of the `(2 width + 1)^3` values around each voxel (width 1 to 64), then one track (OpenVDB's `LevelSetFilter::median`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_median(oxvdb_grid_f32 *grid,
+                                             const oxvdb_tracker_options *options,
+                                             uint32_t width);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_median_masked(oxvdb_grid_f32 *grid,
+                                                    const oxvdb_tracker_options *options,
+                                                    uint32_t width,
+                                                    const oxvdb_grid_f32 *mask,
+                                                    float mask_min,
+                                                    float mask_max,
+                                                    bool invert_mask);
+
+/**
+ *Gaussian flow: four mean-value flows of `width` (1 to 64), each tracked (OpenVDB's `LevelSetFilter::gaussian`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_gaussian(oxvdb_grid_f32 *grid,
+                                               const oxvdb_tracker_options *options,
+                                               uint32_t width);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_gaussian_masked(oxvdb_grid_f32 *grid,
+                                                      const oxvdb_tracker_options *options,
+                                                      uint32_t width,
+                                                      const oxvdb_grid_f32 *mask,
+                                                      float mask_min,
+                                                      float mask_max,
+                                                      bool invert_mask);
+
+/**
+ *Laplacian flow: one step `phi + dt lap(phi)`, `dt = dx^2 / 6`, then one track (OpenVDB's `LevelSetFilter::laplacian`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_laplacian(oxvdb_grid_f32 *grid,
+                                                const oxvdb_tracker_options *options);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_laplacian_masked(oxvdb_grid_f32 *grid,
+                                                       const oxvdb_tracker_options *options,
+                                                       const oxvdb_grid_f32 *mask,
+                                                       float mask_min,
+                                                       float mask_max,
+                                                       bool invert_mask);
+
+/**
+ *Mean-curvature flow: one step `phi + dt H |grad phi|`, `dt = dx^2 / 3`, then one track (OpenVDB's `LevelSetFilter::meanCurvature`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_mean_curvature(oxvdb_grid_f32 *grid,
+                                                     const oxvdb_tracker_options *options);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_mean_curvature_masked(oxvdb_grid_f32 *grid,
+                                                            const oxvdb_tracker_options *options,
+                                                            const oxvdb_grid_f32 *mask,
+                                                            float mask_min,
+                                                            float mask_max,
+                                                            bool invert_mask);
+
+/**
+ *Offsets the surface by `distance` world units in OpenVDB's sign convention: `distance` is added to the distance field, so a POSITIVE distance moves the surface INWARD (the solid shrinks) and a negative one grows it. Steps of at most half a voxel, each tracked (OpenVDB's `LevelSetFilter::offset`). Fails with OXVDB_STATUS_INVALID_ARGUMENT if `distance` is not finite or more than 500000 voxels.
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_offset(oxvdb_grid_f32 *grid,
+                                             const oxvdb_tracker_options *options,
+                                             float distance);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_offset_masked(oxvdb_grid_f32 *grid,
+                                                    const oxvdb_tracker_options *options,
+                                                    float distance,
+                                                    const oxvdb_grid_f32 *mask,
+                                                    float mask_min,
+                                                    float mask_max,
+                                                    bool invert_mask);
+
+/**
+ *`iterations` (1 to 10000) box filters (the mean of `2 width + 1` values along x, then z, then y), OpenVDB's `Filter::mean`, of width `width` (1 to 64 voxels), over the active voxels of `grid`'s leaves; tiles are left alone, the stencils read inactive values, tiles and the background. Works on any float or double grid (no level-set class needed). Fails with OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, for a width or iteration count out of range.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_filter_mean(oxvdb_grid_f32 *grid,
+                                        uint32_t width,
+                                        uint32_t iterations);
+
+/**
+ * As `_filter_` without `_masked`, blended by the alpha mask `mask` as the
+ * `_level_set_..._masked` calls are (OpenVDB's `Filter` with a mask,
+ * `setMaskRange` and `invertMask`). Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_filter_mean_masked(oxvdb_grid_f32 *grid,
+                                               uint32_t width,
+                                               uint32_t iterations,
+                                               const oxvdb_grid_f32 *mask,
+                                               float mask_min,
+                                               float mask_max,
+                                               bool invert_mask);
+
+/**
+ *`iterations` (1 to 10000) median filters (the median of the `(2 width + 1)^3` values around each voxel), OpenVDB's `Filter::median`, of width `width` (1 to 64 voxels), over the active voxels of `grid`'s leaves; tiles are left alone, the stencils read inactive values, tiles and the background. Works on any float or double grid (no level-set class needed). Fails with OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, for a width or iteration count out of range.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_filter_median(oxvdb_grid_f32 *grid,
+                                          uint32_t width,
+                                          uint32_t iterations);
+
+/**
+ * As `_filter_` without `_masked`, blended by the alpha mask `mask` as the
+ * `_level_set_..._masked` calls are (OpenVDB's `Filter` with a mask,
+ * `setMaskRange` and `invertMask`). Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_filter_median_masked(oxvdb_grid_f32 *grid,
+                                                 uint32_t width,
+                                                 uint32_t iterations,
+                                                 const oxvdb_grid_f32 *mask,
+                                                 float mask_min,
+                                                 float mask_max,
+                                                 bool invert_mask);
+
+/**
+ *`iterations` (1 to 10000) Gaussian filters (each four box filters), OpenVDB's `Filter::gaussian`, of width `width` (1 to 64 voxels), over the active voxels of `grid`'s leaves; tiles are left alone, the stencils read inactive values, tiles and the background. Works on any float or double grid (no level-set class needed). Fails with OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, for a width or iteration count out of range.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_filter_gaussian(oxvdb_grid_f32 *grid,
+                                            uint32_t width,
+                                            uint32_t iterations);
+
+/**
+ * As `_filter_` without `_masked`, blended by the alpha mask `mask` as the
+ * `_level_set_..._masked` calls are (OpenVDB's `Filter` with a mask,
+ * `setMaskRange` and `invertMask`). Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_filter_gaussian_masked(oxvdb_grid_f32 *grid,
+                                                   uint32_t width,
+                                                   uint32_t iterations,
+                                                   const oxvdb_grid_f32 *mask,
+                                                   float mask_min,
+                                                   float mask_max,
+                                                   bool invert_mask);
+
+/**
+ *Mean-value flow: the mean of `2 width + 1` values along x, then z, then y (width 1 to 64 voxels), then one track (OpenVDB's `LevelSetFilter::mean`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_mean(oxvdb_grid_f64 *grid,
+                                           const oxvdb_tracker_options *options,
+                                           uint32_t width);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_mean_masked(oxvdb_grid_f64 *grid,
+                                                  const oxvdb_tracker_options *options,
+                                                  uint32_t width,
+                                                  const oxvdb_grid_f32 *mask,
+                                                  float mask_min,
+                                                  float mask_max,
+                                                  bool invert_mask);
+
+/**
+ *Median-value flow: the median of the `(2 width + 1)^3` values around each voxel (width 1 to 64), then one track (OpenVDB's `LevelSetFilter::median`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_median(oxvdb_grid_f64 *grid,
+                                             const oxvdb_tracker_options *options,
+                                             uint32_t width);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_median_masked(oxvdb_grid_f64 *grid,
+                                                    const oxvdb_tracker_options *options,
+                                                    uint32_t width,
+                                                    const oxvdb_grid_f32 *mask,
+                                                    float mask_min,
+                                                    float mask_max,
+                                                    bool invert_mask);
+
+/**
+ *Gaussian flow: four mean-value flows of `width` (1 to 64), each tracked (OpenVDB's `LevelSetFilter::gaussian`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_gaussian(oxvdb_grid_f64 *grid,
+                                               const oxvdb_tracker_options *options,
+                                               uint32_t width);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_gaussian_masked(oxvdb_grid_f64 *grid,
+                                                      const oxvdb_tracker_options *options,
+                                                      uint32_t width,
+                                                      const oxvdb_grid_f32 *mask,
+                                                      float mask_min,
+                                                      float mask_max,
+                                                      bool invert_mask);
+
+/**
+ *Laplacian flow: one step `phi + dt lap(phi)`, `dt = dx^2 / 6`, then one track (OpenVDB's `LevelSetFilter::laplacian`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_laplacian(oxvdb_grid_f64 *grid,
+                                                const oxvdb_tracker_options *options);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_laplacian_masked(oxvdb_grid_f64 *grid,
+                                                       const oxvdb_tracker_options *options,
+                                                       const oxvdb_grid_f32 *mask,
+                                                       float mask_min,
+                                                       float mask_max,
+                                                       bool invert_mask);
+
+/**
+ *Mean-curvature flow: one step `phi + dt H |grad phi|`, `dt = dx^2 / 3`, then one track (OpenVDB's `LevelSetFilter::meanCurvature`).
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_mean_curvature(oxvdb_grid_f64 *grid,
+                                                     const oxvdb_tracker_options *options);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_mean_curvature_masked(oxvdb_grid_f64 *grid,
+                                                            const oxvdb_tracker_options *options,
+                                                            const oxvdb_grid_f32 *mask,
+                                                            float mask_min,
+                                                            float mask_max,
+                                                            bool invert_mask);
+
+/**
+ *Offsets the surface by `distance` world units in OpenVDB's sign convention: `distance` is added to the distance field, so a POSITIVE distance moves the surface INWARD (the solid shrinks) and a negative one grows it. Steps of at most half a voxel, each tracked (OpenVDB's `LevelSetFilter::offset`). Fails with OXVDB_STATUS_INVALID_ARGUMENT if `distance` is not finite or more than 500000 voxels.
+ *
+ * `options` (NULL: OpenVDB's defaults, HJWENO5, TVD-RK1, 3 iterations, trim all)
+ * say how the tracking after each step renormalizes and trims. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, unless `grid` has class
+ * "level set", uniform voxels and a non-negative background, or for a width
+ * out of range; unknown enum values in `options` fail with
+ * OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_offset(oxvdb_grid_f64 *grid,
+                                             const oxvdb_tracker_options *options,
+                                             double distance);
+
+/**
+ * As `_level_set_` without `_masked`, blended by the alpha mask `mask` (a
+ * float grid, sampled at each voxel, trilinearly where its transform differs):
+ * `a = smoothstep((m - mask_min) / (mask_max - mask_min))`, swapped with
+ * `1 - a` if `invert_mask`; each voxel becomes `(1 - a) old + a filtered` (the
+ * offset adds `a` times the step), as OpenVDB's `LevelSetFilter` with a mask
+ * and `setMaskRange` / `invertMask`. Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_offset_masked(oxvdb_grid_f64 *grid,
+                                                    const oxvdb_tracker_options *options,
+                                                    double distance,
+                                                    const oxvdb_grid_f32 *mask,
+                                                    float mask_min,
+                                                    float mask_max,
+                                                    bool invert_mask);
+
+/**
+ *`iterations` (1 to 10000) box filters (the mean of `2 width + 1` values along x, then z, then y), OpenVDB's `Filter::mean`, of width `width` (1 to 64 voxels), over the active voxels of `grid`'s leaves; tiles are left alone, the stencils read inactive values, tiles and the background. Works on any float or double grid (no level-set class needed). Fails with OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, for a width or iteration count out of range.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_filter_mean(oxvdb_grid_f64 *grid,
+                                        uint32_t width,
+                                        uint32_t iterations);
+
+/**
+ * As `_filter_` without `_masked`, blended by the alpha mask `mask` as the
+ * `_level_set_..._masked` calls are (OpenVDB's `Filter` with a mask,
+ * `setMaskRange` and `invertMask`). Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_filter_mean_masked(oxvdb_grid_f64 *grid,
+                                               uint32_t width,
+                                               uint32_t iterations,
+                                               const oxvdb_grid_f32 *mask,
+                                               float mask_min,
+                                               float mask_max,
+                                               bool invert_mask);
+
+/**
+ *`iterations` (1 to 10000) median filters (the median of the `(2 width + 1)^3` values around each voxel), OpenVDB's `Filter::median`, of width `width` (1 to 64 voxels), over the active voxels of `grid`'s leaves; tiles are left alone, the stencils read inactive values, tiles and the background. Works on any float or double grid (no level-set class needed). Fails with OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, for a width or iteration count out of range.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_filter_median(oxvdb_grid_f64 *grid,
+                                          uint32_t width,
+                                          uint32_t iterations);
+
+/**
+ * As `_filter_` without `_masked`, blended by the alpha mask `mask` as the
+ * `_level_set_..._masked` calls are (OpenVDB's `Filter` with a mask,
+ * `setMaskRange` and `invertMask`). Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_filter_median_masked(oxvdb_grid_f64 *grid,
+                                                 uint32_t width,
+                                                 uint32_t iterations,
+                                                 const oxvdb_grid_f32 *mask,
+                                                 float mask_min,
+                                                 float mask_max,
+                                                 bool invert_mask);
+
+/**
+ *`iterations` (1 to 10000) Gaussian filters (each four box filters), OpenVDB's `Filter::gaussian`, of width `width` (1 to 64 voxels), over the active voxels of `grid`'s leaves; tiles are left alone, the stencils read inactive values, tiles and the background. Works on any float or double grid (no level-set class needed). Fails with OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, for a width or iteration count out of range.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_filter_gaussian(oxvdb_grid_f64 *grid,
+                                            uint32_t width,
+                                            uint32_t iterations);
+
+/**
+ * As `_filter_` without `_masked`, blended by the alpha mask `mask` as the
+ * `_level_set_..._masked` calls are (OpenVDB's `Filter` with a mask,
+ * `setMaskRange` and `invertMask`). Fails also unless `mask_min < mask_max`.
+ *
+ * Ownership: borrows `grid` and `mask` for the call (they may be one grid:
+ * the mask is then read as it was before the call). Threads: writes `grid`,
+ * reads `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_filter_gaussian_masked(oxvdb_grid_f64 *grid,
+                                                   uint32_t width,
+                                                   uint32_t iterations,
+                                                   const oxvdb_grid_f32 *mask,
+                                                   float mask_min,
+                                                   float mask_max,
+                                                   bool invert_mask);
 
 /**
  * Measures the `f32` level set `grid` (OpenVDB's `tools::LevelSetMeasure`):

@@ -111,7 +111,7 @@ impl From<TrackerError> for Error {
 }
 
 /// The engine options of `o` (NULL: the defaults), checked.
-fn tracker_options(o: Option<&oxvdb_tracker_options>) -> Result<TrackerOptions, Error> {
+pub(super) fn tracker_options(o: Option<&oxvdb_tracker_options>) -> Result<TrackerOptions, Error> {
     let Some(o) = o else {
         return Ok(TrackerOptions::default());
     };

@@ -251,41 +251,24 @@ pub fn length<T: Real>(v: [T; 3]) -> T {
 /// the value type.
 #[inline]
 pub fn curvatures<T: Real, N: Neighbours<T>>(n: &N, inv_dx: f64) -> (T, T) {
-    let d = central(n);
-    let [dx, dy, dz] = d.map(|v| 0.5 * v.to_f64());
-    let (dx2, dy2, dz2) = (dx * dx, dy * dy, dz * dz);
-    let norm2 = dx2 + dy2 + dz2;
     let zero = T::from_f64(0.0);
-    if norm2 <= f64::TOLERANCE {
+    let Some(d) = StencilDerivatives::of(n) else {
         return (zero, zero);
-    }
-    let c = n.at(0, 0, 0);
-    let two = T::from_f64(2.0);
-    let pure = |p: T, m: T| (p - two * c + m).to_f64();
-    let cross = |pp: T, pm: T, mm: T, mp: T| 0.25 * (pp - pm + mm - mp).to_f64();
-    let dxx = pure(n.at(1, 0, 0), n.at(-1, 0, 0));
-    let dyy = pure(n.at(0, 1, 0), n.at(0, -1, 0));
-    let dzz = pure(n.at(0, 0, 1), n.at(0, 0, -1));
-    let dxy = cross(
-        n.at(1, 1, 0),
-        n.at(1, -1, 0),
-        n.at(-1, -1, 0),
-        n.at(-1, 1, 0),
-    );
-    let dxz = cross(
-        n.at(1, 0, 1),
-        n.at(1, 0, -1),
-        n.at(-1, 0, -1),
-        n.at(-1, 0, 1),
-    );
-    let dyz = cross(
-        n.at(0, 1, 1),
-        n.at(0, 1, -1),
-        n.at(0, -1, -1),
-        n.at(0, -1, 1),
-    );
-    let alpha_m = dx2 * (dyy + dzz) + dy2 * (dxx + dzz) + dz2 * (dxx + dyy)
-        - 2.0 * (dx * (dy * dxy + dz * dxz) + dy * dz * dyz);
+    };
+    let StencilDerivatives {
+        dx,
+        dy,
+        dz,
+        dxx,
+        dyy,
+        dzz,
+        dxy,
+        dxz,
+        dyz,
+        ..
+    } = d;
+    let (dx2, dy2, dz2) = (dx * dx, dy * dy, dz * dz);
+    let alpha_m = d.alpha_mean();
     let alpha_g = dx2 * (dyy * dzz - dyz * dyz)
         + dy2 * (dxx * dzz - dxz * dxz)
         + dz2 * (dxx * dyy - dxy * dxy)
@@ -293,15 +276,124 @@ pub fn curvatures<T: Real, N: Neighbours<T>>(n: &N, inv_dx: f64) -> (T, T) {
             * (dy * dz * (dxy * dxz - dyz * dxx)
                 + dx * dz * (dxy * dyz - dxz * dyy)
                 + dx * dy * (dxz * dyz - dxy * dzz));
-    let norm = norm2.sqrt();
-    // The stencil's scales, held in the value type: 1 / (2 dx) and 1 / dx^2.
-    let inv_2dx = T::from_f64(0.5 * inv_dx).to_f64();
-    let inv_dx2 = T::from_f64(4.0 * inv_2dx * inv_2dx).to_f64();
+    let norm = d.norm2.sqrt();
+    let (inv_2dx, inv_dx2) = stencil_scales::<T>(0.5 * inv_dx);
     let norm_sq = norm * norm;
     (
         T::from_f64(alpha_m * inv_2dx / (norm_sq * norm)),
         T::from_f64(alpha_g * inv_dx2 / (norm_sq * norm_sq)),
     )
+}
+
+/// The mean curvature times the central-difference `|grad phi|`, in world units
+/// (`dx` the voxel size), as OpenVDB's `math::CurvatureStencil::meanCurvatureNormGrad`
+/// computes it (the speed of mean-curvature flow, `tools::LevelSetFilter`): the
+/// arithmetic of [`curvatures`], `alpha / (2 |g|^2) / dx^2`; 0 where the index-space
+/// |grad|^2 is at most 1e-15.
+#[inline]
+pub fn mean_curvature_norm_grad<T: Real, N: Neighbours<T>>(n: &N, dx: f64) -> T {
+    let Some(d) = StencilDerivatives::of(n) else {
+        return T::from_f64(0.0);
+    };
+    let (_, inv_dx2) = stencil_scales::<T>(0.5 / dx);
+    let norm = d.norm2.sqrt();
+    T::from_f64(d.alpha_mean() * inv_dx2 / (2.0 * (norm * norm)))
+}
+
+/// The 7-point Laplacian in world units (`dx` the voxel size) as OpenVDB's
+/// `math::GradStencil::laplacian` computes it, all in the value type: the neighbours
+/// summed in the stencil's order (-x, +x, -y, +y, -z, +z) minus six times the centre,
+/// times `1 / dx^2` held in the value type. (Not [`laplacian`]'s order, OpenVDB's
+/// `math::Laplacian`.)
+#[inline]
+pub fn stencil_laplacian<T: Real, N: Neighbours<T>>(n: &N, dx: f64) -> T {
+    let (_, inv_dx2) = stencil_scales::<T>(0.5 / dx);
+    let sum = n.at(-1, 0, 0)
+        + n.at(1, 0, 0)
+        + n.at(0, -1, 0)
+        + n.at(0, 1, 0)
+        + n.at(0, 0, -1)
+        + n.at(0, 0, 1)
+        - T::from_f64(6.0) * n.at(0, 0, 0);
+    T::from_f64(inv_dx2) * sum
+}
+
+/// The scales of OpenVDB's stencils from `1 / (2 dx)`, held in the value type:
+/// `1 / (2 dx)` and `1 / dx^2` (as `4 (1 / (2 dx))^2`), returned in double.
+#[inline(always)]
+fn stencil_scales<T: Real>(inv_2dx: f64) -> (f64, f64) {
+    let inv_2dx = T::from_f64(inv_2dx).to_f64();
+    (inv_2dx, T::from_f64(4.0 * inv_2dx * inv_2dx).to_f64())
+}
+
+/// The index-space differences of OpenVDB's 19-point `CurvatureStencil`: the values'
+/// differences taken in the value type, in the stencil's own order (`(p - 2c) + m`;
+/// `((pp - pm) + mm) - mp`), everything after them in double.
+struct StencilDerivatives {
+    dx: f64,
+    dy: f64,
+    dz: f64,
+    dxx: f64,
+    dyy: f64,
+    dzz: f64,
+    dxy: f64,
+    dxz: f64,
+    dyz: f64,
+    norm2: f64,
+}
+
+impl StencilDerivatives {
+    /// The differences at the centre of `n`, or `None` where |grad|^2 is at most 1e-15.
+    #[inline(always)]
+    fn of<T: Real, N: Neighbours<T>>(n: &N) -> Option<Self> {
+        let d = central(n);
+        let [dx, dy, dz] = d.map(|v| 0.5 * v.to_f64());
+        let norm2 = dx * dx + dy * dy + dz * dz;
+        if norm2 <= f64::TOLERANCE {
+            return None;
+        }
+        let c = n.at(0, 0, 0);
+        let two = T::from_f64(2.0);
+        let pure = |p: T, m: T| (p - two * c + m).to_f64();
+        let cross = |pp: T, pm: T, mm: T, mp: T| 0.25 * (pp - pm + mm - mp).to_f64();
+        Some(StencilDerivatives {
+            dx,
+            dy,
+            dz,
+            dxx: pure(n.at(1, 0, 0), n.at(-1, 0, 0)),
+            dyy: pure(n.at(0, 1, 0), n.at(0, -1, 0)),
+            dzz: pure(n.at(0, 0, 1), n.at(0, 0, -1)),
+            dxy: cross(
+                n.at(1, 1, 0),
+                n.at(1, -1, 0),
+                n.at(-1, -1, 0),
+                n.at(-1, 1, 0),
+            ),
+            dxz: cross(
+                n.at(1, 0, 1),
+                n.at(1, 0, -1),
+                n.at(-1, 0, -1),
+                n.at(-1, 0, 1),
+            ),
+            dyz: cross(
+                n.at(0, 1, 1),
+                n.at(0, 1, -1),
+                n.at(0, -1, -1),
+                n.at(0, -1, 1),
+            ),
+            norm2,
+        })
+    }
+
+    /// The numerator of the mean curvature (index space, `1 / dx^4`).
+    #[inline(always)]
+    fn alpha_mean(&self) -> f64 {
+        let (dx2, dy2, dz2) = (self.dx * self.dx, self.dy * self.dy, self.dz * self.dz);
+        dx2 * (self.dyy + self.dzz) + dy2 * (self.dxx + self.dzz) + dz2 * (self.dxx + self.dyy)
+            - 2.0
+                * (self.dx * (self.dy * self.dxy + self.dz * self.dxz)
+                    + self.dy * self.dz * self.dyz)
+    }
 }
 
 /// The world-space divergence of a vector field by second-order central differences.

@@ -3,10 +3,12 @@
 mod change_background;
 mod composite;
 mod csg;
+mod filter;
 mod flood_fill;
 mod halo;
 mod level_set;
 mod level_set_check;
+mod level_set_filter;
 mod level_set_measure;
 mod level_set_tracker;
 mod morphology;
@@ -29,6 +31,7 @@ pub use csg::{
     csg_difference_copy, csg_intersection, csg_intersection_copy, csg_steal, csg_union,
     csg_union_copy,
 };
+pub use filter::{Filter, FilterError, FilterMask};
 pub use flood_fill::{
     FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,
 };
@@ -37,6 +40,7 @@ pub use level_set::{
     narrow_band_sphere,
 };
 pub use level_set_check::{LEVEL_SET_HALF_WIDTH, LevelSetIssue, check_level_set};
+pub use level_set_filter::{LevelSetFilter, MAX_OFFSET_STEPS};
 pub use level_set_measure::{
     LevelSetMeasure, LevelSetMeasureError, LevelSetMeasures, level_set_area,
     level_set_euler_characteristic, level_set_genus, level_set_volume,
