@@ -7,9 +7,11 @@ mod copy;
 mod csg;
 mod dump;
 mod files;
+mod filter;
 mod flood_fill;
 mod measure;
 mod morphology;
+mod offset;
 mod platonic;
 mod print;
 mod progress;
@@ -90,6 +92,15 @@ pub enum Command {
     /// differences, TVD-RK1 steps of 0.3 voxel), trim voxels that left the band, prune,
     /// and write it to OUT.
     Renormalize(renormalize::RenormalizeArgs),
+    /// Smooth the first grid of IN, a float or double level set, with OpenVDB's
+    /// LevelSetFilter (mean, median or Gaussian of --width voxels, Laplacian or
+    /// mean-curvature flow), each of --iterations followed by tracking, and write it to
+    /// OUT.
+    Filter(filter::FilterArgs),
+    /// Move the surface of the first grid of IN, a float or double level set, by
+    /// --distance world units (positive grows the solid: the opposite of OpenVDB's
+    /// LevelSetFilter::offset sign) and write it to OUT.
+    Offset(offset::OffsetArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -122,6 +133,8 @@ where
         Command::Render(a) => render::run(&a),
         Command::Renormalize(a) => renormalize::run(&a),
         Command::Measure(a) => measure::run(&a),
+        Command::Filter(a) => filter::run(&a),
+        Command::Offset(a) => offset::run(&a),
     }
 }
 
