@@ -114,6 +114,26 @@ pub fn biased_differences<T: Real, N: Neighbours<T>>(
     (down, up)
 }
 
+/// The upwind index-space gradient for a velocity: per axis the forward difference where
+/// the velocity component is negative (`negative[axis]`), the backward one elsewhere
+/// (OpenVDB's `ISGradientBiased`, what level-set advection transports along).
+#[inline]
+pub fn biased_gradient<T: Real, N: Neighbours<T>>(
+    n: &N,
+    scheme: BiasedScheme,
+    negative: [bool; 3],
+) -> [T; 3] {
+    let r = scheme.radius();
+    std::array::from_fn(|axis| {
+        let v = axis_values(n, axis, r);
+        if negative[axis] {
+            forward(scheme, &v)
+        } else {
+            backward(scheme, &v)
+        }
+    })
+}
+
 /// Godunov's upwind `|grad phi|^2` from the backward and forward differences, in the
 /// value type (OpenVDB's `GodunovsNormSqrd`); `outside` is `phi > 0` at the centre.
 #[inline]
@@ -187,6 +207,17 @@ mod tests {
         let c = Field(|x: i32, _, _| (x * x * x) as f64);
         let (down, up) = biased_differences(&c, BiasedScheme::Third);
         assert!(down[0].abs() < 1e-12 && up[0].abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_biased_gradient_takes_the_upwind_side() {
+        // |x| at 0: backward slope -1, forward slope +1.
+        let f = Field(|x: i32, _, _| (x.abs()) as f64);
+        let (down, up) = biased_differences(&f, BiasedScheme::First);
+        let g = biased_gradient(&f, BiasedScheme::First, [true, false, false]);
+        assert_eq!(g[0], up[0]);
+        let g = biased_gradient(&f, BiasedScheme::First, [false, false, false]);
+        assert_eq!(g[0], down[0]);
     }
 
     #[test]

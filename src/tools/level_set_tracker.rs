@@ -17,7 +17,7 @@ use crate::math::operators::Neighbours;
 use crate::tree::{Grid, Leaf, Leaf3, Node, Tree543, Value};
 
 use super::change_background::change_level_set_background;
-use super::halo::Halo;
+use super::halo::{At, Halo};
 use super::level_set::LevelSetValue;
 use super::morphology::{NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values};
 use super::prune::prune_level_set;
@@ -120,9 +120,9 @@ impl std::fmt::Display for TrackerError {
 impl std::error::Error for TrackerError {}
 
 /// A leaf's values, one buffer of a Runge-Kutta stage.
-type Buffer<T> = [T; 512];
+pub(crate) type Buffer<T> = [T; 512];
 /// A leaf's voxel mask words.
-type Words = [u64; 8];
+pub(crate) type Words = [u64; 8];
 
 /// The tracker of one level-set grid, which it changes in place.
 pub struct LevelSetTracker<'a, T: LevelSetValue> {
@@ -352,67 +352,120 @@ impl<'a, T: LevelSetValue> LevelSetTracker<'a, T> {
         blend: Option<(&[Buffer<T>], T)>,
         mask: Option<&[Words]>,
     ) -> Vec<Buffer<T>> {
-        let tree = &self.grid.tree;
         let radius = step.scheme.radius() as usize;
         // With the sub-cell fix: the starting field around each leaf as well.
-        let start = step.start.map(|t| (t, tree.background()));
-        let mut out: Vec<Buffer<T>> = tree
-            .par_leaves()
-            .enumerate()
-            .map_init(
-                || {
-                    let first = start.map(|(t, _)| (t.read_accessor(), Halo::<T>::new(1)));
-                    (tree.read_accessor(), Halo::<T>::new(radius), first)
-                },
-                |(acc, halo, first), (n, leaf)| {
-                    let mut buf: Buffer<T> = leaf
-                        .values_slice()
-                        .expect("float leaves hold their values")
-                        .try_into()
-                        .expect("512 values");
-                    let words: Words = match mask {
-                        Some(m) => m[n],
-                        None => leaf.value_mask_words().try_into().expect("8 mask words"),
-                    };
-                    if words.iter().all(|&w| w == 0) {
-                        return buf;
-                    }
-                    halo.load(acc, leaf.origin());
-                    if let Some((acc0, halo0)) = first.as_mut() {
-                        halo0.load(acc0, leaf.origin());
-                    }
-                    for (w, &word) in words.iter().enumerate() {
-                        let mut bits = word;
-                        while bits != 0 {
-                            let i = w * 64 + bits.trailing_zeros() as usize;
-                            bits &= bits - 1;
-                            let near = first
-                                .as_ref()
-                                .and_then(|(_, h0)| step.subcell(&halo.at(i), &h0.at(i)));
-                            let v = near.unwrap_or_else(|| step.eval(&halo.at(i)));
-                            buf[i] = match blend {
-                                Some((earlier, alpha)) => {
-                                    alpha * earlier[n][i] + (T::from_f64(1.0) - alpha) * v
-                                }
-                                None => v,
-                            };
-                        }
-                    }
-                    buf
-                },
-            )
-            .collect();
-        self.grid
-            .tree
-            .par_leaves_mut()
-            .zip(out.par_iter_mut())
-            .for_each(|(leaf, buf)| {
-                leaf.values_slice_mut()
-                    .expect("float leaves hold their values")
-                    .swap_with_slice(buf);
-            });
-        out
+        let start = step.start;
+        euler_stage(
+            &mut self.grid.tree,
+            radius,
+            blend,
+            |n, leaf| match mask {
+                Some(m) => m[n],
+                None => leaf.value_mask_words().try_into().expect("8 mask words"),
+            },
+            || start.map(|t| (t.read_accessor(), Halo::<T>::new(1))),
+            |first, origin| {
+                if let Some((acc0, halo0)) = first.as_mut() {
+                    halo0.load(acc0, origin);
+                }
+            },
+            |first, _, i, _, at| {
+                let near = first
+                    .as_ref()
+                    .and_then(|(_, h0)| step.subcell(at, &h0.at(i)));
+                near.unwrap_or_else(|| step.eval(at))
+            },
+        )
     }
+
+    /// The grid being tracked (for the tools built on the tracker).
+    pub(crate) fn grid(&self) -> &Grid<T> {
+        self.grid
+    }
+
+    /// The grid being tracked, to write (for the tools built on the tracker).
+    pub(crate) fn grid_mut(&mut self) -> &mut Grid<T> {
+        self.grid
+    }
+
+    /// The voxel size in the value type (OpenVDB's `voxelSize()`).
+    pub(crate) fn dx(&self) -> T {
+        self.dx
+    }
+}
+
+/// One explicit Euler stage of a level-set scheme over every leaf of `tree`, the shared
+/// core of renormalization and advection: for each leaf `n`, the voxels of `words(n,
+/// leaf)` get `eval(local, n, i, rank, neighbourhood)` (`i` the voxel offset, `rank` its
+/// place among the leaf's selected voxels, the neighbourhood read from a halo of `radius`
+/// voxels on the axes, all as the tree was before the stage), blended with the earlier
+/// buffers of a Runge-Kutta step if given, as `alpha * earlier` plus `(1 - alpha)` times
+/// the value; the other voxels keep their values. `local` makes per-thread state,
+/// `prepare` readies it for a leaf's origin. Returns the buffers the stage replaced (in
+/// leaf order); the result does not depend on the thread count.
+pub(crate) fn euler_stage<T, L, W, I, P, E>(
+    tree: &mut Tree543<T>,
+    radius: usize,
+    blend: Option<(&[Buffer<T>], T)>,
+    words: W,
+    local: I,
+    prepare: P,
+    eval: E,
+) -> Vec<Buffer<T>>
+where
+    T: LevelSetValue,
+    W: Fn(usize, &Leaf3<T>) -> Words + Sync,
+    I: Fn() -> L + Sync + Send,
+    P: Fn(&mut L, crate::math::Coord) + Sync,
+    E: Fn(&L, usize, usize, usize, &At<'_, T>) -> T + Sync,
+{
+    let read: &Tree543<T> = tree;
+    let mut out: Vec<Buffer<T>> = read
+        .par_leaves()
+        .enumerate()
+        .map_init(
+            || (read.read_accessor(), Halo::<T>::new(radius), local()),
+            |(acc, halo, state), (n, leaf)| {
+                let mut buf: Buffer<T> = leaf
+                    .values_slice()
+                    .expect("float leaves hold their values")
+                    .try_into()
+                    .expect("512 values");
+                let words = words(n, leaf);
+                if words.iter().all(|&w| w == 0) {
+                    return buf;
+                }
+                // The schemes read the axes only: the face blocks of the halo suffice.
+                halo.load_faces(acc, leaf.origin());
+                prepare(state, leaf.origin());
+                let mut rank = 0;
+                for (w, &word) in words.iter().enumerate() {
+                    let mut bits = word;
+                    while bits != 0 {
+                        let i = w * 64 + bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        let v = eval(state, n, i, rank, &halo.at(i));
+                        rank += 1;
+                        buf[i] = match blend {
+                            Some((earlier, alpha)) => {
+                                alpha * earlier[n][i] + (T::from_f64(1.0) - alpha) * v
+                            }
+                            None => v,
+                        };
+                    }
+                }
+                buf
+            },
+        )
+        .collect();
+    tree.par_leaves_mut()
+        .zip(out.par_iter_mut())
+        .for_each(|(leaf, buf)| {
+            leaf.values_slice_mut()
+                .expect("float leaves hold their values")
+                .swap_with_slice(buf);
+        });
+    out
 }
 
 /// The constants of one renormalization.

@@ -6,6 +6,7 @@ mod csg;
 mod flood_fill;
 mod halo;
 mod level_set;
+mod level_set_advection;
 mod level_set_check;
 mod level_set_measure;
 mod level_set_tracker;
@@ -18,6 +19,7 @@ pub mod operators;
 pub mod ray;
 pub mod render;
 pub mod sampler;
+pub mod velocity_field;
 
 pub use change_background::{ChangeBackgroundNode, change_level_set_background};
 pub use composite::{
@@ -36,6 +38,7 @@ pub use level_set::{
     LevelSetError, LevelSetValue, level_set_box, level_set_platonic, level_set_sphere,
     narrow_band_sphere,
 };
+pub use level_set_advection::{AdvectionError, AdvectionOptions, LevelSetAdvection};
 pub use level_set_check::{LEVEL_SET_HALF_WIDTH, LevelSetIssue, check_level_set};
 pub use level_set_measure::{
     LevelSetMeasure, LevelSetMeasureError, LevelSetMeasures, level_set_area,
