@@ -67,6 +67,8 @@ VALUES = {
     ("uint32_t", "half_width"): "1",
     ("size_t", "n"): "2", ("size_t", "capacity"): "64", ("size_t", "bins"): "4",
     ("size_t", "meta_index"): "0",
+    ("double", "t0"): "0.0", ("double", "t1"): "1.0",
+    ("oxvdb_velocity_fn", "velocity"): "misuse_velocity",
 }
 
 # Valid values that depend on the function: (function pattern, argument name) -> value;
@@ -80,13 +82,16 @@ FN_VALUES = {
 INPUTS = {"oxvdb_coord": "IN_ZERO", "oxvdb_vec3d": "IN_ZERO", "oxvdb_mat34": "IN_IDENTITY",
           "float": "IN_ZERO", "double": "IN_ZERO", "int32_t": "IN_ZERO", "int64_t": "IN_ZERO",
           "bool": "IN_ZERO", "oxvdb_vec3f": "IN_ZERO", "double[3]": "IN_ZERO",
-          "oxvdb_ray_options": "IN_ZERO", "oxvdb_tracker_options": "IN_ZERO"}
+          "oxvdb_ray_options": "IN_ZERO", "oxvdb_tracker_options": "IN_ZERO",
+          "oxvdb_advection_options": "IN_ZERO"}
 
 # Output pointed-to types (written by the call; buffers of 16 KiB each).
 OUTPUTS = {"bool", "size_t", "uint32_t", "uint64_t", "int32_t", "int64_t", "float",
            "double", "char", "oxvdb_coord", "oxvdb_vec3f", "oxvdb_vec3d", "oxvdb_bbox",
            "oxvdb_mat34", "oxvdb_stats", "oxvdb_level_set_issue", "oxvdb_level_set_measures",
-           "uint8_t", "double[2]", "double[3]", "oxvdb_tracker_options"} | \
+           "uint8_t", "double[2]", "double[3]", "oxvdb_tracker_options",
+           "oxvdb_advection_options",
+           "void"} | \
           {f"oxvdb_leaf_{t}" for t in TYPES} | {f"oxvdb_value_item_{t}" for t in TYPES}
 
 # Output pointers that may be NULL (documented in the function's comment: "unless NULL"):
@@ -97,6 +102,8 @@ OPTIONAL = {
     r"oxvdb_grid_f(32|64)_intersect_rays": {"hit_out", "t_out", "position_out",
                                             "normal_out"},
     r"oxvdb_grid_f(32|64)_level_set_resize": {"changed_out"},
+    # The callback's user pointer (`void *user`), only passed on.
+    r"oxvdb_grid_f(32|64)_level_set_advect_fn": {"user"},
 }
 
 # Inputs that may be NULL (documented: "NULL `options`: ..."): function pattern ->
@@ -105,6 +112,7 @@ OPTIONAL_IN = {
     r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings)": {"options"},
     r"oxvdb_grid_f(32|64)_level_set_(normalize|normalize_masked|trim|track|dilate|erode|resize)":
         {"options"},
+    r"oxvdb_grid_f(32|64)_level_set_advect(_enright|_fn)?": {"options"},
 }
 
 # What a valid call needs of its grid handles beyond test_misuse.c's grid (one active
@@ -113,6 +121,7 @@ PREP = {  # P_LEVEL_SET: the grid class "level set"
     r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings|level_set_measure)": "P_LEVEL_SET",
     r"oxvdb_grid_f(32|64)_level_set_(normalize|normalize_masked|trim|track|dilate|erode|resize)":
         "P_LEVEL_SET",
+    r"oxvdb_grid_f(32|64)_level_set_advect(_enright|_fn)?": "P_LEVEL_SET",
 }
 
 # Functions not swept, with the reason. Keep it short: each entry is a function whose

@@ -85,6 +85,15 @@ struct fn_case {
   int prep;          /* enum prep */
 };
 
+/* The velocity callback of the advection calls: no motion. */
+static void misuse_velocity(void *user, oxvdb_vec3d world, double time, oxvdb_vec3d *out)
+{
+  (void)user;
+  (void)world;
+  (void)time;
+  *out = V3D(0.0);
+}
+
 #include "misuse_cases.h"
 
 static char in_path[4096], out_path[4096];

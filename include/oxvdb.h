@@ -1548,6 +1548,67 @@ typedef struct {
 } oxvdb_stats;
 
 /**
+ * How the level-set tracking calls renormalize and trim. NULL options mean
+ * `oxvdb_tracker_options_default`'s: HJWENO5, TVD-RK1, 3 iterations, trim all (OpenVDB's
+ * defaults, no sub-cell fix).
+ */
+typedef struct {
+  /**
+   * An `oxvdb_biased_scheme`.
+   */
+  uint32_t spatial_scheme;
+  /**
+   * An `oxvdb_temporal_scheme`.
+   */
+  uint32_t temporal_scheme;
+  /**
+   * Pseudo-time iterations of each renormalization (OpenVDB's `normCount`), at most
+   * 10000.
+   */
+  uint32_t iterations;
+  /**
+   * An `oxvdb_trim_mode`.
+   */
+  uint32_t trim;
+  /**
+   * Beyond OpenVDB: Russo and Smereka's sub-cell fix, which keeps the surface in
+   * place and thin features alive through renormalization (false: OpenVDB's scheme).
+   */
+  bool subcell;
+} oxvdb_tracker_options;
+
+/**
+ * How the level-set advection calls integrate. NULL options mean
+ * `oxvdb_advection_options_default`'s: HJWENO5, TVD-RK2 and the tracker's defaults
+ * (OpenVDB's `LevelSetAdvection` defaults).
+ */
+typedef struct {
+  /**
+   * An `oxvdb_biased_scheme`: the upwind differences of grad(phi).
+   */
+  uint32_t spatial_scheme;
+  /**
+   * An `oxvdb_temporal_scheme`: the time integration; the CFL sub-steps are 0.3, 0.9
+   * or 1.0 voxel (over sqrt(3)) per step for TVD-RK1, RK2, RK3.
+   */
+  uint32_t temporal_scheme;
+  /**
+   * How the `track` after each sub-step renormalizes and trims.
+   */
+  oxvdb_tracker_options tracker;
+} oxvdb_advection_options;
+
+/**
+ * A velocity field given by the caller: writes the world-space velocity at world
+ * position `world` and time `time` to `*out`. `user` is the pointer given with it.
+ *
+ * Threads: the advection calls it from several threads at once (the library's thread
+ * pool), for different positions; it must be safe to call so, must not call back into
+ * the advection's grid, and must not unwind (no C++ exception may leave it).
+ */
+typedef void (*oxvdb_velocity_fn)(void *user, oxvdb_vec3d world, double time, oxvdb_vec3d *out);
+
+/**
  * The measures of a level set (OpenVDB's `tools::LevelSetMeasure`), in world units
  * (through the voxel size) or index units (one voxel = 1).
  */
@@ -1586,36 +1647,6 @@ typedef struct {
    */
   int64_t genus;
 } oxvdb_level_set_measures;
-
-/**
- * How the level-set tracking calls renormalize and trim. NULL options mean
- * `oxvdb_tracker_options_default`'s: HJWENO5, TVD-RK1, 3 iterations, trim all (OpenVDB's
- * defaults, no sub-cell fix).
- */
-typedef struct {
-  /**
-   * An `oxvdb_biased_scheme`.
-   */
-  uint32_t spatial_scheme;
-  /**
-   * An `oxvdb_temporal_scheme`.
-   */
-  uint32_t temporal_scheme;
-  /**
-   * Pseudo-time iterations of each renormalization (OpenVDB's `normCount`), at most
-   * 10000.
-   */
-  uint32_t iterations;
-  /**
-   * An `oxvdb_trim_mode`.
-   */
-  uint32_t trim;
-  /**
-   * Beyond OpenVDB: Russo and Smereka's sub-cell fix, which keeps the surface in
-   * place and thin features alive through renormalization (false: OpenVDB's scheme).
-   */
-  bool subcell;
-} oxvdb_tracker_options;
 
 /**
  * Options of the level-set ray calls. A NULL pointer stands for all zeros: world
@@ -7229,6 +7260,134 @@ oxvdb_status oxvdb_grid_vec3f_histogram(const oxvdb_grid_vec3f *grid,
                                         double max,
                                         size_t bins,
                                         uint64_t *counts_out);
+
+/**
+ * Writes OpenVDB's advection defaults (HJWENO5, TVD-RK2, the tracker's defaults) to
+ * `*options_out`.
+ *
+ * Ownership: writes the caller's struct. Threads: any thread.
+ */
+oxvdb_status oxvdb_advection_options_default(oxvdb_advection_options *options_out);
+
+/**
+ * Advects the level set `grid` by the velocities of the vec3 grid `velocity`
+ * from time `t0` to `t1` (`t1 < t0` runs backward: the velocities reversed):
+ * `phi_t + V . grad(phi) = 0` in CFL sub-steps, each followed by the
+ * tracker's `track` (OpenVDB's `LevelSetAdvection<Grid,
+ * DiscreteField<Vec3SGrid>>::advect`). The velocity grid is sampled
+ * trilinearly in world space (staggered, each component on its face, if its
+ * class is "staggered"), or read at the voxels when its transform equals
+ * `grid`'s; its values are world-space velocities, constant in time. Writes
+ * the number of sub-steps to `*steps_out` (0 when `t0 == t1` or the field is
+ * zero on the band). Times are rounded to the grid's value type. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has class "level set", uniform
+ * voxels and a non-negative background, or if a time is NaN or infinite;
+ * unknown enum values fail with OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` and `velocity` for the call. Threads: writes
+ * `grid`, reads `velocity`; runs on the library's thread pool; the result is
+ * the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_advect(oxvdb_grid_f32 *grid,
+                                             const oxvdb_grid_vec3f *velocity,
+                                             const oxvdb_advection_options *options,
+                                             double t0,
+                                             double t1,
+                                             size_t *steps_out);
+
+/**
+ * As `_level_set_advect`, by OpenVDB's Enright test field (the divergence-free
+ * deformation of the unit cube that reverses with period 6, computed in the
+ * grid's value type: OpenVDB's `EnrightField<ValueType>`).
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_advect_enright(oxvdb_grid_f32 *grid,
+                                                     const oxvdb_advection_options *options,
+                                                     double t0,
+                                                     double t1,
+                                                     size_t *steps_out);
+
+/**
+ * As `_level_set_advect`, by the caller's field `velocity` (world-space
+ * velocities in double at world positions and times; `user`, which may be
+ * NULL, is passed to each call). The dot products are taken in double, as
+ * OpenVDB does for a field whose vectors are `Vec3d`. `velocity` must not be
+ * NULL (OXVDB_STATUS_NULL_POINTER).
+ *
+ * Ownership: borrows `grid` for the call; `user` is only passed on. Threads:
+ * writes `grid`; CALLS `velocity` FROM SEVERAL THREADS AT ONCE (the library's
+ * thread pool), see `oxvdb_velocity_fn`; the result is the same at any thread
+ * count if the callback's is.
+ */
+oxvdb_status oxvdb_grid_f32_level_set_advect_fn(oxvdb_grid_f32 *grid,
+                                                oxvdb_velocity_fn velocity,
+                                                void *user,
+                                                const oxvdb_advection_options *options,
+                                                double t0,
+                                                double t1,
+                                                size_t *steps_out);
+
+/**
+ * Advects the level set `grid` by the velocities of the vec3 grid `velocity`
+ * from time `t0` to `t1` (`t1 < t0` runs backward: the velocities reversed):
+ * `phi_t + V . grad(phi) = 0` in CFL sub-steps, each followed by the
+ * tracker's `track` (OpenVDB's `LevelSetAdvection<Grid,
+ * DiscreteField<Vec3SGrid>>::advect`). The velocity grid is sampled
+ * trilinearly in world space (staggered, each component on its face, if its
+ * class is "staggered"), or read at the voxels when its transform equals
+ * `grid`'s; its values are world-space velocities, constant in time. Writes
+ * the number of sub-steps to `*steps_out` (0 when `t0 == t1` or the field is
+ * zero on the band). Times are rounded to the grid's value type. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT unless `grid` has class "level set", uniform
+ * voxels and a non-negative background, or if a time is NaN or infinite;
+ * unknown enum values fail with OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership: borrows `grid` and `velocity` for the call. Threads: writes
+ * `grid`, reads `velocity`; runs on the library's thread pool; the result is
+ * the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_advect(oxvdb_grid_f64 *grid,
+                                             const oxvdb_grid_vec3f *velocity,
+                                             const oxvdb_advection_options *options,
+                                             double t0,
+                                             double t1,
+                                             size_t *steps_out);
+
+/**
+ * As `_level_set_advect`, by OpenVDB's Enright test field (the divergence-free
+ * deformation of the unit cube that reverses with period 6, computed in the
+ * grid's value type: OpenVDB's `EnrightField<ValueType>`).
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_advect_enright(oxvdb_grid_f64 *grid,
+                                                     const oxvdb_advection_options *options,
+                                                     double t0,
+                                                     double t1,
+                                                     size_t *steps_out);
+
+/**
+ * As `_level_set_advect`, by the caller's field `velocity` (world-space
+ * velocities in double at world positions and times; `user`, which may be
+ * NULL, is passed to each call). The dot products are taken in double, as
+ * OpenVDB does for a field whose vectors are `Vec3d`. `velocity` must not be
+ * NULL (OXVDB_STATUS_NULL_POINTER).
+ *
+ * Ownership: borrows `grid` for the call; `user` is only passed on. Threads:
+ * writes `grid`; CALLS `velocity` FROM SEVERAL THREADS AT ONCE (the library's
+ * thread pool), see `oxvdb_velocity_fn`; the result is the same at any thread
+ * count if the callback's is.
+ */
+oxvdb_status oxvdb_grid_f64_level_set_advect_fn(oxvdb_grid_f64 *grid,
+                                                oxvdb_velocity_fn velocity,
+                                                void *user,
+                                                const oxvdb_advection_options *options,
+                                                double t0,
+                                                double t1,
+                                                size_t *steps_out);
 
 /**
  * Measures the `f32` level set `grid` (OpenVDB's `tools::LevelSetMeasure`):

@@ -93,15 +93,20 @@ pub unsafe extern "C" fn oxvdb_tracker_options_default(
     boundary(|| {
         // SAFETY: header rule 1: pointer arguments are NULL or valid.
         let out = unsafe { Out::new(options_out, "options_out")? };
-        out.write(oxvdb_tracker_options {
-            spatial_scheme: oxvdb_biased_scheme::OXVDB_BIAS_HJWENO5 as u32,
-            temporal_scheme: oxvdb_temporal_scheme::OXVDB_TVD_RK1 as u32,
-            iterations: 3,
-            trim: oxvdb_trim_mode::OXVDB_TRIM_ALL as u32,
-            subcell: false,
-        });
+        out.write(default_tracker_options());
         Ok(())
     })
+}
+
+/// OpenVDB's tracker defaults as the C struct.
+pub(super) fn default_tracker_options() -> oxvdb_tracker_options {
+    oxvdb_tracker_options {
+        spatial_scheme: oxvdb_biased_scheme::OXVDB_BIAS_HJWENO5 as u32,
+        temporal_scheme: oxvdb_temporal_scheme::OXVDB_TVD_RK1 as u32,
+        iterations: 3,
+        trim: oxvdb_trim_mode::OXVDB_TRIM_ALL as u32,
+        subcell: false,
+    }
 }
 
 impl From<TrackerError> for Error {
@@ -110,16 +115,11 @@ impl From<TrackerError> for Error {
     }
 }
 
-/// The engine options of `o` (NULL: the defaults), checked.
-fn tracker_options(o: Option<&oxvdb_tracker_options>) -> Result<TrackerOptions, Error> {
-    let Some(o) = o else {
-        return Ok(TrackerOptions::default());
-    };
+/// The spatial scheme of an `oxvdb_biased_scheme` value, checked.
+pub(super) fn spatial_arg(v: u32) -> Result<BiasedScheme, Error> {
     use oxvdb_biased_scheme::*;
-    use oxvdb_temporal_scheme::*;
-    use oxvdb_trim_mode::*;
-    let spatial = enum_arg(
-        o.spatial_scheme,
+    enum_arg(
+        v,
         &[
             (OXVDB_BIAS_FIRST as u32, BiasedScheme::First),
             (OXVDB_BIAS_SECOND as u32, BiasedScheme::Second),
@@ -129,9 +129,14 @@ fn tracker_options(o: Option<&oxvdb_tracker_options>) -> Result<TrackerOptions, 
         ],
         "spatial scheme",
         "an oxvdb_biased_scheme (0 to 4)",
-    )?;
-    let temporal = enum_arg(
-        o.temporal_scheme,
+    )
+}
+
+/// The temporal scheme of an `oxvdb_temporal_scheme` value, checked.
+pub(super) fn temporal_arg(v: u32) -> Result<TemporalScheme, Error> {
+    use oxvdb_temporal_scheme::*;
+    enum_arg(
+        v,
         &[
             (OXVDB_TVD_RK1 as u32, TemporalScheme::Rk1),
             (OXVDB_TVD_RK2 as u32, TemporalScheme::Rk2),
@@ -139,7 +144,17 @@ fn tracker_options(o: Option<&oxvdb_tracker_options>) -> Result<TrackerOptions, 
         ],
         "temporal scheme",
         "an oxvdb_temporal_scheme (0, 1 or 2)",
-    )?;
+    )
+}
+
+/// The engine options of `o` (NULL: the defaults), checked.
+pub(super) fn tracker_options(o: Option<&oxvdb_tracker_options>) -> Result<TrackerOptions, Error> {
+    let Some(o) = o else {
+        return Ok(TrackerOptions::default());
+    };
+    use oxvdb_trim_mode::*;
+    let spatial = spatial_arg(o.spatial_scheme)?;
+    let temporal = temporal_arg(o.temporal_scheme)?;
     let trim = enum_arg(
         o.trim,
         &[

@@ -29,6 +29,7 @@ mod handle;
 mod iter;
 mod leaf_cursor;
 mod level_set;
+mod level_set_advection;
 mod level_set_measure;
 mod level_set_tracker;
 mod metadata;

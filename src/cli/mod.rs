@@ -3,6 +3,7 @@
 //! subcommand, dispatched by [`run`]. Later subcommands (level-set tools and the like)
 //! add a variant to [`Command`] and a module here.
 
+mod advect;
 mod copy;
 mod csg;
 mod dump;
@@ -90,6 +91,11 @@ pub enum Command {
     /// differences, TVD-RK1 steps of 0.3 voxel), trim voxels that left the band, prune,
     /// and write it to OUT.
     Renormalize(renormalize::RenormalizeArgs),
+    /// Advect the first float or double level set of IN by the velocities of a vec3
+    /// grid of VEL.vdb for time T (OpenVDB's LevelSetAdvection: HJWENO5 upwind
+    /// differences, TVD Runge-Kutta in CFL sub-steps, the band re-tracked after each)
+    /// and write it to OUT.
+    Advect(advect::AdvectArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -122,6 +128,7 @@ where
         Command::Render(a) => render::run(&a),
         Command::Renormalize(a) => renormalize::run(&a),
         Command::Measure(a) => measure::run(&a),
+        Command::Advect(a) => advect::run(&a),
     }
 }
 
