@@ -30,6 +30,7 @@ mod iter;
 mod leaf_cursor;
 mod level_set;
 mod level_set_filter;
+mod level_set_advection;
 mod level_set_measure;
 mod level_set_tracker;
 mod metadata;

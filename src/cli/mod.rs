@@ -3,6 +3,7 @@
 //! subcommand, dispatched by [`run`]. Later subcommands (level-set tools and the like)
 //! add a variant to [`Command`] and a module here.
 
+mod advect;
 mod copy;
 mod csg;
 mod dump;
@@ -101,6 +102,11 @@ pub enum Command {
     /// --distance world units (positive grows the solid: the opposite of OpenVDB's
     /// LevelSetFilter::offset sign) and write it to OUT.
     Offset(offset::OffsetArgs),
+    /// Advect the first float or double level set of IN by the velocities of a vec3
+    /// grid of VEL.vdb for time T (OpenVDB's LevelSetAdvection: HJWENO5 upwind
+    /// differences, TVD Runge-Kutta in CFL sub-steps, the band re-tracked after each)
+    /// and write it to OUT.
+    Advect(advect::AdvectArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -135,6 +141,7 @@ where
         Command::Measure(a) => measure::run(&a),
         Command::Filter(a) => filter::run(&a),
         Command::Offset(a) => offset::run(&a),
+        Command::Advect(a) => advect::run(&a),
     }
 }
 
