@@ -67,6 +67,10 @@ VALUES = {
     ("uint32_t", "half_width"): "1",
     ("size_t", "n"): "2", ("size_t", "capacity"): "64", ("size_t", "bins"): "4",
     ("size_t", "meta_index"): "0",
+    # Conversions (src/capi/conversions.rs): BOX(0, 1) holds 8 voxels.
+    ("float", "cutoff"): "3.0f", ("double", "cutoff"): "3.0",
+    ("uint32_t", "layout"): "OXVDB_DENSE_X_MAJOR", ("size_t", "len"): "8",
+    ("bool", "keep_interior"): "true",
 }
 
 # Valid values that depend on the function: (function pattern, argument name) -> value;
@@ -113,6 +117,7 @@ PREP = {  # P_LEVEL_SET: the grid class "level set"
     r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings|level_set_measure)": "P_LEVEL_SET",
     r"oxvdb_grid_f(32|64)_level_set_(normalize|normalize_masked|trim|track|dilate|erode|resize)":
         "P_LEVEL_SET",
+    r"oxvdb_grid_f(32|64)_sdf_to_fog_volume": "P_LEVEL_SET",
 }
 
 # Functions not swept, with the reason. Keep it short: each entry is a function whose

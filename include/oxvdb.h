@@ -797,6 +797,33 @@ typedef uint32_t oxvdb_trim_mode;
 #endif // __cplusplus
 
 /**
+ * The order of a dense array's values over a box of `nx * ny * nz` voxels.
+ */
+enum oxvdb_dense_layout
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * x slowest, z fastest: value `(x * ny + y) * nz + z` (box-relative coordinates;
+   * OpenVDB's default `LayoutZYX`, C's `v[nx][ny][nz]`).
+   */
+  OXVDB_DENSE_X_MAJOR = 0,
+  /**
+   * z slowest, x fastest: value `(z * ny + y) * nx + x` (OpenVDB's `LayoutXYZ`,
+   * image stacks, Fortran order of `v(nx, ny, nz)`).
+   */
+  OXVDB_DENSE_Z_MAJOR = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_dense_layout oxvdb_dense_layout;
+#else
+typedef uint32_t oxvdb_dense_layout;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A cached accessor of an `oxvdb_grid_bool`: remembers the nodes
  * of its last lookup so that nearby lookups skip the root (OpenVDB's
  * ValueAccessor).
@@ -2993,6 +3020,298 @@ oxvdb_status oxvdb_grid_bool_composite(oxvdb_grid_bool *a, const oxvdb_grid_bool
 oxvdb_status oxvdb_grid_vec3f_composite(oxvdb_grid_vec3f *a,
                                         const oxvdb_grid_vec3f *b,
                                         uint32_t op);
+
+/**
+ * Turns the level set `grid` into a fog volume in place (OpenVDB's
+ * `tools::sdfToFogVolume`): the interior band becomes the ramp
+ * `phi / -|cutoff|`, 0 at the surface and 1 at depth `|cutoff|` (world units, as
+ * the values), active where positive; interior tiles become active tiles of 1;
+ * the rest inactive 0, the new background; the class becomes "fog volume". The
+ * cutoff is clamped to the band's most negative value: pass FLT_MAX / DBL_MAX
+ * (OpenVDB's default) to ramp across the whole interior band; a cutoff narrower
+ * than the band gives values above 1 beyond it, as in OpenVDB. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, if the class is not
+ * "level set" or `cutoff` is NaN.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_sdf_to_fog_volume(oxvdb_grid_f32 *grid, float cutoff);
+
+/**
+ * The interior of the signed distance field `grid` as a new bool grid (OpenVDB's
+ * `tools::sdfInteriorMask`): true and active at every voxel, active or not, whose
+ * value is below `iso` (clamped to the background minus 1e-8 for float, 1e-15
+ * for double), and at the internal nodes' tiles whose value at their origin is;
+ * false and inactive elsewhere; root tiles are dropped, as in OpenVDB. The mask
+ * has `grid`'s transform, no name and no metadata. Any grid class is accepted.
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT if `iso` is NaN.
+ *
+ * Ownership: `*mask_out` is a new handle owned by the caller; free it with
+ * `oxvdb_grid_bool_free`. Threads: reads `grid`; runs on the library's thread
+ * pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_sdf_interior_mask(const oxvdb_grid_f32 *grid,
+                                              float iso,
+                                              oxvdb_grid_bool **mask_out);
+
+/**
+ * Copies the value (active or not) of every voxel of `bbox` (inclusive, index
+ * space) from `grid` into the caller's array `data` of `len` values, in
+ * `layout` (OpenVDB's `tools::copyToDense`); values of `data` past the box's
+ * `nx * ny * nz` are left alone. Fails, writing nothing, with
+ * OXVDB_STATUS_BAD_BBOX for an empty box, OXVDB_STATUS_BUFFER_TOO_SMALL if the
+ * box has more voxels than `len`, OXVDB_STATUS_INVALID_ENUM for an unknown
+ * layout.
+ *
+ * Ownership: borrows `grid` and writes `data` (which must hold `len`
+ * initialized values; NULL only with `len` 0) for the call. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f32_copy_to_dense(const oxvdb_grid_f32 *grid,
+                                          oxvdb_bbox bbox,
+                                          uint32_t layout,
+                                          float *data,
+                                          size_t len);
+
+/**
+ * Copies every voxel of `bbox` from the caller's array `data` of `len` values
+ * in `layout` into `grid`, sparsified as OpenVDB's `tools::copyFromDense`:
+ * values within `tolerance` (>= 0) of the background become inactive background
+ * voxels, the others active; blocks that end up constant become tiles and
+ * constant lower and upper nodes tiles (their median value). Voxels outside the
+ * box keep their values. Fails, changing nothing, as `_copy_to_dense`, and with
+ * OXVDB_STATUS_INVALID_ARGUMENT for a negative or NaN tolerance.
+ *
+ * Ownership: borrows `grid` and reads `data` (which must hold `len` values) for
+ * the call. Threads: writes `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f32_copy_from_dense(oxvdb_grid_f32 *grid,
+                                            oxvdb_bbox bbox,
+                                            uint32_t layout,
+                                            const float *data,
+                                            size_t len,
+                                            float tolerance);
+
+/**
+ * The part of `grid` inside the world-space box `[min, max]`
+ * (`keep_interior`) or outside it, as a new grid with `grid`'s transform, name
+ * and metadata (OpenVDB's `tools::clip(grid, bbox, keepInterior)`, node for
+ * node): the box covers the voxels from `floor` of its lowest corner in index
+ * space to `floor` of its highest. Kept voxels keep their values and states;
+ * the others become inactive background; internal tiles come out inactive (as
+ * in OpenVDB). For a level set (class "level set"), the interior counts as
+ * covered by the grid, so clipping keeps a closed solid. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT if a corner is not finite, `min` is above `max`
+ * on some axis, or the box lies beyond the index range.
+ *
+ * Ownership: `*clipped_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f32_clip_box(const oxvdb_grid_f32 *grid,
+                                     oxvdb_vec3d min,
+                                     oxvdb_vec3d max,
+                                     bool keep_interior,
+                                     oxvdb_grid_f32 **clipped_out);
+
+/**
+ * The part of `grid` where `mask` is active (`keep_interior`) or where it is
+ * not, as `_clip_box` but by a mask (OpenVDB's `tools::clip(grid, mask,
+ * keepInterior)`). `mask` must have `grid`'s transform (OpenVDB would resample
+ * it; this library refuses with OXVDB_STATUS_INVALID_ARGUMENT).
+ *
+ * Ownership: `*clipped_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid` and `mask`.
+ */
+oxvdb_status oxvdb_grid_f32_clip_mask(const oxvdb_grid_f32 *grid,
+                                      const oxvdb_grid_mask *mask,
+                                      bool keep_interior,
+                                      oxvdb_grid_f32 **clipped_out);
+
+/**
+ * `grid` resampled into the index space of the affine map `index_to_world`
+ * with `sampler` (an `oxvdb_sampler`), as OpenVDB's `tools::doResampleToMatch`
+ * (its `GridTransformer`, run serially): a new grid with that transform and
+ * `grid`'s background, name and metadata. Non-background tiles and every leaf
+ * are mapped, the output voxels they cover sampled (active where a stencil
+ * voxel is); a level set (class "level set") is clipped to its active voxels,
+ * pruned and signed-flood-filled. Bit-identical to OpenVDB where the maps'
+ * arithmetic is exact (dyadic voxel sizes and offsets), otherwise within the
+ * rounding of sample positions. Fails with OXVDB_STATUS_SINGULAR_TRANSFORM for
+ * a map that is not invertible, OXVDB_STATUS_INVALID_ENUM for an unknown
+ * sampler, OXVDB_STATUS_INVALID_ARGUMENT if the result would be too large.
+ *
+ * Ownership: `*resampled_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`; runs on the library's thread pool; the result
+ * is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_resample(const oxvdb_grid_f32 *grid,
+                                     const oxvdb_mat34 *index_to_world,
+                                     uint32_t sampler,
+                                     oxvdb_grid_f32 **resampled_out);
+
+/**
+ * As `_resample`, but a level set stays one, as OpenVDB's
+ * `tools::resampleToMatch` intends: OpenVDB rebuilds it through a mesh; this
+ * library resamples it with `sampler`, gives it a band of its old half width in
+ * voxels of the new size and renormalizes it (HJWENO5, TVD-RK1, 3 iterations),
+ * which agrees with OpenVDB's rebuild near the surface within about a tenth of
+ * a voxel. A level set needs uniform voxels in both transforms
+ * (OXVDB_STATUS_INVALID_ARGUMENT otherwise). Other grids: as `_resample`.
+ *
+ * Ownership: `*resampled_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`; runs on the library's thread pool; the result
+ * is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_resample_to_match(const oxvdb_grid_f32 *grid,
+                                              const oxvdb_mat34 *index_to_world,
+                                              uint32_t sampler,
+                                              oxvdb_grid_f32 **resampled_out);
+
+/**
+ * Turns the level set `grid` into a fog volume in place (OpenVDB's
+ * `tools::sdfToFogVolume`): the interior band becomes the ramp
+ * `phi / -|cutoff|`, 0 at the surface and 1 at depth `|cutoff|` (world units, as
+ * the values), active where positive; interior tiles become active tiles of 1;
+ * the rest inactive 0, the new background; the class becomes "fog volume". The
+ * cutoff is clamped to the band's most negative value: pass FLT_MAX / DBL_MAX
+ * (OpenVDB's default) to ramp across the whole interior band; a cutoff narrower
+ * than the band gives values above 1 beyond it, as in OpenVDB. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT, changing nothing, if the class is not
+ * "level set" or `cutoff` is NaN.
+ *
+ * Ownership: borrows `grid` for the call. Threads: writes `grid`; runs on the
+ * library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_sdf_to_fog_volume(oxvdb_grid_f64 *grid, double cutoff);
+
+/**
+ * The interior of the signed distance field `grid` as a new bool grid (OpenVDB's
+ * `tools::sdfInteriorMask`): true and active at every voxel, active or not, whose
+ * value is below `iso` (clamped to the background minus 1e-8 for float, 1e-15
+ * for double), and at the internal nodes' tiles whose value at their origin is;
+ * false and inactive elsewhere; root tiles are dropped, as in OpenVDB. The mask
+ * has `grid`'s transform, no name and no metadata. Any grid class is accepted.
+ * Fails with OXVDB_STATUS_INVALID_ARGUMENT if `iso` is NaN.
+ *
+ * Ownership: `*mask_out` is a new handle owned by the caller; free it with
+ * `oxvdb_grid_bool_free`. Threads: reads `grid`; runs on the library's thread
+ * pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_sdf_interior_mask(const oxvdb_grid_f64 *grid,
+                                              double iso,
+                                              oxvdb_grid_bool **mask_out);
+
+/**
+ * Copies the value (active or not) of every voxel of `bbox` (inclusive, index
+ * space) from `grid` into the caller's array `data` of `len` values, in
+ * `layout` (OpenVDB's `tools::copyToDense`); values of `data` past the box's
+ * `nx * ny * nz` are left alone. Fails, writing nothing, with
+ * OXVDB_STATUS_BAD_BBOX for an empty box, OXVDB_STATUS_BUFFER_TOO_SMALL if the
+ * box has more voxels than `len`, OXVDB_STATUS_INVALID_ENUM for an unknown
+ * layout.
+ *
+ * Ownership: borrows `grid` and writes `data` (which must hold `len`
+ * initialized values; NULL only with `len` 0) for the call. Threads: reads `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f64_copy_to_dense(const oxvdb_grid_f64 *grid,
+                                          oxvdb_bbox bbox,
+                                          uint32_t layout,
+                                          double *data,
+                                          size_t len);
+
+/**
+ * Copies every voxel of `bbox` from the caller's array `data` of `len` values
+ * in `layout` into `grid`, sparsified as OpenVDB's `tools::copyFromDense`:
+ * values within `tolerance` (>= 0) of the background become inactive background
+ * voxels, the others active; blocks that end up constant become tiles and
+ * constant lower and upper nodes tiles (their median value). Voxels outside the
+ * box keep their values. Fails, changing nothing, as `_copy_to_dense`, and with
+ * OXVDB_STATUS_INVALID_ARGUMENT for a negative or NaN tolerance.
+ *
+ * Ownership: borrows `grid` and reads `data` (which must hold `len` values) for
+ * the call. Threads: writes `grid`; runs in parallel inside.
+ */
+oxvdb_status oxvdb_grid_f64_copy_from_dense(oxvdb_grid_f64 *grid,
+                                            oxvdb_bbox bbox,
+                                            uint32_t layout,
+                                            const double *data,
+                                            size_t len,
+                                            double tolerance);
+
+/**
+ * The part of `grid` inside the world-space box `[min, max]`
+ * (`keep_interior`) or outside it, as a new grid with `grid`'s transform, name
+ * and metadata (OpenVDB's `tools::clip(grid, bbox, keepInterior)`, node for
+ * node): the box covers the voxels from `floor` of its lowest corner in index
+ * space to `floor` of its highest. Kept voxels keep their values and states;
+ * the others become inactive background; internal tiles come out inactive (as
+ * in OpenVDB). For a level set (class "level set"), the interior counts as
+ * covered by the grid, so clipping keeps a closed solid. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT if a corner is not finite, `min` is above `max`
+ * on some axis, or the box lies beyond the index range.
+ *
+ * Ownership: `*clipped_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`.
+ */
+oxvdb_status oxvdb_grid_f64_clip_box(const oxvdb_grid_f64 *grid,
+                                     oxvdb_vec3d min,
+                                     oxvdb_vec3d max,
+                                     bool keep_interior,
+                                     oxvdb_grid_f64 **clipped_out);
+
+/**
+ * The part of `grid` where `mask` is active (`keep_interior`) or where it is
+ * not, as `_clip_box` but by a mask (OpenVDB's `tools::clip(grid, mask,
+ * keepInterior)`). `mask` must have `grid`'s transform (OpenVDB would resample
+ * it; this library refuses with OXVDB_STATUS_INVALID_ARGUMENT).
+ *
+ * Ownership: `*clipped_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid` and `mask`.
+ */
+oxvdb_status oxvdb_grid_f64_clip_mask(const oxvdb_grid_f64 *grid,
+                                      const oxvdb_grid_mask *mask,
+                                      bool keep_interior,
+                                      oxvdb_grid_f64 **clipped_out);
+
+/**
+ * `grid` resampled into the index space of the affine map `index_to_world`
+ * with `sampler` (an `oxvdb_sampler`), as OpenVDB's `tools::doResampleToMatch`
+ * (its `GridTransformer`, run serially): a new grid with that transform and
+ * `grid`'s background, name and metadata. Non-background tiles and every leaf
+ * are mapped, the output voxels they cover sampled (active where a stencil
+ * voxel is); a level set (class "level set") is clipped to its active voxels,
+ * pruned and signed-flood-filled. Bit-identical to OpenVDB where the maps'
+ * arithmetic is exact (dyadic voxel sizes and offsets), otherwise within the
+ * rounding of sample positions. Fails with OXVDB_STATUS_SINGULAR_TRANSFORM for
+ * a map that is not invertible, OXVDB_STATUS_INVALID_ENUM for an unknown
+ * sampler, OXVDB_STATUS_INVALID_ARGUMENT if the result would be too large.
+ *
+ * Ownership: `*resampled_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`; runs on the library's thread pool; the result
+ * is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_resample(const oxvdb_grid_f64 *grid,
+                                     const oxvdb_mat34 *index_to_world,
+                                     uint32_t sampler,
+                                     oxvdb_grid_f64 **resampled_out);
+
+/**
+ * As `_resample`, but a level set stays one, as OpenVDB's
+ * `tools::resampleToMatch` intends: OpenVDB rebuilds it through a mesh; this
+ * library resamples it with `sampler`, gives it a band of its old half width in
+ * voxels of the new size and renormalizes it (HJWENO5, TVD-RK1, 3 iterations),
+ * which agrees with OpenVDB's rebuild near the surface within about a tenth of
+ * a voxel. A level set needs uniform voxels in both transforms
+ * (OXVDB_STATUS_INVALID_ARGUMENT otherwise). Other grids: as `_resample`.
+ *
+ * Ownership: `*resampled_out` is a new handle owned by the caller; free it with
+ * `_free`. Threads: reads `grid`; runs on the library's thread pool; the result
+ * is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_resample_to_match(const oxvdb_grid_f64 *grid,
+                                              const oxvdb_mat34 *index_to_world,
+                                              uint32_t sampler,
+                                              oxvdb_grid_f64 **resampled_out);
 
 /**
  * Combines level set `b` into level set `a` in place (`op`, an `oxvdb_csg_op`),

@@ -20,6 +20,7 @@
 mod accessor;
 mod boundary;
 mod composite;
+mod conversions;
 mod csg;
 mod error;
 mod file;

@@ -1,16 +1,20 @@
 //! Algorithms built on the tree, one file per family.
 
 mod change_background;
+mod clip;
 mod composite;
 mod csg;
+mod dense;
 mod flood_fill;
 mod halo;
 mod level_set;
 mod level_set_check;
 mod level_set_measure;
 mod level_set_tracker;
+mod level_set_util;
 mod morphology;
 mod prune;
+mod resample;
 mod statistics;
 mod topology;
 
@@ -20,6 +24,7 @@ pub mod render;
 pub mod sampler;
 
 pub use change_background::{ChangeBackgroundNode, change_level_set_background};
+pub use clip::{ClipError, clip_box, clip_mask, world_box_to_index};
 pub use composite::{
     CompositeNode, CompositeOp, CompositeValue, comp_max, comp_min, comp_mul, comp_replace,
     comp_sum, composite, composite_borrowed,
@@ -29,6 +34,7 @@ pub use csg::{
     csg_difference_copy, csg_intersection, csg_intersection_copy, csg_steal, csg_union,
     csg_union_copy,
 };
+pub use dense::{DenseError, DenseLayout, copy_from_dense, copy_to_dense};
 pub use flood_fill::{
     FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,
 };
@@ -44,6 +50,7 @@ pub use level_set_measure::{
 pub use level_set_tracker::{
     LevelSetTracker, TemporalScheme, TrackerError, TrackerOptions, TrimMode,
 };
+pub use level_set_util::{FogValue, sdf_interior_mask, sdf_to_fog_volume};
 pub use morphology::{
     MorphNode, NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values,
 };
@@ -51,5 +58,6 @@ pub use prune::{
     PruneError, PruneNode, prune_inactive, prune_inactive_with_value, prune_level_set,
     prune_level_set_with_values,
 };
+pub use resample::{ResampleError, SamplerKind, resample_grid, resample_to_match};
 pub use statistics::{Histogram, HistogramError, StatValue, Stats, histogram, statistics};
 pub use topology::{TopologyNode, topology_difference, topology_intersection, topology_union};

@@ -1,0 +1,396 @@
+//! Level sets turned into other volumes (OpenVDB's `tools/LevelSetUtil.h`):
+//!
+//! - [`sdf_to_fog_volume`]: the interior of a signed distance field as a fog volume, a
+//!   linear ramp from 0 at the surface to 1 at the cutoff distance inside, 1 in the
+//!   interior tiles, 0 (inactive, the new background) outside, as `tools::sdfToFogVolume`;
+//! - [`sdf_interior_mask`]: a bool grid, true and active where the field is below an
+//!   isovalue, as `tools::sdfInteriorMask`.
+//!
+//! Both rebuild the tree from the leaves they keep, the way OpenVDB does, so that they
+//! agree with it node for node, quirks included:
+//!
+//! - a leaf survives only if it keeps an active voxel, an internal node only if a leaf
+//!   under it survives;
+//! - the tiles of the new internal nodes are decided by the input's value at the tile's
+//!   origin (fog: with the input's leaves counted as inactive background, as OpenVDB
+//!   reads the input after taking its leaves), so a lower node of tiles alone becomes one
+//!   tile of the upper node, by the value at its first voxel;
+//! - the fog keeps the input's negative root tiles (as active tiles of 1); the interior
+//!   mask drops every root tile;
+//! - the fog's cutoff is clamped to the most negative value of the band: the minimum over
+//!   the lower nodes' tiles, and over the leaves' voxels (active or not) only if that
+//!   minimum is positive.
+
+use rayon::prelude::*;
+
+use crate::tree::{Grid, Leaf, Leaf3, Lower, Node, RootSlot, Tree, Upper};
+
+use super::level_set::LevelSetValue;
+
+/// Floating-point values of a fog volume (f32, f64), with the largest finite value that
+/// OpenVDB uses as the default cutoff (`lsutilGridMax`).
+pub trait FogValue: LevelSetValue {
+    /// The largest finite value of the type.
+    const MAX: Self;
+}
+
+impl FogValue for f32 {
+    const MAX: f32 = f32::MAX;
+}
+
+impl FogValue for f64 {
+    const MAX: f64 = f64::MAX;
+}
+
+/// `std::min(a, b)` of C++: `b < a ? b : a`.
+#[inline(always)]
+fn cpp_min<T: PartialOrd>(a: T, b: T) -> T {
+    if b < a { b } else { a }
+}
+
+/// The smallest tile value of the lower nodes of `tree` (OpenVDB's `FindMinTileValue`
+/// over the first internal level), `T::MAX` if there is none.
+fn min_lower_tile<T: FogValue>(lowers: &[&Lower<T>]) -> T {
+    lowers
+        .par_iter()
+        .map(|lower| {
+            let mut m = T::MAX;
+            for i in 0..Lower::<T>::SIZE {
+                if !lower.child_mask().is_on(i) {
+                    m = cpp_min(m, lower.tile(i).0);
+                }
+            }
+            m
+        })
+        .reduce(|| T::MAX, cpp_min)
+}
+
+/// The smallest voxel value, active or not, of every leaf of `lowers`.
+fn min_voxel<T: FogValue>(lowers: &[&Lower<T>]) -> T {
+    lowers
+        .par_iter()
+        .map(|lower| {
+            let mut m = T::MAX;
+            for leaf in lower.children() {
+                for i in 0..Leaf3::<T>::SIZE {
+                    m = cpp_min(m, leaf.value_at(i));
+                }
+            }
+            m
+        })
+        .reduce(|| T::MAX, cpp_min)
+}
+
+/// The lower nodes of `tree`, in storage order.
+fn lowers_of<T: FogValue>(tree: &Tree<Upper<T>>) -> Vec<&Lower<T>> {
+    let mut v = Vec::new();
+    for (_, slot) in tree.root().entries() {
+        if let RootSlot::Child(upper) = slot {
+            v.extend(upper.children());
+        }
+    }
+    v
+}
+
+/// The fog leaf of the level-set leaf `leaf`, if it has an active voxel: `0` where the
+/// field is positive, `phi * weight` elsewhere, active where that is positive.
+fn fog_leaf<T: FogValue>(leaf: &Leaf3<T>, weight: T) -> Option<Box<Leaf3<T>>> {
+    let zero = T::default();
+    let mut out = Box::new(Leaf3::<T>::new_filled(leaf.origin(), zero, false));
+    let mut any = false;
+    for i in 0..Leaf3::<T>::SIZE {
+        let v = leaf.value_at(i);
+        let f = if v > zero { zero } else { v * weight };
+        out.set_value_at(i, f);
+        if f > zero {
+            out.set_active_at(i, true);
+            any = true;
+        }
+    }
+    any.then_some(out)
+}
+
+/// The fog lower node of `lower`, if one of its leaves survives; tiles 1 (active) where
+/// the input's tile is negative, or where a leaf was and the background is.
+fn fog_lower<T: FogValue>(lower: &Lower<T>, weight: T, background: T) -> Option<Box<Lower<T>>> {
+    let zero = T::default();
+    let one = T::from_f32(1.0);
+    let mut out = Box::new(Lower::<T>::new_filled(lower.origin(), zero, false));
+    let mut any = false;
+    for i in 0..Lower::<T>::SIZE {
+        let stolen = match lower.child(i) {
+            Some(leaf) => match fog_leaf(leaf, weight) {
+                Some(f) => {
+                    out.set_child(i, f);
+                    any = true;
+                    continue;
+                }
+                None => background,
+            },
+            None => lower.tile(i).0,
+        };
+        if stolen < zero {
+            out.set_tile(i, one, true);
+        }
+    }
+    any.then_some(out)
+}
+
+/// Turns the level set `grid` into a fog volume in place, as OpenVDB's
+/// `tools::sdfToFogVolume(grid, cutoff)`: the interior band becomes the linear ramp
+/// `phi / -|cutoff|` (0 at the surface, 1 at `-|cutoff|`; beyond, where a given cutoff is
+/// narrower than the band, above 1 as in OpenVDB), active where positive; the interior
+/// tiles become active tiles of 1; everything else becomes inactive 0, the new
+/// background. The cutoff is clamped to the band's most negative value, so
+/// [`FogValue::MAX`] (OpenVDB's default) ramps across the whole interior band. The grid's
+/// class becomes "fog volume"; transform, name and other metadata stay.
+///
+/// Runs in parallel over the lower nodes; the result is the same at any thread count.
+pub fn sdf_to_fog_volume<T: FogValue>(grid: &mut Grid<T>, cutoff: T) {
+    let tree = &grid.tree;
+    let zero = T::default();
+    let background = tree.background();
+    let lowers = lowers_of(tree);
+    let mut min = min_lower_tile(&lowers);
+    if min > zero {
+        min = cpp_min(min, min_voxel(&lowers));
+    }
+    let mut cutoff = -cutoff.abs();
+    if min > cutoff {
+        cutoff = min;
+    }
+    let weight = T::from_f32(1.0) / cutoff;
+    let one = T::from_f32(1.0);
+
+    let mut fog = Tree::<Upper<T>>::new(zero);
+    for (key, slot) in tree.root().entries() {
+        match slot {
+            RootSlot::Tile { value, .. } => {
+                if *value < zero {
+                    fog.root_mut().insert_slot(
+                        key,
+                        RootSlot::Tile {
+                            value: one,
+                            active: true,
+                        },
+                    );
+                }
+            }
+            RootSlot::Child(upper) => {
+                let slots: Vec<usize> = (0..Upper::<T>::SIZE)
+                    .filter(|&i| upper.child_mask().is_on(i))
+                    .collect();
+                let built: Vec<Option<Box<Lower<T>>>> = slots
+                    .par_iter()
+                    .map(|&i| fog_lower(upper.child(i).unwrap(), weight, background))
+                    .collect();
+                if built.iter().all(Option::is_none) {
+                    continue;
+                }
+                let mut out = Box::new(Upper::<T>::new_filled(upper.origin(), zero, false));
+                let mut built = slots.into_iter().zip(built).peekable();
+                for i in 0..Upper::<T>::SIZE {
+                    let stolen = match built.next_if(|(j, _)| *j == i) {
+                        Some((_, Some(lower))) => {
+                            out.set_child(i, lower);
+                            continue;
+                        }
+                        // The input's value at the lower node's origin, its leaves taken.
+                        Some((_, None)) => {
+                            let lower = upper.child(i).unwrap();
+                            if lower.child_mask().is_on(0) {
+                                background
+                            } else {
+                                lower.tile(0).0
+                            }
+                        }
+                        None => upper.tile(i).0,
+                    };
+                    if stolen < zero {
+                        out.set_tile(i, one, true);
+                    }
+                }
+                fog.root_mut().insert_slot(key, RootSlot::Child(out));
+            }
+        }
+    }
+    grid.tree = fog;
+    grid.metadata.insert("class", "fog volume");
+}
+
+/// The mask leaf of `leaf`: true and active where its value (active or not) is below
+/// `iso`, if anywhere.
+fn mask_leaf<T: FogValue>(leaf: &Leaf3<T>, iso: T) -> Option<Box<Leaf3<bool>>> {
+    let mut out = Box::new(Leaf3::<bool>::new_filled(leaf.origin(), false, false));
+    let mut any = false;
+    for i in 0..Leaf3::<T>::SIZE {
+        if leaf.value_at(i) < iso {
+            out.set_value_at(i, true);
+            out.set_active_at(i, true);
+            any = true;
+        }
+    }
+    any.then_some(out)
+}
+
+/// The value of a lower node at its origin.
+fn lower_origin_value<T: FogValue>(lower: &Lower<T>) -> T {
+    match lower.child(0) {
+        Some(leaf) => leaf.value_at(0),
+        None => lower.tile(0).0,
+    }
+}
+
+/// The mask lower node of `lower`, if one of its leaves has a voxel below `iso`.
+fn mask_lower<T: FogValue>(lower: &Lower<T>, iso: T) -> Option<Box<Lower<bool>>> {
+    let mut out = Box::new(Lower::<bool>::new_filled(lower.origin(), false, false));
+    let mut any = false;
+    for i in 0..Lower::<T>::SIZE {
+        let value = match lower.child(i) {
+            Some(leaf) => match mask_leaf(leaf, iso) {
+                Some(m) => {
+                    out.set_child(i, m);
+                    any = true;
+                    continue;
+                }
+                None => leaf.value_at(0),
+            },
+            None => lower.tile(i).0,
+        };
+        if value < iso {
+            out.set_tile(i, true, true);
+        }
+    }
+    any.then_some(out)
+}
+
+/// The interior of the level set `grid` as a bool grid, as OpenVDB's
+/// `tools::sdfInteriorMask(grid, iso)`: true and active at every voxel (active or not)
+/// below `iso` (clamped to `background - tolerance`, 1e-8 for float and 1e-15 for double,
+/// so that the mask stays finite), and at the tiles of the internal nodes whose value at
+/// their origin is below it; elsewhere false and inactive. Root tiles are dropped, as in
+/// OpenVDB. The mask has the grid's transform, no name and no metadata.
+///
+/// Runs in parallel over the lower nodes; the result is the same at any thread count.
+pub fn sdf_interior_mask<T: FogValue>(grid: &Grid<T>, iso: T) -> Grid<bool> {
+    let tree = &grid.tree;
+    // OpenVDB computes `background - tolerance` in the value type.
+    let iso = cpp_min(iso, tree.background() - T::from_f64(T::TOLERANCE));
+    let mut mask = Grid::<bool>::new(false);
+    mask.transform = grid.transform;
+    for (key, slot) in tree.root().entries() {
+        let RootSlot::Child(upper) = slot else {
+            continue;
+        };
+        let slots: Vec<usize> = (0..Upper::<T>::SIZE)
+            .filter(|&i| upper.child_mask().is_on(i))
+            .collect();
+        let built: Vec<Option<Box<Lower<bool>>>> = slots
+            .par_iter()
+            .map(|&i| mask_lower(upper.child(i).unwrap(), iso))
+            .collect();
+        if built.iter().all(Option::is_none) {
+            continue;
+        }
+        let mut out = Box::new(Upper::<bool>::new_filled(upper.origin(), false, false));
+        let mut built = slots.into_iter().zip(built).peekable();
+        for i in 0..Upper::<T>::SIZE {
+            let value = match built.next_if(|(j, _)| *j == i) {
+                Some((_, Some(lower))) => {
+                    out.set_child(i, lower);
+                    continue;
+                }
+                Some((_, None)) => lower_origin_value(upper.child(i).unwrap()),
+                None => upper.tile(i).0,
+            };
+            if value < iso {
+                out.set_tile(i, true, true);
+            }
+        }
+        mask.tree.root_mut().insert_slot(key, RootSlot::Child(out));
+    }
+    mask
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Coord;
+    use crate::tools::level_set_sphere;
+
+    fn sphere<T: LevelSetValue>(r: f32) -> Grid<T> {
+        level_set_sphere::<T>(r, [1.5, -2.0, 0.25], 0.5, 3.0).unwrap()
+    }
+
+    #[test]
+    fn fog_ramps_across_the_interior_band() {
+        let ls = sphere::<f32>(12.0);
+        let mut fog = ls.clone();
+        sdf_to_fog_volume(&mut fog, f32::MAX);
+        assert_eq!(fog.metadata.get_str("class"), Some("fog volume"));
+        assert_eq!(fog.tree.background(), 0.0);
+        let min = ls
+            .tree
+            .iter_value_all()
+            .map(|v| v.value)
+            .fold(f32::MAX, f32::min);
+        let mut max = 0.0f32;
+        for v in fog.tree.iter_value_on() {
+            let phi = ls.tree.get_value(v.coord);
+            assert!(v.value > 0.0 && v.value <= 1.0, "{v:?}");
+            if v.level == 0 {
+                assert_eq!(v.value, phi * (1.0 / min));
+            }
+            max = max.max(v.value);
+        }
+        assert_eq!(max, 1.0);
+        // The centre is inside: value 1 (in a voxel or a tile).
+        assert_eq!(fog.tree.get_value(Coord::new(3, -4, 0)), 1.0);
+        // Outside: 0, inactive.
+        assert_eq!(fog.tree.probe_value(Coord::new(40, 0, 0)), (0.0, false));
+    }
+
+    #[test]
+    fn fog_with_a_narrow_cutoff_goes_above_one() {
+        let mut fog = sphere::<f64>(8.0);
+        sdf_to_fog_volume(&mut fog, 0.5);
+        let max = fog
+            .tree
+            .iter_value_on()
+            .map(|v| v.value)
+            .fold(0.0, f64::max);
+        assert!(max > 1.0);
+    }
+
+    #[test]
+    fn interior_mask_is_the_negative_voxels() {
+        let ls = sphere::<f32>(10.0);
+        let mask = sdf_interior_mask(&ls, 0.0);
+        assert_eq!(mask.transform, ls.transform);
+        for v in ls.tree.iter_value_all().filter(|v| v.level == 0) {
+            let (m, on) = mask.tree.probe_value(v.coord);
+            assert_eq!(m, v.value < 0.0, "{v:?}");
+            assert_eq!(on, v.value < 0.0);
+        }
+        assert!(mask.tree.get_value(Coord::new(3, -4, 0)));
+        assert!(!mask.tree.get_value(Coord::new(40, 0, 0)));
+    }
+
+    #[test]
+    fn same_at_one_and_two_threads() {
+        let ls = sphere::<f32>(20.0);
+        let run = |n| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .unwrap()
+                .install(|| {
+                    let mut fog = ls.clone();
+                    sdf_to_fog_volume(&mut fog, f32::MAX);
+                    (fog, sdf_interior_mask(&ls, 0.0))
+                })
+        };
+        let (a, b) = (run(1), run(2));
+        assert!(a.0.tree == b.0.tree && a.1.tree == b.1.tree);
+    }
+}
