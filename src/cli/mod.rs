@@ -16,7 +16,9 @@ mod progress;
 mod prune;
 mod render;
 mod renormalize;
+mod resample;
 mod sphere;
+mod to_fog;
 mod topology;
 
 use std::ffi::OsString;
@@ -90,6 +92,14 @@ pub enum Command {
     /// differences, TVD-RK1 steps of 0.3 voxel), trim voxels that left the band, prune,
     /// and write it to OUT.
     Renormalize(renormalize::RenormalizeArgs),
+    /// Turn the first grid of IN, a float or double level set, into a fog volume
+    /// (OpenVDB's tools::sdfToFogVolume): 0 at the surface rising linearly to 1 across
+    /// the interior band, 1 inside, 0 (inactive) outside; write it to OUT.
+    ToFog(to_fog::ToFogArgs),
+    /// Resample the first grid of IN, float or double, to the uniform voxel size
+    /// --voxel-size (OpenVDB's tools::resampleToMatch; a level set is resampled and
+    /// renormalized) and write it to OUT.
+    Resample(resample::ResampleArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -122,6 +132,8 @@ where
         Command::Render(a) => render::run(&a),
         Command::Renormalize(a) => renormalize::run(&a),
         Command::Measure(a) => measure::run(&a),
+        Command::ToFog(a) => to_fog::run(&a),
+        Command::Resample(a) => resample::run(&a),
     }
 }
 
