@@ -69,6 +69,10 @@ VALUES = {
     ("size_t", "meta_index"): "0",
     ("double", "t0"): "0.0", ("double", "t1"): "1.0",
     ("oxvdb_velocity_fn", "velocity"): "misuse_velocity",
+    # Conversions (src/capi/conversions.rs): BOX(0, 1) holds 8 voxels.
+    ("float", "cutoff"): "3.0f", ("double", "cutoff"): "3.0",
+    ("uint32_t", "layout"): "OXVDB_DENSE_X_MAJOR", ("size_t", "len"): "8",
+    ("bool", "keep_interior"): "true",
 }
 
 # Valid values that depend on the function: (function pattern, argument name) -> value;
@@ -122,6 +126,7 @@ PREP = {  # P_LEVEL_SET: the grid class "level set"
     r"oxvdb_grid_f(32|64)_level_set_(normalize|normalize_masked|trim|track|dilate|erode|resize)":
         "P_LEVEL_SET",
     r"oxvdb_grid_f(32|64)_level_set_advect(_enright|_fn)?": "P_LEVEL_SET",
+    r"oxvdb_grid_f(32|64)_sdf_to_fog_volume": "P_LEVEL_SET",
 }
 
 # The level-set filters and the generic filter (src/capi/level_set_filter.rs).

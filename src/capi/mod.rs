@@ -20,6 +20,7 @@
 mod accessor;
 mod boundary;
 mod composite;
+mod conversions;
 mod csg;
 mod error;
 mod file;
@@ -29,8 +30,8 @@ mod handle;
 mod iter;
 mod leaf_cursor;
 mod level_set;
-mod level_set_filter;
 mod level_set_advection;
+mod level_set_filter;
 mod level_set_measure;
 mod level_set_tracker;
 mod metadata;

@@ -19,7 +19,9 @@ mod progress;
 mod prune;
 mod render;
 mod renormalize;
+mod resample;
 mod sphere;
+mod to_fog;
 mod topology;
 
 use std::ffi::OsString;
@@ -107,6 +109,14 @@ pub enum Command {
     /// differences, TVD Runge-Kutta in CFL sub-steps, the band re-tracked after each)
     /// and write it to OUT.
     Advect(advect::AdvectArgs),
+    /// Turn the first grid of IN, a float or double level set, into a fog volume
+    /// (OpenVDB's tools::sdfToFogVolume): 0 at the surface rising linearly to 1 across
+    /// the interior band, 1 inside, 0 (inactive) outside; write it to OUT.
+    ToFog(to_fog::ToFogArgs),
+    /// Resample the first grid of IN, float or double, to the uniform voxel size
+    /// --voxel-size (OpenVDB's tools::resampleToMatch; a level set is resampled and
+    /// renormalized) and write it to OUT.
+    Resample(resample::ResampleArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -142,6 +152,8 @@ where
         Command::Filter(a) => filter::run(&a),
         Command::Offset(a) => offset::run(&a),
         Command::Advect(a) => advect::run(&a),
+        Command::ToFog(a) => to_fog::run(&a),
+        Command::Resample(a) => resample::run(&a),
     }
 }
 
