@@ -2022,8 +2022,26 @@ int main(int argc, char** argv) {
                     CK(oxvdb_grid_f32_mean_curvature(cs, &c));
                     return 0.0;
                 }, cx_reset, cx_verify_sum}, ops);
-            "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature", "ls_normalize",
-            "ls_track", "ls_measure"};
+            pc("ls_normalize", ov_norm, ovl_norm,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_level_set_normalize(c, nullptr));
+                    return 0.0;
+                },
+                cx_reset, cx_verify_sum}, ops);
+            pc("ls_track", ov_track, ovl_track,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_level_set_track(c, nullptr));
+                    return 0.0;
+                },
+                cx_reset, cx_verify_sum}, ops);
+            pc("ls_measure", ov_measure, ovl_measure,
+               {{}, [&]() {
+                    double area = 0, volume = 0;
+                    CK(oxvdb_grid_f32_level_set_area_volume(cs, true, &area, &volume));
+                    return area + volume;
+                }, {}, {}}, measure_tol);
             g_settle = false;
             oxvdb_grid_f32_free(cs);
             oxvdb_grid_f32_free(cs_b);
