@@ -3,6 +3,7 @@
 mod change_background;
 mod composite;
 mod csg;
+mod fast_sweeping;
 mod flood_fill;
 mod halo;
 mod level_set;
@@ -28,6 +29,10 @@ pub use csg::{
     CsgContext, CsgError, CsgNode, CsgOp, Src, csg, csg_borrowed, csg_copy, csg_difference,
     csg_difference_copy, csg_intersection, csg_intersection_copy, csg_steal, csg_union,
     csg_union_copy,
+};
+pub use fast_sweeping::{
+    ExtFn, ExtValue, FastSweeping, SweepDomain, SweepError, SweepInput, SweepOptions, SweepReport,
+    SweepValue, dilate_sdf, fog_to_ext, fog_to_sdf, mask_sdf, sdf_and_ext, sdf_to_ext, sdf_to_sdf,
 };
 pub use flood_fill::{
     FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,
