@@ -67,7 +67,15 @@ VALUES = {
     ("uint32_t", "half_width"): "1",
     ("size_t", "n"): "2", ("size_t", "capacity"): "64", ("size_t", "bins"): "4",
     ("size_t", "meta_index"): "0",
+    ("float", "isovalue"): "0.0f", ("double", "isovalue"): "0.0",
+    ("uint32_t", "input"): "OXVDB_SWEEP_INPUT_SDF", ("uint32_t", "domain"): "OXVDB_SWEEP_ALL",
+    ("bool", "ignore_active_tiles"): "false",
+    ("oxvdb_ext_fn", "f"): "misuse_ext", ("oxvdb_ext_vec3_fn", "f"): "misuse_ext_vec3",
 }
+
+# Arguments passed through untouched, by (C type, argument name): the valid value.
+# A callback's `void *user` may be anything, NULL included.
+PASSTHROUGH = {("void *", "user"): "NULL"}
 
 # Valid values that depend on the function: (function pattern, argument name) -> value;
 # these come before VALUES.
@@ -80,13 +88,15 @@ FN_VALUES = {
 INPUTS = {"oxvdb_coord": "IN_ZERO", "oxvdb_vec3d": "IN_ZERO", "oxvdb_mat34": "IN_IDENTITY",
           "float": "IN_ZERO", "double": "IN_ZERO", "int32_t": "IN_ZERO", "int64_t": "IN_ZERO",
           "bool": "IN_ZERO", "oxvdb_vec3f": "IN_ZERO", "double[3]": "IN_ZERO",
-          "oxvdb_ray_options": "IN_ZERO", "oxvdb_tracker_options": "IN_ZERO"}
+          "oxvdb_ray_options": "IN_ZERO", "oxvdb_tracker_options": "IN_ZERO",
+          "oxvdb_sweep_options": "IN_ZERO"}
 
 # Output pointed-to types (written by the call; buffers of 16 KiB each).
 OUTPUTS = {"bool", "size_t", "uint32_t", "uint64_t", "int32_t", "int64_t", "float",
            "double", "char", "oxvdb_coord", "oxvdb_vec3f", "oxvdb_vec3d", "oxvdb_bbox",
            "oxvdb_mat34", "oxvdb_stats", "oxvdb_level_set_issue", "oxvdb_level_set_measures",
-           "uint8_t", "double[2]", "double[3]", "oxvdb_tracker_options"} | \
+           "uint8_t", "double[2]", "double[3]", "oxvdb_tracker_options",
+           "oxvdb_sweep_options", "oxvdb_sweep_report"} | \
           {f"oxvdb_leaf_{t}" for t in TYPES} | {f"oxvdb_value_item_{t}" for t in TYPES}
 
 # Output pointers that may be NULL (documented in the function's comment: "unless NULL"):
@@ -105,6 +115,8 @@ OPTIONAL_IN = {
     r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings)": {"options"},
     r"oxvdb_grid_f(32|64)_level_set_(normalize|normalize_masked|trim|track|dilate|erode|resize)":
         {"options"},
+    r"oxvdb_grid_f(32|64)_(fog_to_sdf|sdf_to_sdf|dilate_sdf|mask_sdf|extend_field(_vec3)?)":
+        {"options"},
 }
 
 # What a valid call needs of its grid handles beyond test_misuse.c's grid (one active
@@ -113,6 +125,10 @@ PREP = {  # P_LEVEL_SET: the grid class "level set"
     r"oxvdb_grid_f(32|64)_(intersect_rays|ray_crossings|level_set_measure)": "P_LEVEL_SET",
     r"oxvdb_grid_f(32|64)_level_set_(normalize|normalize_masked|trim|track|dilate|erode|resize)":
         "P_LEVEL_SET",
+    # P_SWEEP: voxels -0.5, 0.5, 1.5 along x (a crossing and a voxel to solve for), and a
+    # mask voxel apart from them
+    r"oxvdb_grid_f(32|64)_(fog_to_sdf|sdf_to_sdf|dilate_sdf|mask_sdf|extend_field(_vec3)?)":
+        "P_SWEEP",
 }
 
 # Functions not swept, with the reason. Keep it short: each entry is a function whose
@@ -242,7 +258,10 @@ def classify(fn, args, opaque):
             base = f"{rows.group(1)}[{rows.group(2)}]"
         if base in opaque and base not in HANDLES:
             fail(f"{fn}: unknown handle type {base}: add it to HANDLES and test_misuse.c")
-        if base in HANDLES and stars == 1:
+        if (ctype, arg) in PASSTHROUGH:
+            kinds.append(("A_VALUE", "0", "NULL"))
+            exprs.append(PASSTHROUGH[(ctype, arg)])
+        elif base in HANDLES and stars == 1:
             kinds.append(("A_HANDLE", HANDLES[base], "NULL"))
             exprs.append(f"({ctype})p[{i}]")
         elif base in HANDLES and stars == 2 and not const:

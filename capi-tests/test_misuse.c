@@ -63,8 +63,9 @@ enum handle_id {
 
 enum arg_kind { A_VALUE, A_HANDLE, A_HANDLE_OUT, A_STR, A_IN, A_IN_OPTIONAL, A_OUT,
                 A_OUT_OPTIONAL };
-/* What the valid call needs of its grids: nothing, or the class "level set". */
-enum prep { P_NONE, P_LEVEL_SET };
+/* What the valid call needs of its grids: nothing, the class "level set", or voxels that
+ * fast sweeping can solve (P_SWEEP). */
+enum prep { P_NONE, P_LEVEL_SET, P_SWEEP };
 enum in_fill { IN_ZERO, IN_IDENTITY };
 enum misuse { M_NONE, M_NULL, M_FREED, M_WRONG, M_NOT_HANDLE, M_PARENT_FREED };
 static const char *const MISUSE_NAME[] = {"none", "NULL", "freed handle", "wrong handle type",
@@ -84,6 +85,18 @@ struct fn_case {
   const char *known_why;
   int prep;          /* enum prep */
 };
+
+/* The fields the fast-sweeping extension calls get in their valid calls. */
+static double misuse_ext(void *user, oxvdb_vec3d world)
+{
+  (void)user;
+  return world.x;
+}
+static oxvdb_vec3d misuse_ext_vec3(void *user, oxvdb_vec3d world)
+{
+  (void)user;
+  return world;
+}
 
 #include "misuse_cases.h"
 
@@ -172,6 +185,16 @@ static void prepare(int prep, int id, void *h)
     SETUP(oxvdb_grid_f32_meta_set_string((oxvdb_grid_f32 *)h, "class", "level set"));
   if (prep == P_LEVEL_SET && id == H_GRID_F64)
     SETUP(oxvdb_grid_f64_meta_set_string((oxvdb_grid_f64 *)h, "class", "level set"));
+  if (prep == P_SWEEP && id == H_GRID_F32) {
+    SETUP(oxvdb_grid_f32_set((oxvdb_grid_f32 *)h, XYZ(-1, 0, 0), -0.5f));
+    SETUP(oxvdb_grid_f32_set((oxvdb_grid_f32 *)h, XYZ(1, 0, 0), 1.5f));
+  }
+  if (prep == P_SWEEP && id == H_GRID_F64) {
+    SETUP(oxvdb_grid_f64_set((oxvdb_grid_f64 *)h, XYZ(-1, 0, 0), -0.5));
+    SETUP(oxvdb_grid_f64_set((oxvdb_grid_f64 *)h, XYZ(1, 0, 0), 1.5));
+  }
+  if (prep == P_SWEEP && id == H_GRID_MASK)
+    SETUP(oxvdb_grid_mask_set((oxvdb_grid_mask *)h, XYZ(5, 0, 0), true));
 }
 
 /* The handles one call uses, freed after it (children first). */

@@ -797,6 +797,62 @@ typedef uint32_t oxvdb_trim_mode;
 #endif // __cplusplus
 
 /**
+ * What the input grid of `_extend_field` holds (passed as `uint32_t`; other values fail
+ * with OXVDB_STATUS_INVALID_ENUM).
+ */
+enum oxvdb_sweep_input
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * A signed distance field (level set): above the isovalue is outside, positive.
+   */
+  OXVDB_SWEEP_INPUT_SDF = 0,
+  /**
+   * A fog volume (any scalar field): above the isovalue is inside, negative.
+   */
+  OXVDB_SWEEP_INPUT_FOG = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_sweep_input oxvdb_sweep_input;
+#else
+typedef uint32_t oxvdb_sweep_input;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Which side of the surface `_dilate_sdf` grows (OpenVDB's `FastSweepingDomain`, same
+ * values; passed as `uint32_t`, other values fail with OXVDB_STATUS_INVALID_ENUM).
+ */
+enum oxvdb_sweep_domain
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Both sides (`SWEEP_ALL`).
+   */
+  OXVDB_SWEEP_ALL = 0,
+  /**
+   * Only the positive side, outside (`SWEEP_GREATER_THAN_ISOVALUE`).
+   */
+  OXVDB_SWEEP_GREATER_THAN_ISOVALUE = 1,
+  /**
+   * Only the negative side, inside (`SWEEP_LESS_THAN_ISOVALUE`).
+   */
+  OXVDB_SWEEP_LESS_THAN_ISOVALUE = 2,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_sweep_domain oxvdb_sweep_domain;
+#else
+typedef uint32_t oxvdb_sweep_domain;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A cached accessor of an `oxvdb_grid_bool`: remembers the nodes
  * of its last lookup so that nearby lookups skip the root (OpenVDB's
  * ValueAccessor).
@@ -1288,20 +1344,35 @@ typedef struct {
 } oxvdb_leaf_mask;
 
 /**
- * An inclusive box of voxels: `min` and `max` both belong to it. A box with
- * `min` above `max` on some axis is empty and refused as an input
- * (OXVDB_STATUS_BAD_BBOX).
+ * How long fast sweeping runs. NULL options mean `oxvdb_sweep_options_default`'s: 1
+ * iteration, no tolerance (OpenVDB's default).
  */
 typedef struct {
   /**
-   * Smallest corner (inclusive).
+   * Iterations of 8 sweeps each (OpenVDB's `nIter`), 1 to 10000.
    */
-  oxvdb_coord min;
+  uint32_t iterations;
   /**
-   * Largest corner (inclusive).
+   * Beyond OpenVDB: stop once an iteration changes no value by `tolerance` (world
+   * units) or more; 0 runs every iteration. Finite, not negative.
    */
-  oxvdb_coord max;
-} oxvdb_bbox;
+  double tolerance;
+} oxvdb_sweep_options;
+
+/**
+ * What a fast-sweeping call did.
+ */
+typedef struct {
+  /**
+   * Iterations done: fewer than asked when the tolerance was met.
+   */
+  uint32_t iterations;
+  /**
+   * The largest change of a distance in the last iteration (world units; a voxel's
+   * first value counts as a change of FLT_MAX or DBL_MAX).
+   */
+  double max_change;
+} oxvdb_sweep_report;
 
 /**
  * A point or vector in double precision (world positions, voxel sizes, metadata).
@@ -1320,6 +1391,34 @@ typedef struct {
    */
   double z;
 } oxvdb_vec3d;
+
+/**
+ * The field to extend, called with a world position on the surface; returns the
+ * field's value there. `user` is the pointer given with it. Called from several
+ * threads at once (the library's thread pool): it must be thread-safe.
+ */
+typedef double (*oxvdb_ext_fn)(void *user, oxvdb_vec3d world);
+
+/**
+ * The vector field to extend, as `oxvdb_ext_fn` (several threads at once).
+ */
+typedef oxvdb_vec3d (*oxvdb_ext_vec3_fn)(void *user, oxvdb_vec3d world);
+
+/**
+ * An inclusive box of voxels: `min` and `max` both belong to it. A box with
+ * `min` above `max` on some axis is empty and refused as an input
+ * (OXVDB_STATUS_BAD_BBOX).
+ */
+typedef struct {
+  /**
+   * Smallest corner (inclusive).
+   */
+  oxvdb_coord min;
+  /**
+   * Largest corner (inclusive).
+   */
+  oxvdb_coord max;
+} oxvdb_bbox;
 
 /**
  * An affine index-to-world map as a row-major 3x4 matrix:
@@ -3098,6 +3197,241 @@ const char *oxvdb_last_error_message(void);
  * Threads: may be called from any thread at any time.
  */
 const char *oxvdb_status_name(uint32_t status);
+
+/**
+ * Writes the defaults (1 iteration, tolerance 0) to `*options_out`.
+ *
+ * Ownership: writes the caller's struct. Threads: any thread.
+ */
+oxvdb_status oxvdb_sweep_options_default(oxvdb_sweep_options *options_out);
+
+/**
+ * The signed distance field of the fog volume `grid` at `isovalue`, by fast
+ * sweeping (OpenVDB's `tools::fogToSdf`): negative inside (values above the
+ * isovalue), the active topology of `grid` (active tiles voxelized), class
+ * "level set"; background and inactive values the largest distances found,
+ * by sign. Fails with OXVDB_STATUS_INVALID_ARGUMENT if no active voxel has a
+ * face neighbour across the isovalue, if every active voxel does, with bad
+ * options or voxels that are not cubes.
+ *
+ * Ownership: borrows `grid` for the call; `*sdf_out` is a new handle owned by
+ * the caller (free it with `_free`); writes `*report_out`. Threads: reads
+ * `grid`; runs on the library's thread pool; the result is the same at any
+ * thread count.
+ */
+oxvdb_status oxvdb_grid_f32_fog_to_sdf(const oxvdb_grid_f32 *grid,
+                                       float isovalue,
+                                       const oxvdb_sweep_options *options,
+                                       oxvdb_grid_f32 **sdf_out,
+                                       oxvdb_sweep_report *report_out);
+
+/**
+ * The level set `grid` redistanced to its `isovalue` surface by fast sweeping
+ * (OpenVDB's `tools::sdfToSdf`). Fails as `_fog_to_sdf`, and if `grid` has
+ * active tiles.
+ *
+ * Ownership and threads as `_fog_to_sdf`.
+ */
+oxvdb_status oxvdb_grid_f32_sdf_to_sdf(const oxvdb_grid_f32 *grid,
+                                       float isovalue,
+                                       const oxvdb_sweep_options *options,
+                                       oxvdb_grid_f32 **sdf_out,
+                                       oxvdb_sweep_report *report_out);
+
+/**
+ * The level set `grid` with its band widened by `dilation` voxels (at most
+ * 1000) of `neighbors` (an `oxvdb_neighbors`) on the sides `domain` (an
+ * `oxvdb_sweep_domain`) names, the new voxels solved by fast sweeping
+ * (OpenVDB's `tools::dilateSdf`): the band's voxels below the background in
+ * magnitude keep their values. Fails as `_sdf_to_sdf`; unknown enum values
+ * with OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership and threads as `_fog_to_sdf`.
+ */
+oxvdb_status oxvdb_grid_f32_dilate_sdf(const oxvdb_grid_f32 *grid,
+                                       uint32_t dilation,
+                                       uint32_t neighbors,
+                                       uint32_t domain,
+                                       const oxvdb_sweep_options *options,
+                                       oxvdb_grid_f32 **sdf_out,
+                                       oxvdb_sweep_report *report_out);
+
+/**
+ * The level set `grid` extended into the active voxels of `mask` by fast
+ * sweeping (OpenVDB's `tools::maskSdf`): the active topology is the union of
+ * both, the level set's active voxels keep their values. The mask's active
+ * tiles count as voxels unless `ignore_active_tiles` (then they are left
+ * out). Fails as `_sdf_to_sdf`, and if the transforms differ.
+ *
+ * Ownership: borrows `grid` and `mask` for the call; otherwise as
+ * `_fog_to_sdf`. Threads: reads both.
+ */
+oxvdb_status oxvdb_grid_f32_mask_sdf(const oxvdb_grid_f32 *grid,
+                                     const oxvdb_grid_mask *mask,
+                                     bool ignore_active_tiles,
+                                     const oxvdb_sweep_options *options,
+                                     oxvdb_grid_f32 **sdf_out,
+                                     oxvdb_sweep_report *report_out);
+
+/**
+ * The signed distance field of `grid` (`input`: an `oxvdb_sweep_input`, a
+ * level set or a fog volume) at `isovalue` and the field `f` extended off
+ * that surface (OpenVDB's `sdfToSdfAndExt` / `fogToSdfAndExt` with
+ * `SWEEP_ALL`). Each boundary voxel gets `f` at the surface crossings next to
+ * it (world positions through `grid`'s transform; OpenVDB 10.0.1 passes index
+ * positions), the other voxels the value of their upwind neighbours. The
+ * field grid has the distance field's active topology and transform, the
+ * value `background` wherever the sweep did not reach and off the band.
+ * `f` returns double; the field holds it rounded to the grid's type. Fails
+ * as `_fog_to_sdf` (`_sdf_to_sdf` for a level set); a NULL `f` with
+ * OXVDB_STATUS_NULL_POINTER.
+ *
+ * Ownership: borrows `grid` for the call; `*sdf_out` and `*ext_out` are new
+ * handles owned by the caller. `f` and `user` are used only during the call.
+ * Threads: `f` is called from several threads at once.
+ */
+oxvdb_status oxvdb_grid_f32_extend_field(const oxvdb_grid_f32 *grid,
+                                         uint32_t input,
+                                         float isovalue,
+                                         oxvdb_ext_fn f,
+                                         void *user,
+                                         float background,
+                                         const oxvdb_sweep_options *options,
+                                         oxvdb_grid_f32 **sdf_out,
+                                         oxvdb_grid_f32 **ext_out,
+                                         oxvdb_sweep_report *report_out);
+
+/**
+ * As `_extend_field`, for a vector field: `f` returns a vec3d, the field grid
+ * holds vec3f (rounded).
+ *
+ * Ownership and threads as `_extend_field`; free `*ext_out` with
+ * `oxvdb_grid_vec3f_free`.
+ */
+oxvdb_status oxvdb_grid_f32_extend_field_vec3(const oxvdb_grid_f32 *grid,
+                                              uint32_t input,
+                                              float isovalue,
+                                              oxvdb_ext_vec3_fn f,
+                                              void *user,
+                                              oxvdb_vec3f background,
+                                              const oxvdb_sweep_options *options,
+                                              oxvdb_grid_f32 **sdf_out,
+                                              oxvdb_grid_vec3f **ext_out,
+                                              oxvdb_sweep_report *report_out);
+
+/**
+ * The signed distance field of the fog volume `grid` at `isovalue`, by fast
+ * sweeping (OpenVDB's `tools::fogToSdf`): negative inside (values above the
+ * isovalue), the active topology of `grid` (active tiles voxelized), class
+ * "level set"; background and inactive values the largest distances found,
+ * by sign. Fails with OXVDB_STATUS_INVALID_ARGUMENT if no active voxel has a
+ * face neighbour across the isovalue, if every active voxel does, with bad
+ * options or voxels that are not cubes.
+ *
+ * Ownership: borrows `grid` for the call; `*sdf_out` is a new handle owned by
+ * the caller (free it with `_free`); writes `*report_out`. Threads: reads
+ * `grid`; runs on the library's thread pool; the result is the same at any
+ * thread count.
+ */
+oxvdb_status oxvdb_grid_f64_fog_to_sdf(const oxvdb_grid_f64 *grid,
+                                       double isovalue,
+                                       const oxvdb_sweep_options *options,
+                                       oxvdb_grid_f64 **sdf_out,
+                                       oxvdb_sweep_report *report_out);
+
+/**
+ * The level set `grid` redistanced to its `isovalue` surface by fast sweeping
+ * (OpenVDB's `tools::sdfToSdf`). Fails as `_fog_to_sdf`, and if `grid` has
+ * active tiles.
+ *
+ * Ownership and threads as `_fog_to_sdf`.
+ */
+oxvdb_status oxvdb_grid_f64_sdf_to_sdf(const oxvdb_grid_f64 *grid,
+                                       double isovalue,
+                                       const oxvdb_sweep_options *options,
+                                       oxvdb_grid_f64 **sdf_out,
+                                       oxvdb_sweep_report *report_out);
+
+/**
+ * The level set `grid` with its band widened by `dilation` voxels (at most
+ * 1000) of `neighbors` (an `oxvdb_neighbors`) on the sides `domain` (an
+ * `oxvdb_sweep_domain`) names, the new voxels solved by fast sweeping
+ * (OpenVDB's `tools::dilateSdf`): the band's voxels below the background in
+ * magnitude keep their values. Fails as `_sdf_to_sdf`; unknown enum values
+ * with OXVDB_STATUS_INVALID_ENUM.
+ *
+ * Ownership and threads as `_fog_to_sdf`.
+ */
+oxvdb_status oxvdb_grid_f64_dilate_sdf(const oxvdb_grid_f64 *grid,
+                                       uint32_t dilation,
+                                       uint32_t neighbors,
+                                       uint32_t domain,
+                                       const oxvdb_sweep_options *options,
+                                       oxvdb_grid_f64 **sdf_out,
+                                       oxvdb_sweep_report *report_out);
+
+/**
+ * The level set `grid` extended into the active voxels of `mask` by fast
+ * sweeping (OpenVDB's `tools::maskSdf`): the active topology is the union of
+ * both, the level set's active voxels keep their values. The mask's active
+ * tiles count as voxels unless `ignore_active_tiles` (then they are left
+ * out). Fails as `_sdf_to_sdf`, and if the transforms differ.
+ *
+ * Ownership: borrows `grid` and `mask` for the call; otherwise as
+ * `_fog_to_sdf`. Threads: reads both.
+ */
+oxvdb_status oxvdb_grid_f64_mask_sdf(const oxvdb_grid_f64 *grid,
+                                     const oxvdb_grid_mask *mask,
+                                     bool ignore_active_tiles,
+                                     const oxvdb_sweep_options *options,
+                                     oxvdb_grid_f64 **sdf_out,
+                                     oxvdb_sweep_report *report_out);
+
+/**
+ * The signed distance field of `grid` (`input`: an `oxvdb_sweep_input`, a
+ * level set or a fog volume) at `isovalue` and the field `f` extended off
+ * that surface (OpenVDB's `sdfToSdfAndExt` / `fogToSdfAndExt` with
+ * `SWEEP_ALL`). Each boundary voxel gets `f` at the surface crossings next to
+ * it (world positions through `grid`'s transform; OpenVDB 10.0.1 passes index
+ * positions), the other voxels the value of their upwind neighbours. The
+ * field grid has the distance field's active topology and transform, the
+ * value `background` wherever the sweep did not reach and off the band.
+ * `f` returns double; the field holds it rounded to the grid's type. Fails
+ * as `_fog_to_sdf` (`_sdf_to_sdf` for a level set); a NULL `f` with
+ * OXVDB_STATUS_NULL_POINTER.
+ *
+ * Ownership: borrows `grid` for the call; `*sdf_out` and `*ext_out` are new
+ * handles owned by the caller. `f` and `user` are used only during the call.
+ * Threads: `f` is called from several threads at once.
+ */
+oxvdb_status oxvdb_grid_f64_extend_field(const oxvdb_grid_f64 *grid,
+                                         uint32_t input,
+                                         double isovalue,
+                                         oxvdb_ext_fn f,
+                                         void *user,
+                                         double background,
+                                         const oxvdb_sweep_options *options,
+                                         oxvdb_grid_f64 **sdf_out,
+                                         oxvdb_grid_f64 **ext_out,
+                                         oxvdb_sweep_report *report_out);
+
+/**
+ * As `_extend_field`, for a vector field: `f` returns a vec3d, the field grid
+ * holds vec3f (rounded).
+ *
+ * Ownership and threads as `_extend_field`; free `*ext_out` with
+ * `oxvdb_grid_vec3f_free`.
+ */
+oxvdb_status oxvdb_grid_f64_extend_field_vec3(const oxvdb_grid_f64 *grid,
+                                              uint32_t input,
+                                              double isovalue,
+                                              oxvdb_ext_vec3_fn f,
+                                              void *user,
+                                              oxvdb_vec3f background,
+                                              const oxvdb_sweep_options *options,
+                                              oxvdb_grid_f64 **sdf_out,
+                                              oxvdb_grid_vec3f **ext_out,
+                                              oxvdb_sweep_report *report_out);
 
 /**
  * Opens the `.vdb` file at `path` (UTF-8) and reads its header, file metadata and grid

@@ -22,6 +22,7 @@ mod boundary;
 mod composite;
 mod csg;
 mod error;
+mod fast_sweeping;
 mod file;
 mod file_writer;
 mod grid;

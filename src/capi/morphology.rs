@@ -38,7 +38,7 @@ pub enum oxvdb_tile_policy {
     OXVDB_TILE_POLICY_PRESERVE = 2,
 }
 
-fn neighbors(raw: u32) -> Result<NearestNeighbors, Error> {
+pub(super) fn neighbors(raw: u32) -> Result<NearestNeighbors, Error> {
     use oxvdb_neighbors::*;
     enum_arg(
         raw,
