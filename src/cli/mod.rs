@@ -8,6 +8,7 @@ mod csg;
 mod dump;
 mod files;
 mod flood_fill;
+mod fog_to_sdf;
 mod measure;
 mod morphology;
 mod platonic;
@@ -90,6 +91,10 @@ pub enum Command {
     /// differences, TVD-RK1 steps of 0.3 voxel), trim voxels that left the band, prune,
     /// and write it to OUT.
     Renormalize(renormalize::RenormalizeArgs),
+    /// Turn the first grid of IN, a float or double fog volume, into a signed distance
+    /// field at --isovalue (default 0.5) by fast sweeping (OpenVDB's tools::fogToSdf:
+    /// negative where the fog is above the isovalue), and write it to OUT.
+    FogToSdf(fog_to_sdf::FogToSdfArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -122,6 +127,7 @@ where
         Command::Render(a) => render::run(&a),
         Command::Renormalize(a) => renormalize::run(&a),
         Command::Measure(a) => measure::run(&a),
+        Command::FogToSdf(a) => fog_to_sdf::run(&a),
     }
 }
 
