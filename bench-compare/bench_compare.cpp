@@ -13,6 +13,7 @@
 #include <openvdb/math/FiniteDifference.h>
 #include <openvdb/io/File.h>
 #include <openvdb/tools/Composite.h>
+#include <openvdb/tools/FastSweeping.h>
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
@@ -90,6 +91,7 @@ Bn* oxbn_mean_curvature(const BnPool*, const Bn*);
 void oxbn_level_set_normalize(const BnPool*, Bn*);
 void oxbn_level_set_track(const BnPool*, Bn*);
 double oxbn_ls_measure(const BnPool*, const Bn*);
+Bn* oxbn_fog_to_sdf(const BnPool*, const Bn*);
 void oxbn_vec_free(BnVec*);
 double oxbn_sum_active(const Bn*);
 double oxbn_negative_count(const Bn*);
@@ -2029,6 +2031,82 @@ int main(int argc, char** argv) {
             oxvdb_grid_f32_free(cs_b);
             oxvdb_grid_f32_free(cs_u);
         }
+    }
+
+    // ---------------------------------------------------------- fog_to_sdf --
+    // Issue 17's fast sweeping: tools::fogToSdf(fog, 0.5, 1 iteration of 8 sweeps) of the
+    // fog volume of a sphere of radius 100 (tools::sdfToFogVolume of the level-set sphere
+    // of voxel size 1, half width 3, its interior tiles voxelized so that both sides get
+    // the same voxels: the native copy is made voxel by voxel). native: at 1 and 2
+    // threads, OpenVDB's TBB limited around it, the engine in a rayon pool of as many;
+    // the library's copy and the copy compiled here (openvdb_local.cpp). Checked after
+    // every run: active voxel count exactly, the sum of the active values within
+    // kPerResultTol per voxel. ns/op: per active voxel of the fog.
+    if (wanted({"fog_to_sdf"})) {
+        using namespace openvdb::tools;
+        const float fr = 100.f;
+        std::fprintf(stderr, "fog_to_sdf: fog of a sphere R=%g ...\n", fr);
+        FloatGrid::Ptr fog = createLevelSetSphere<FloatGrid>(fr, openvdb::Vec3f(0.f), 1.f, 3.f);
+        sdfToFogVolume(*fog);
+        fog->tree().voxelizeActiveTiles();
+        const double nops = (double)fog->activeVoxelCount();
+        auto push = [&](Row r, int threads) {
+            r.threads = threads;
+            if (r.check != "skipped") rows.push_back(r);
+        };
+        auto sum_active = [](const FloatGrid& g) {
+            double s = 0;
+            for (auto it = g.cbeginValueOn(); it; ++it) s += (double)*it * (double)it.getVoxelCount();
+            return s;
+        };
+        FloatGrid::Ptr g;
+        auto ov_reset = [&]() { g.reset(); };
+        auto ov_verify = [&]() { return std::make_pair((double)g->activeVoxelCount(), sum_active(*g)); };
+        Side ov{{}, [&]() {
+                    g = fogToSdf(*fog, 0.5f, 1);
+                    return 0.0;
+                }, ov_reset, ov_verify};
+        Side ovl{{}, [&]() {
+                     ovl_fog_to_sdf(&g, fog.get(), 0.5f);
+                     return 0.0;
+                 }, ov_reset, ov_verify};
+        const double tol = kPerResultTol * nops;
+#ifdef OXBN_NATIVE
+        std::vector<oxvdb_coord> pts;
+        std::vector<float> vals;
+        for (auto it = fog->cbeginValueOn(); it; ++it) {
+            pts.push_back({it.getCoord().x(), it.getCoord().y(), it.getCoord().z()});
+            vals.push_back(*it);
+        }
+        Bn* xf = nullptr;
+        oxbn_insert(pts.data(), vals.data(), pts.size(), &xf);
+        if (!xf || oxbn_active_voxel_count(xf) != fog->activeVoxelCount()) {
+            std::fprintf(stderr, "error: the native fog differs from OpenVDB's\n");
+            return 3;
+        }
+        Bn* x = nullptr;
+        for (int n : {1, 2}) {
+            tbb::global_control gc(tbb::global_control::max_allowed_parallelism, n);
+            g_settle = true;
+            g_threads_label = n;
+            const BnPool* p = pools[n];
+            Side nx{{}, [&, p]() {
+                        x = oxbn_fog_to_sdf(p, xf);
+                        return 0.0;
+                    },
+                    [&]() {
+                        oxbn_free(x);
+                        x = nullptr;
+                    },
+                    [&]() {
+                        return std::make_pair((double)oxbn_active_voxel_count(x), oxbn_sum_active(x));
+                    }};
+            push(compare("fog_to_sdf", "native", nops, ov, nx, tol, 0, &ovl), n);
+            g_settle = false;
+            g_threads_label = 0;
+        }
+        oxbn_free(xf);
+#endif
     }
 
     // ------------------------------------------------------------------ rays --

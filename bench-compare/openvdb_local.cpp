@@ -9,6 +9,7 @@
 #undef OPENVDB_USE_EXPLICIT_INSTANTIATION
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
+#include <openvdb/tools/FastSweeping.h>
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
@@ -21,6 +22,9 @@
 using namespace openvdb;
 
 extern "C" {
+void ovl_fog_to_sdf(FloatGrid::Ptr* out, const FloatGrid* fog, float isovalue) {
+    *out = tools::fogToSdf(*fog, isovalue, 1);
+}
 void ovl_level_set_sphere(FloatGrid::Ptr* out, float radius, const Vec3f* center,
                           float voxel_size, float half_width) {
     *out = tools::createLevelSetSphere<FloatGrid>(radius, *center, voxel_size, half_width);

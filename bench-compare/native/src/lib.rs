@@ -452,6 +452,19 @@ pub unsafe extern "C" fn oxbn_level_set_track(p: *const BnPool, t: *mut Bn) {
             .track()
     });
 }
+/// `tools::fog_to_sdf(t, 0.5)`, one iteration of 8 sweeps (free with oxbn_free); null if
+/// it fails.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_fog_to_sdf(p: *const BnPool, t: *const Bn) -> *mut Bn {
+    let grid = &unsafe { &*t }.0;
+    match pool(p).install(|| oxvdb::tools::fog_to_sdf(grid, 0.5, Default::default())) {
+        Ok((sdf, _)) => Box::into_raw(Box::new(Bn(sdf))),
+        Err(e) => {
+            eprintln!("oxbn_fog_to_sdf: {e}");
+            std::ptr::null_mut()
+        }
+    }
+}
 /// `tools::operators::gradient` of `t` (free with oxbn_vec_free).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn oxbn_gradient(p: *const BnPool, t: *const Bn) -> *mut BnVec {
