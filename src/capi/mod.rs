@@ -23,6 +23,7 @@ mod composite;
 mod conversions;
 mod csg;
 mod error;
+mod fast_sweeping;
 mod file;
 mod file_writer;
 mod grid;

@@ -10,6 +10,7 @@ mod dump;
 mod files;
 mod filter;
 mod flood_fill;
+mod fog_to_sdf;
 mod measure;
 mod morphology;
 mod offset;
@@ -117,6 +118,10 @@ pub enum Command {
     /// --voxel-size (OpenVDB's tools::resampleToMatch; a level set is resampled and
     /// renormalized) and write it to OUT.
     Resample(resample::ResampleArgs),
+    /// Turn the first grid of IN, a float or double fog volume, into a signed distance
+    /// field at --isovalue (default 0.5) by fast sweeping (OpenVDB's tools::fogToSdf:
+    /// negative where the fog is above the isovalue), and write it to OUT.
+    FogToSdf(fog_to_sdf::FogToSdfArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -154,6 +159,7 @@ where
         Command::Advect(a) => advect::run(&a),
         Command::ToFog(a) => to_fog::run(&a),
         Command::Resample(a) => resample::run(&a),
+        Command::FogToSdf(a) => fog_to_sdf::run(&a),
     }
 }
 

@@ -5,6 +5,7 @@ mod clip;
 mod composite;
 mod csg;
 mod dense;
+mod fast_sweeping;
 mod filter;
 mod flood_fill;
 mod halo;
@@ -39,6 +40,10 @@ pub use csg::{
     csg_union_copy,
 };
 pub use dense::{DenseError, DenseLayout, copy_from_dense, copy_to_dense};
+pub use fast_sweeping::{
+    ExtFn, ExtValue, FastSweeping, SweepDomain, SweepError, SweepInput, SweepOptions, SweepReport,
+    SweepValue, dilate_sdf, fog_to_ext, fog_to_sdf, mask_sdf, sdf_and_ext, sdf_to_ext, sdf_to_sdf,
+};
 pub use filter::{Filter, FilterError, FilterMask};
 pub use flood_fill::{
     FloodFillNode, SignedValue, signed_flood_fill, signed_flood_fill_with_values,
