@@ -4,7 +4,6 @@
 use std::path::Path;
 
 use oxvdb::io::{AnyGrid, FileWriter, GridInfo, MetaMap, VdbReader, WriteOptions};
-use oxvdb::tools::LevelSetValue;
 use oxvdb::tree::Grid;
 
 use super::CliResult;
@@ -59,26 +58,20 @@ pub(super) fn write_grid(
     Ok(())
 }
 
-/// An in-place edit of a float or double grid, generic over the two (implemented by the
-/// arguments of subcommands such as `renormalize` and `flood-fill`).
-pub(super) trait FloatGridEdit {
-    /// Changes `grid`; `input` names the file it came from, for messages.
-    fn edit<T: LevelSetValue>(&self, grid: &mut Grid<T>, input: &Path) -> CliResult;
-}
-
-/// Reads the first grid of `input`, which must be float or double, applies `edit` to it
-/// and writes it to `output` stored as it was read, with the file's metadata. `tool`
-/// names the subcommand in the error for other value types.
+/// Reads the first grid of `input`, which must be float or double, applies `edit_f32`
+/// or `edit_f64` to it and writes it to `output` stored as it was read, with the file's
+/// metadata. `tool` names the subcommand in the error for other value types.
 pub(super) fn edit_first_float_grid(
     input: &Path,
     output: &Path,
     tool: &str,
-    edit: &impl FloatGridEdit,
+    edit_f32: impl FnOnce(&mut Grid<f32>) -> CliResult,
+    edit_f64: impl FnOnce(&mut Grid<f64>) -> CliResult,
 ) -> CliResult {
     let mut first = read_first_grid(input)?;
     match &mut first.grid {
-        AnyGrid::Float(g) => edit.edit(g, input)?,
-        AnyGrid::Double(g) => edit.edit(g, input)?,
+        AnyGrid::Float(g) => edit_f32(g)?,
+        AnyGrid::Double(g) => edit_f64(g)?,
         other => {
             return Err(format!(
                 "{}: {tool} needs a float or double grid, the first grid is {}",

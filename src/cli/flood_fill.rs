@@ -1,14 +1,13 @@
 //! `oxvdb flood-fill`: signed flood fill of a level set (OpenVDB's `signedFloodFill`).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::Args;
 
-use oxvdb::tools::{LevelSetValue, signed_flood_fill};
-use oxvdb::tree::Grid;
+use oxvdb::tools::signed_flood_fill;
 
 use super::CliResult;
-use super::files::{FloatGridEdit, edit_first_float_grid};
+use super::files::edit_first_float_grid;
 
 /// Arguments of `oxvdb flood-fill`.
 #[derive(Args, Debug)]
@@ -21,14 +20,19 @@ pub struct FloodFillArgs {
     pub output: PathBuf,
 }
 
-impl FloatGridEdit for FloodFillArgs {
-    fn edit<T: LevelSetValue>(&self, grid: &mut Grid<T>, _input: &Path) -> CliResult {
-        signed_flood_fill(&mut grid.tree);
-        Ok(())
-    }
-}
-
 /// Runs `oxvdb flood-fill`.
 pub(crate) fn run(args: &FloodFillArgs) -> CliResult {
-    edit_first_float_grid(&args.input, &args.output, "flood-fill", args)
+    edit_first_float_grid(
+        &args.input,
+        &args.output,
+        "flood-fill",
+        |g| {
+            signed_flood_fill(&mut g.tree);
+            Ok(())
+        },
+        |g| {
+            signed_flood_fill(&mut g.tree);
+            Ok(())
+        },
+    )
 }

@@ -2,7 +2,7 @@
 //! signed distance field again on its band (OpenVDB's `LevelSetTracker::normalize`, then
 //! its `prune`: voxels that left the band are turned off and the tree pruned).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
@@ -11,7 +11,7 @@ use oxvdb::tools::{LevelSetTracker, LevelSetValue, TrackerOptions};
 use oxvdb::tree::Grid;
 
 use super::CliResult;
-use super::files::{FloatGridEdit, edit_first_float_grid};
+use super::files::edit_first_float_grid;
 use super::progress::CountBar;
 
 /// The spatial schemes, by their command-line names.
@@ -62,31 +62,36 @@ pub struct RenormalizeArgs {
     pub subcell: bool,
 }
 
-impl FloatGridEdit for RenormalizeArgs {
-    /// Renormalizes `grid` with a progress bar over the iterations, then trims and prunes.
-    fn edit<T: LevelSetValue>(&self, grid: &mut Grid<T>, input: &Path) -> CliResult {
-        let options = TrackerOptions {
-            spatial: self.scheme.into(),
-            iterations: self.iterations,
-            subcell: self.subcell,
-            ..TrackerOptions::default()
-        };
-        let name = grid.name.clone();
-        let bar = CountBar::new(
-            format!("renormalizing {name:?}"),
-            self.iterations as u64,
-            "iterations",
-        );
-        let shown = input.display();
-        let mut tracker = LevelSetTracker::new(grid, options)
-            .map_err(|e| format!("{shown}: grid {name:?}: {e}"))?;
-        tracker.normalize_observed(&mut || bar.inc());
-        tracker.prune();
-        Ok(())
-    }
+/// Renormalizes `grid` (read from `input`) with a progress bar over the iterations, then
+/// trims and prunes.
+fn renormalize<T: LevelSetValue>(grid: &mut Grid<T>, args: &RenormalizeArgs) -> CliResult {
+    let options = TrackerOptions {
+        spatial: args.scheme.into(),
+        iterations: args.iterations,
+        subcell: args.subcell,
+        ..TrackerOptions::default()
+    };
+    let name = grid.name.clone();
+    let bar = CountBar::new(
+        format!("renormalizing {name:?}"),
+        args.iterations as u64,
+        "iterations",
+    );
+    let shown = args.input.display();
+    let mut tracker =
+        LevelSetTracker::new(grid, options).map_err(|e| format!("{shown}: grid {name:?}: {e}"))?;
+    tracker.normalize_observed(&mut || bar.inc());
+    tracker.prune();
+    Ok(())
 }
 
 /// Runs `oxvdb renormalize`.
 pub(crate) fn run(args: &RenormalizeArgs) -> CliResult {
-    edit_first_float_grid(&args.input, &args.output, "renormalize", args)
+    edit_first_float_grid(
+        &args.input,
+        &args.output,
+        "renormalize",
+        |g| renormalize(g, args),
+        |g| renormalize(g, args),
+    )
 }
