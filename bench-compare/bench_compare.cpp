@@ -16,6 +16,7 @@
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/LevelSetFilter.h>
 #include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
@@ -90,6 +91,8 @@ Bn* oxbn_mean_curvature(const BnPool*, const Bn*);
 void oxbn_level_set_normalize(const BnPool*, Bn*);
 void oxbn_level_set_track(const BnPool*, Bn*);
 double oxbn_ls_measure(const BnPool*, const Bn*);
+// LevelSetFilter: op 0 mean, 1 gaussian, 2 median (of `width`), 3 offset by `offset`.
+void oxbn_level_set_filter(const BnPool*, Bn*, int op, int width, float offset);
 void oxbn_vec_free(BnVec*);
 double oxbn_sum_active(const Bn*);
 double oxbn_negative_count(const Bn*);
@@ -1610,7 +1613,8 @@ int main(int argc, char** argv) {
         const std::vector<std::string> tool_names = {
             "ls_sphere_create", "ls_signed_flood_fill", "ls_csg_union", "ls_dilate_26nn_x1",
             "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature", "ls_normalize",
-            "ls_track", "ls_measure"};
+            "ls_track", "ls_measure",
+            "ls_mean", "ls_gaussian", "ls_median", "ls_offset"};
         bool any_tool = false;
         for (auto& n : tool_names) any_tool |= n.find(g_only) != std::string::npos;
         const bool any_measure = std::string("ls_measure").find(g_only) != std::string::npos;
@@ -1776,6 +1780,36 @@ int main(int argc, char** argv) {
                            },
                            ov_reset, ov_verify_sum};
             Side ovl_measure{{}, [&]() { return ovl_level_set_measure(ls.get()); }, {}, {}};
+            // LevelSetFilter in its tracker's default state: mean, Gaussian and median of
+            // width 1, and offset by 2 voxels (OpenVDB's sign: the sphere shrinks), each
+            // with its tracking (`ovl`: the same compiled here).
+            struct LsFilter {
+                const char* row;
+                int op;
+            };
+            const LsFilter ls_filters[] = {
+                {"ls_mean", 0}, {"ls_gaussian", 1}, {"ls_median", 2}, {"ls_offset", 3}};
+            const float ls_offset_by = 2.f;
+            auto ov_filter = [&](int op) {
+                return Side{[&]() { g = ls->deepCopy(); },
+                            [&, op]() {
+                                LevelSetFilter<FloatGrid> f(*g);
+                                if (op == 0) f.mean(1);
+                                else if (op == 1) f.gaussian(1);
+                                else if (op == 2) f.median(1);
+                                else f.offset(ls_offset_by);
+                                return 0.0;
+                            },
+                            ov_reset, ov_verify_sum};
+            };
+            auto ovl_filter = [&](int op) {
+                return Side{[&]() { g = ls->deepCopy(); },
+                            [&, op]() {
+                                ovl_level_set_filter(g.get(), op, 1, ls_offset_by);
+                                return 0.0;
+                            },
+                            ov_reset, ov_verify_sum};
+            };
             // Tolerances: creation, flood fill, dilation and the union copy or compute
             // values exactly as OpenVDB does (exact Bits checksums); the operators are the
             // same float stencils, whose expressions may round differently.
@@ -1897,6 +1931,15 @@ int main(int argc, char** argv) {
             native_rows("ls_measure", ov_measure, ovl_measure, [&](const BnPool* p) {
                 return Side{{}, [&, p]() { return oxbn_ls_measure(p, xs); }, {}, {}};
             }, measure_tol);
+            for (const LsFilter& lf : ls_filters)
+                native_rows(lf.row, ov_filter(lf.op), ovl_filter(lf.op), [&, lf](const BnPool* p) {
+                    return Side{[&]() { x = oxbn_clone(xs); },
+                                [&, p, lf]() {
+                                    oxbn_level_set_filter(p, x, lf.op, 1, ls_offset_by);
+                                    return 0.0;
+                                },
+                                nx_reset, nx_verify_sum};
+                }, ops);
             oxbn_free(xs);
             oxbn_free(xs_b);
             oxbn_free(xs_u);
@@ -2022,8 +2065,37 @@ int main(int argc, char** argv) {
                     CK(oxvdb_grid_f32_mean_curvature(cs, &c));
                     return 0.0;
                 }, cx_reset, cx_verify_sum}, ops);
-            "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature", "ls_normalize",
-            "ls_track", "ls_measure"};
+            pc("ls_normalize", ov_norm, ovl_norm,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_level_set_normalize(c, nullptr));
+                    return 0.0;
+                },
+                cx_reset, cx_verify_sum}, ops);
+            pc("ls_track", ov_track, ovl_track,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_level_set_track(c, nullptr));
+                    return 0.0;
+                },
+                cx_reset, cx_verify_sum}, ops);
+            pc("ls_measure", ov_measure, ovl_measure,
+               {{}, [&]() {
+                    double area = 0, volume = 0;
+                    CK(oxvdb_grid_f32_level_set_area_volume(cs, true, &area, &volume));
+                    return area + volume;
+                }, {}, {}}, measure_tol);
+            for (const LsFilter& lf : ls_filters)
+                pc(lf.row, ov_filter(lf.op), ovl_filter(lf.op),
+                   {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                    [&, lf]() {
+                        if (lf.op == 0) CK(oxvdb_grid_f32_level_set_mean(c, nullptr, 1));
+                        else if (lf.op == 1) CK(oxvdb_grid_f32_level_set_gaussian(c, nullptr, 1));
+                        else if (lf.op == 2) CK(oxvdb_grid_f32_level_set_median(c, nullptr, 1));
+                        else CK(oxvdb_grid_f32_level_set_offset(c, nullptr, ls_offset_by));
+                        return 0.0;
+                    },
+                    cx_reset, cx_verify_sum}, ops);
             g_settle = false;
             oxvdb_grid_f32_free(cs);
             oxvdb_grid_f32_free(cs_b);

@@ -10,6 +10,7 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/GridOperators.h>
+#include <openvdb/tools/LevelSetFilter.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetTracker.h>
@@ -41,6 +42,13 @@ void ovl_level_set_normalize(FloatGrid* grid) {
 void ovl_level_set_track(FloatGrid* grid) {
     tools::LevelSetTracker<FloatGrid> tracker(*grid);
     tracker.track();
+}
+void ovl_level_set_filter(FloatGrid* grid, int op, int width, float offset) {
+    tools::LevelSetFilter<FloatGrid> f(*grid);
+    if (op == 0) f.mean(width);
+    else if (op == 1) f.gaussian(width);
+    else if (op == 2) f.median(width);
+    else f.offset(offset);
 }
 double ovl_level_set_measure(const FloatGrid* grid) {
     tools::LevelSetMeasure<FloatGrid> m(*grid);

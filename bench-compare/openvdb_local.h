@@ -36,6 +36,9 @@ void ovl_level_set_normalize(openvdb::FloatGrid* grid);
 void ovl_level_set_track(openvdb::FloatGrid* grid);
 /// tools::LevelSetMeasure<FloatGrid>(grid): area(true) + volume(true), one pass.
 double ovl_level_set_measure(const openvdb::FloatGrid* grid);
+/// LevelSetFilter<FloatGrid>(grid) in its default state: op 0 mean(width), 1 gaussian(width),
+/// 2 median(width), 3 offset(offset).
+void ovl_level_set_filter(openvdb::FloatGrid* grid, int op, int width, float offset);
 /// tools::rayTrace(grid, shader, camera): one sample per pixel, threaded (openvdb_local_ray.cpp).
 void ovl_ray_trace(const openvdb::FloatGrid* grid, const openvdb::tools::BaseShader* shader,
                    openvdb::tools::BaseCamera* camera);

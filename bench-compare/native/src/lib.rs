@@ -10,8 +10,9 @@ use oxvdb::prelude::*;
 use oxvdb::tools::ray::{LevelSetRayIntersector, VolumeRayIntersector};
 use oxvdb::tools::render::{Camera, DiffuseShader, Film, PixelSamples, Rgba, render_level_set};
 use oxvdb::tools::{
-    LevelSetMeasure, LevelSetTracker, NearestNeighbors, TilePolicy, TrackerOptions, csg_union,
-    dilate_active_values, level_set_sphere, narrow_band_sphere, operators, signed_flood_fill,
+    LevelSetFilter, LevelSetMeasure, LevelSetTracker, NearestNeighbors, TilePolicy, TrackerOptions,
+    csg_union, dilate_active_values, level_set_sphere, narrow_band_sphere, operators,
+    signed_flood_fill,
 };
 use rayon::prelude::*;
 use std::ffi::{CStr, c_char};
@@ -450,6 +451,29 @@ pub unsafe extern "C" fn oxbn_level_set_track(p: *const BnPool, t: *mut Bn) {
         LevelSetTracker::new(grid, TrackerOptions::default())
             .expect("a level set")
             .track()
+    });
+}
+/// `LevelSetFilter` of `t` in OpenVDB's default tracker state: `op` 0 mean, 1 gaussian,
+/// 2 median (of `width`), 3 offset by `offset` (OpenVDB's sign).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_level_set_filter(
+    p: *const BnPool,
+    t: *mut Bn,
+    op: i32,
+    width: i32,
+    offset: f32,
+) {
+    let grid = &mut unsafe { &mut *t }.0;
+    pool(p).install(|| {
+        let mut f = LevelSetFilter::new(grid, TrackerOptions::default()).expect("a level set");
+        let w = width as u32;
+        match op {
+            0 => f.mean(w),
+            1 => f.gaussian(w),
+            2 => f.median(w),
+            _ => f.offset(offset),
+        }
+        .expect("valid filter arguments")
     });
 }
 /// `tools::operators::gradient` of `t` (free with oxbn_vec_free).
