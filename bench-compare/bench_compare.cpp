@@ -16,6 +16,7 @@
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/LevelSetAdvect.h>
 #include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
@@ -92,6 +93,7 @@ void oxbn_level_set_track(const BnPool*, Bn*);
 double oxbn_ls_measure(const BnPool*, const Bn*);
 void oxbn_vec_free(BnVec*);
 double oxbn_sum_active(const Bn*);
+double oxbn_level_set_advect_enright(const BnPool*, Bn*, float t1);
 double oxbn_negative_count(const Bn*);
 uint64_t oxbn_vec_active_voxel_count(const BnVec*);
 double oxbn_vec_sum_length(const BnVec*);
@@ -173,6 +175,10 @@ static double exact_count(uint64_t n) { return (double)(n & ((1ull << 52) - 1));
 // arithmetic of its own (stencils, operators): per result, about 8 float ulps of a value of
 // the stencils' size; a row's checksum sums `n` results.
 static constexpr double kPerResultTol = 1e-6;
+// ls_advect: the time advected, below the first CFL sub-step of the Enright field on the
+// radius-0.15 sphere of --tool-radius voxels (0.9 / sqrt(3) voxel over |V| <= sqrt(6)),
+// so each side takes exactly one sub-step.
+static constexpr float kAdvectTime = 5e-5f;
 
 // ---------------------------------------------------------------- sphere --
 // The analytic narrow-band loop of src/tools/sphere.rs, producing coordinate/value
@@ -1610,7 +1616,7 @@ int main(int argc, char** argv) {
         const std::vector<std::string> tool_names = {
             "ls_sphere_create", "ls_signed_flood_fill", "ls_csg_union", "ls_dilate_26nn_x1",
             "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature", "ls_normalize",
-            "ls_track", "ls_measure"};
+            "ls_track", "ls_measure", "ls_advect"};
         bool any_tool = false;
         for (auto& n : tool_names) any_tool |= n.find(g_only) != std::string::npos;
         const bool any_measure = std::string("ls_measure").find(g_only) != std::string::npos;
@@ -1776,6 +1782,28 @@ int main(int argc, char** argv) {
                            },
                            ov_reset, ov_verify_sum};
             Side ovl_measure{{}, [&]() { return ovl_level_set_measure(ls.get()); }, {}, {}};
+            // ls_advect: one advection sub-step (sampling the field, two TVD-RK2 stages, one
+            // track) of OpenVDB's Enright test sphere, radius 0.15 at (0.35, 0.35, 0.35)
+            // resolved by --tool-radius voxels, in the Enright field, in OpenVDB's default
+            // state (HJWENO5, TVD-RK2, the tracker's defaults). The body returns the
+            // sub-step count (1 on each side).
+            const bool any_advect = std::string("ls_advect").find(g_only) != std::string::npos;
+            const float tr_e = any_advect ? tr : 8.f;  // a token sphere when not timed
+            FloatGrid::Ptr ls_e =
+                createLevelSetSphere<FloatGrid>(0.15f, openvdb::Vec3f(0.35f), 0.15f / tr_e, hw);
+            const double ops_e = kPerResultTol * (double)ls_e->activeVoxelCount();
+            Side ov_advect{[&]() { g = ls_e->deepCopy(); },
+                           [&]() {
+                               LevelSetAdvection<FloatGrid> a(*g, EnrightField<float>());
+                               return (double)a.advect(0.f, kAdvectTime);
+                           },
+                           ov_reset, ov_verify_sum};
+            Side ovl_advect{ov_advect.setup,
+                            [&]() {
+                                return (double)ovl_level_set_advect_enright(g.get(), 0.f,
+                                                                            kAdvectTime);
+                            },
+                            ov_reset, ov_verify_sum};
             // Tolerances: creation, flood fill, dilation and the union copy or compute
             // values exactly as OpenVDB does (exact Bits checksums); the operators are the
             // same float stencils, whose expressions may round differently.
@@ -1897,6 +1925,17 @@ int main(int argc, char** argv) {
             native_rows("ls_measure", ov_measure, ovl_measure, [&](const BnPool* p) {
                 return Side{{}, [&, p]() { return oxbn_ls_measure(p, xs); }, {}, {}};
             }, measure_tol);
+            Bn* xs_e = oxbn_level_set_sphere(pools[2], 0.15f, 0.35f, 0.35f, 0.35f, 0.15f / tr_e, hw);
+            if (!xs_e || oxbn_active_voxel_count(xs_e) != ls_e->activeVoxelCount()) {
+                std::fprintf(stderr, "error: the native Enright sphere differs from OpenVDB's\n");
+                return 3;
+            }
+            native_rows("ls_advect", ov_advect, ovl_advect, [&](const BnPool* p) {
+                return Side{[&]() { x = oxbn_clone(xs_e); },
+                            [&, p]() { return oxbn_level_set_advect_enright(p, x, kAdvectTime); },
+                            nx_reset, nx_verify_sum};
+            }, ops_e);
+            oxbn_free(xs_e);
             oxbn_free(xs);
             oxbn_free(xs_b);
             oxbn_free(xs_u);
@@ -1911,6 +1950,8 @@ int main(int argc, char** argv) {
             oxvdb_grid_vec3f* cv = nullptr;
             CK(oxvdb_level_set_sphere_f32(tr, {0.f, 0.f, 0.f}, 1.f, hw, &cs));
             CK(oxvdb_level_set_sphere_f32(tr, {cb.x(), cb.y(), cb.z()}, 1.f, hw, &cs_b));
+            oxvdb_grid_f32* cs_e = nullptr;
+            CK(oxvdb_level_set_sphere_f32(0.15f, {0.35f, 0.35f, 0.35f}, 0.15f / tr_e, hw, &cs_e));
             CK(oxvdb_grid_f32_new(ls->background(), &cs_u));
             CK(oxvdb_grid_f32_set_batch(cs_u, uc.data(), uv.data(), uc.size()));
             uc = {};
@@ -2022,12 +2063,39 @@ int main(int argc, char** argv) {
                     CK(oxvdb_grid_f32_mean_curvature(cs, &c));
                     return 0.0;
                 }, cx_reset, cx_verify_sum}, ops);
-            "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature", "ls_normalize",
-            "ls_track", "ls_measure"};
+            pc("ls_normalize", ov_norm, ovl_norm,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_level_set_normalize(c, nullptr));
+                    return 0.0;
+                },
+                cx_reset, cx_verify_sum}, ops);
+            pc("ls_track", ov_track, ovl_track,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs, &c)); },
+                [&]() {
+                    CK(oxvdb_grid_f32_level_set_track(c, nullptr));
+                    return 0.0;
+                },
+                cx_reset, cx_verify_sum}, ops);
+            pc("ls_measure", ov_measure, ovl_measure,
+               {{}, [&]() {
+                    double area = 0, volume = 0;
+                    CK(oxvdb_grid_f32_level_set_area_volume(cs, true, &area, &volume));
+                    return area + volume;
+                }, {}, {}}, measure_tol);
+            pc("ls_advect", ov_advect, ovl_advect,
+               {[&]() { CK(oxvdb_grid_f32_clone(cs_e, &c)); },
+                [&]() {
+                    size_t steps = 0;
+                    CK(oxvdb_grid_f32_level_set_advect_enright(c, nullptr, 0.0, kAdvectTime, &steps));
+                    return (double)steps;
+                },
+                cx_reset, cx_verify_sum}, ops_e);
             g_settle = false;
             oxvdb_grid_f32_free(cs);
             oxvdb_grid_f32_free(cs_b);
             oxvdb_grid_f32_free(cs_u);
+            oxvdb_grid_f32_free(cs_e);
         }
     }
 

@@ -10,6 +10,7 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/GridOperators.h>
+#include <openvdb/tools/LevelSetAdvect.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetTracker.h>
@@ -41,6 +42,10 @@ void ovl_level_set_normalize(FloatGrid* grid) {
 void ovl_level_set_track(FloatGrid* grid) {
     tools::LevelSetTracker<FloatGrid> tracker(*grid);
     tracker.track();
+}
+size_t ovl_level_set_advect_enright(FloatGrid* grid, float t0, float t1) {
+    tools::LevelSetAdvection<FloatGrid> a(*grid, tools::EnrightField<float>());
+    return a.advect(t0, t1);
 }
 double ovl_level_set_measure(const FloatGrid* grid) {
     tools::LevelSetMeasure<FloatGrid> m(*grid);

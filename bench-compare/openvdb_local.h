@@ -34,6 +34,9 @@ void ovl_mean_curvature(openvdb::FloatGrid::Ptr* out, const openvdb::FloatGrid* 
 void ovl_level_set_normalize(openvdb::FloatGrid* grid);
 /// LevelSetTracker(grid).track() in its default state.
 void ovl_level_set_track(openvdb::FloatGrid* grid);
+/// LevelSetAdvection<FloatGrid>(grid, EnrightField<float>()).advect(t0, t1) in its default
+/// state (HJWENO5, TVD-RK2); returns the sub-steps.
+size_t ovl_level_set_advect_enright(openvdb::FloatGrid* grid, float t0, float t1);
 /// tools::LevelSetMeasure<FloatGrid>(grid): area(true) + volume(true), one pass.
 double ovl_level_set_measure(const openvdb::FloatGrid* grid);
 /// tools::rayTrace(grid, shader, camera): one sample per pixel, threaded (openvdb_local_ray.cpp).

@@ -9,9 +9,11 @@ use oxvdb::math::stencil::{SevenPoint, Stencil, Weno19};
 use oxvdb::prelude::*;
 use oxvdb::tools::ray::{LevelSetRayIntersector, VolumeRayIntersector};
 use oxvdb::tools::render::{Camera, DiffuseShader, Film, PixelSamples, Rgba, render_level_set};
+use oxvdb::tools::velocity_field::EnrightField;
 use oxvdb::tools::{
-    LevelSetMeasure, LevelSetTracker, NearestNeighbors, TilePolicy, TrackerOptions, csg_union,
-    dilate_active_values, level_set_sphere, narrow_band_sphere, operators, signed_flood_fill,
+    AdvectionOptions, LevelSetAdvection, LevelSetMeasure, LevelSetTracker, NearestNeighbors,
+    TilePolicy, TrackerOptions, csg_union, dilate_active_values, level_set_sphere,
+    narrow_band_sphere, operators, signed_flood_fill,
 };
 use rayon::prelude::*;
 use std::ffi::{CStr, c_char};
@@ -451,6 +453,26 @@ pub unsafe extern "C" fn oxbn_level_set_track(p: *const BnPool, t: *mut Bn) {
             .expect("a level set")
             .track()
     });
+}
+/// `LevelSetAdvection::advect(0, t1)` of `t` in the Enright field, OpenVDB's default
+/// state (HJWENO5, TVD-RK2); returns the sub-steps.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_level_set_advect_enright(
+    p: *const BnPool,
+    t: *mut Bn,
+    t1: f32,
+) -> f64 {
+    let grid = &mut unsafe { &mut *t }.0;
+    pool(p).install(|| {
+        LevelSetAdvection::new(
+            grid,
+            EnrightField::<f32>::new(),
+            AdvectionOptions::default(),
+        )
+        .expect("a level set")
+        .advect(0.0, t1)
+        .expect("finite times") as f64
+    })
 }
 /// `tools::operators::gradient` of `t` (free with oxbn_vec_free).
 #[unsafe(no_mangle)]
