@@ -12,6 +12,7 @@
 #include <openvdb/tools/FastSweeping.h>
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetFilter.h>
+#include <openvdb/tools/LevelSetAdvect.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetTracker.h>
@@ -53,6 +54,10 @@ void ovl_level_set_filter(FloatGrid* grid, int op, int width, float offset) {
     else if (op == 1) f.gaussian(width);
     else if (op == 2) f.median(width);
     else f.offset(offset);
+}
+size_t ovl_level_set_advect_enright(FloatGrid* grid, float t0, float t1) {
+    tools::LevelSetAdvection<FloatGrid> a(*grid, tools::EnrightField<float>());
+    return a.advect(t0, t1);
 }
 double ovl_level_set_measure(const FloatGrid* grid) {
     tools::LevelSetMeasure<FloatGrid> m(*grid);
