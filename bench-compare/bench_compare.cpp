@@ -13,7 +13,9 @@
 #include <openvdb/math/FiniteDifference.h>
 #include <openvdb/io/File.h>
 #include <openvdb/tools/Composite.h>
+#include <openvdb/tools/Dense.h>
 #include <openvdb/tools/GridOperators.h>
+#include <openvdb/tools/GridTransformer.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetTracker.h>
@@ -90,6 +92,11 @@ Bn* oxbn_mean_curvature(const BnPool*, const Bn*);
 void oxbn_level_set_normalize(const BnPool*, Bn*);
 void oxbn_level_set_track(const BnPool*, Bn*);
 double oxbn_ls_measure(const BnPool*, const Bn*);
+// conversion rows (issue 17, item 6)
+bool oxbn_copy_to_dense(const BnPool*, const Bn*, const int32_t (*min)[3], const int32_t (*max)[3],
+                        float* out, size_t len);
+void oxbn_sdf_to_fog(const BnPool*, Bn*);
+Bn* oxbn_resample_box(const BnPool*, const Bn*, double voxel_size);
 void oxbn_vec_free(BnVec*);
 double oxbn_sum_active(const Bn*);
 double oxbn_negative_count(const Bn*);
@@ -1610,7 +1617,7 @@ int main(int argc, char** argv) {
         const std::vector<std::string> tool_names = {
             "ls_sphere_create", "ls_signed_flood_fill", "ls_csg_union", "ls_dilate_26nn_x1",
             "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature", "ls_normalize",
-            "ls_track", "ls_measure"};
+            "ls_track", "ls_measure", "conv_copy_to_dense", "conv_to_fog", "conv_resample"};
         bool any_tool = false;
         for (auto& n : tool_names) any_tool |= n.find(g_only) != std::string::npos;
         const bool any_measure = std::string("ls_measure").find(g_only) != std::string::npos;
@@ -1897,6 +1904,97 @@ int main(int argc, char** argv) {
             native_rows("ls_measure", ov_measure, ovl_measure, [&](const BnPool* p) {
                 return Side{{}, [&, p]() { return oxbn_ls_measure(p, xs); }, {}, {}};
             }, measure_tol);
+            // Conversions (issue 17, item 6). conv_copy_to_dense: the 256^3 box from
+            // (-128, -128, 172) of the sphere, x-major (OpenVDB's LayoutZYX), across the
+            // band and the interior tiles; checksum: the exact Bits of the array.
+            // conv_to_fog: sdfToFogVolume in place (default cutoff). conv_resample:
+            // doResampleToMatch with the box sampler of the radius-100 sphere to half the
+            // voxel size, the same algorithm on both sides (resampleToMatch would rebuild
+            // a level set through a mesh, which oxvdb does not do).
+            {
+                const openvdb::CoordBBox dbox(openvdb::Coord(-128, -128, 172),
+                                              openvdb::Coord(127, 127, 427));
+                const size_t dn = dbox.volume();
+                std::vector<float> dov(dn), dox(dn);
+                auto dense_bits = [dn](const std::vector<float>& d) {
+                    uint64_t s = 0;
+                    for (float v : d) {
+                        uint32_t b;
+                        std::memcpy(&b, &v, 4);
+                        s += b;
+                    }
+                    return std::make_pair((double)dn, (double)(s & ((1ull << 52) - 1)));
+                };
+                Side ov_dense{[&]() { std::fill(dov.begin(), dov.end(), 0.f); },
+                              [&]() {
+                                  openvdb::tools::Dense<float, openvdb::tools::LayoutZYX> d(dbox, dov.data());
+                                  copyToDense(*ls, d);
+                                  return 0.0;
+                              },
+                              {}, [&]() { return dense_bits(dov); }};
+                Side ovl_dense{ov_dense.setup,
+                               [&]() {
+                                   ovl_copy_to_dense(ls.get(), &dbox, dov.data());
+                                   return 0.0;
+                               },
+                               {}, [&]() { return dense_bits(dov); }};
+                native_rows("conv_copy_to_dense", ov_dense, ovl_dense, [&](const BnPool* p) {
+                    return Side{[&]() { std::fill(dox.begin(), dox.end(), 0.f); },
+                                [&, p]() {
+                                    const int32_t lo[3] = {-128, -128, 172}, hi[3] = {127, 127, 427};
+                                    return oxbn_copy_to_dense(p, xs, &lo, &hi, dox.data(), dn) ? 0.0 : -1.0;
+                                },
+                                {}, [&]() { return dense_bits(dox); }};
+                }, exact);
+                Side ov_fog{[&]() { g = ls->deepCopy(); },
+                            [&]() {
+                                sdfToFogVolume(*g);
+                                return 0.0;
+                            },
+                            ov_reset, ov_verify};
+                Side ovl_fog{ov_fog.setup,
+                             [&]() {
+                                 ovl_sdf_to_fog(g.get());
+                                 return 0.0;
+                             },
+                             ov_reset, ov_verify};
+                native_rows("conv_to_fog", ov_fog, ovl_fog, [&](const BnPool* p) {
+                    return Side{[&]() { x = oxbn_clone(xs); },
+                                [&, p]() {
+                                    oxbn_sdf_to_fog(p, x);
+                                    return 0.0;
+                                },
+                                nx_reset, nx_verify};
+                }, exact);
+                if (std::string("conv_resample").find(g_only) != std::string::npos) {
+                    FloatGrid::Ptr ls100 = createLevelSetSphere<FloatGrid>(100.f, openvdb::Vec3f(0.f), 1.f, hw);
+                    Bn* xs100 = oxbn_level_set_sphere(pools[2], 100.f, 0.f, 0.f, 0.f, 1.f, hw);
+                    auto half = [&]() {
+                        g = FloatGrid::create(ls100->background());
+                        g->setTransform(openvdb::math::Transform::createLinearTransform(0.5));
+                    };
+                    Side ov_res{half,
+                                [&]() {
+                                    openvdb::util::NullInterrupter interrupt;
+                                    doResampleToMatch<BoxSampler>(*ls100, *g, interrupt);
+                                    return 0.0;
+                                },
+                                ov_reset, ov_verify};
+                    Side ovl_res{half,
+                                 [&]() {
+                                     ovl_resample_box(ls100.get(), g.get());
+                                     return 0.0;
+                                 },
+                                 ov_reset, ov_verify};
+                    native_rows("conv_resample", ov_res, ovl_res, [&](const BnPool* p) {
+                        return Side{{}, [&, p]() {
+                                        x = oxbn_resample_box(p, xs100, 0.5);
+                                        return x ? 0.0 : -1.0;
+                                    }, nx_reset, nx_verify};
+                    }, exact);
+                    oxbn_free(xs100);
+                }
+            }
             oxbn_free(xs);
             oxbn_free(xs_b);
             oxbn_free(xs_u);
@@ -2022,8 +2120,6 @@ int main(int argc, char** argv) {
                     CK(oxvdb_grid_f32_mean_curvature(cs, &c));
                     return 0.0;
                 }, cx_reset, cx_verify_sum}, ops);
-            "ls_dilate_26nn_x3", "ls_gradient", "ls_mean_curvature", "ls_normalize",
-            "ls_track", "ls_measure"};
             g_settle = false;
             oxvdb_grid_f32_free(cs);
             oxvdb_grid_f32_free(cs_b);

@@ -9,10 +9,13 @@
 #undef OPENVDB_USE_EXPLICIT_INSTANTIATION
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
+#include <openvdb/tools/Dense.h>
+#include <openvdb/tools/GridTransformer.h>
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetTracker.h>
+#include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/SignedFloodFill.h>
 
@@ -45,5 +48,15 @@ void ovl_level_set_track(FloatGrid* grid) {
 double ovl_level_set_measure(const FloatGrid* grid) {
     tools::LevelSetMeasure<FloatGrid> m(*grid);
     return m.area(true) + m.volume(true);
+}
+// Conversions (issue 17, item 6).
+void ovl_copy_to_dense(const FloatGrid* grid, const CoordBBox* bbox, float* data) {
+    tools::Dense<float, tools::LayoutZYX> dense(*bbox, data);
+    tools::copyToDense(*grid, dense);
+}
+void ovl_sdf_to_fog(FloatGrid* grid) { tools::sdfToFogVolume(*grid); }
+void ovl_resample_box(const FloatGrid* in, FloatGrid* out) {
+    util::NullInterrupter interrupt;
+    tools::doResampleToMatch<tools::BoxSampler>(*in, *out, interrupt);
 }
 }

@@ -39,4 +39,11 @@ double ovl_level_set_measure(const openvdb::FloatGrid* grid);
 /// tools::rayTrace(grid, shader, camera): one sample per pixel, threaded (openvdb_local_ray.cpp).
 void ovl_ray_trace(const openvdb::FloatGrid* grid, const openvdb::tools::BaseShader* shader,
                    openvdb::tools::BaseCamera* camera);
+/// tools::copyToDense(grid, Dense<float, LayoutZYX>(bbox, data)), threaded.
+void ovl_copy_to_dense(const openvdb::FloatGrid* grid, const openvdb::CoordBBox* bbox, float* data);
+/// tools::sdfToFogVolume(grid) with its default cutoff.
+void ovl_sdf_to_fog(openvdb::FloatGrid* grid);
+/// tools::doResampleToMatch<BoxSampler>(in, out): `out` (empty, with the target
+/// transform) receives `in` resampled (its GridTransformer, threaded).
+void ovl_resample_box(const openvdb::FloatGrid* in, openvdb::FloatGrid* out);
 }

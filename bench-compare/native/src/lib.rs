@@ -769,3 +769,56 @@ pub unsafe extern "C" fn oxbn_render_diffuse(
         }
     })
 }
+
+// ---- Conversions (issue 17, item 6) ----
+
+/// `tools::copy_to_dense` of `t` over `[min, max]` (x-major, OpenVDB's LayoutZYX) into
+/// `out` (`len` floats); false if refused.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_copy_to_dense(
+    p: *const BnPool,
+    t: *const Bn,
+    min: *const [i32; 3],
+    max: *const [i32; 3],
+    out: *mut f32,
+    len: usize,
+) -> bool {
+    let tree = &unsafe { &*t }.0.tree;
+    let (lo, hi) = unsafe { (*min, *max) };
+    let bbox = oxvdb::math::CoordBBox {
+        min: c(&lo),
+        max: c(&hi),
+    };
+    let out = unsafe { slice::from_raw_parts_mut(out, len) };
+    pool(p)
+        .install(|| oxvdb::tools::copy_to_dense(tree, bbox, oxvdb::tools::DenseLayout::XMajor, out))
+        .is_ok()
+}
+/// `tools::sdf_to_fog_volume(t, f32::MAX)` in place.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_sdf_to_fog(p: *const BnPool, t: *mut Bn) {
+    let grid = &mut unsafe { &mut *t }.0;
+    pool(p).install(|| oxvdb::tools::sdf_to_fog_volume(grid, f32::MAX));
+}
+/// `tools::resample_grid(t, voxel size, box sampler)` (OpenVDB's doResampleToMatch),
+/// free with oxbn_free; null if refused.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_resample_box(
+    p: *const BnPool,
+    t: *const Bn,
+    voxel_size: f64,
+) -> *mut Bn {
+    let grid = &unsafe { &*t }.0;
+    let Ok(transform) = oxvdb::math::Transform::from_voxel_size(voxel_size) else {
+        return std::ptr::null_mut();
+    };
+    match pool(p)
+        .install(|| oxvdb::tools::resample_grid(grid, transform, oxvdb::tools::SamplerKind::Box))
+    {
+        Ok(g) => Box::into_raw(Box::new(Bn(g))),
+        Err(e) => {
+            eprintln!("oxbn_resample_box: {e}");
+            std::ptr::null_mut()
+        }
+    }
+}
