@@ -10,12 +10,15 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/FastSweeping.h>
+#include <openvdb/tools/Dense.h>
+#include <openvdb/tools/GridTransformer.h>
 #include <openvdb/tools/GridOperators.h>
 #include <openvdb/tools/LevelSetFilter.h>
 #include <openvdb/tools/LevelSetAdvect.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetTracker.h>
+#include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/SignedFloodFill.h>
 
@@ -62,5 +65,15 @@ size_t ovl_level_set_advect_enright(FloatGrid* grid, float t0, float t1) {
 double ovl_level_set_measure(const FloatGrid* grid) {
     tools::LevelSetMeasure<FloatGrid> m(*grid);
     return m.area(true) + m.volume(true);
+}
+// Conversions (issue 17, item 6).
+void ovl_copy_to_dense(const FloatGrid* grid, const CoordBBox* bbox, float* data) {
+    tools::Dense<float, tools::LayoutZYX> dense(*bbox, data);
+    tools::copyToDense(*grid, dense);
+}
+void ovl_sdf_to_fog(FloatGrid* grid) { tools::sdfToFogVolume(*grid); }
+void ovl_resample_box(const FloatGrid* in, FloatGrid* out) {
+    util::NullInterrupter interrupt;
+    tools::doResampleToMatch<tools::BoxSampler>(*in, *out, interrupt);
 }
 }
