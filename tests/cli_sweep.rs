@@ -140,7 +140,6 @@ fn fog_to_sdf_refuses_bad_inputs() {
             "fog.vdb",
             "smoke",
             "no active voxel lies next to the isovalue",
-            "2",
         ],
     );
     fails(

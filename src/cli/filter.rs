@@ -6,12 +6,11 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use oxvdb::io::AnyGrid;
 use oxvdb::tools::{LevelSetFilter, LevelSetValue, TrackerOptions};
 use oxvdb::tree::Grid;
 
 use super::CliResult;
-use super::files::{read_first_grid, write_grid};
+use super::files::edit_first_float_grid;
 use super::progress::CountBar;
 
 /// The filters, by their command-line names.
@@ -84,23 +83,11 @@ pub(crate) fn run(args: &FilterArgs) -> CliResult {
     if args.iterations == 0 {
         return Err("--iterations must be at least 1".into());
     }
-    let mut first = read_first_grid(&args.input)?;
-    match &mut first.grid {
-        AnyGrid::Float(g) => filter(g, args, width)?,
-        AnyGrid::Double(g) => filter(g, args, width)?,
-        other => {
-            return Err(format!(
-                "{}: filter needs a float or double level set, the first grid is {}",
-                args.input.display(),
-                other.value_type().name()
-            )
-            .into());
-        }
-    }
-    write_grid(
+    edit_first_float_grid(
+        &args.input,
         &args.output,
-        &first.grid,
-        Some(&first.info),
-        first.file_metadata,
+        "filter",
+        |g| filter(g, args, width),
+        |g| filter(g, args, width),
     )
 }

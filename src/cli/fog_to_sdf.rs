@@ -6,12 +6,11 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use oxvdb::io::AnyGrid;
 use oxvdb::tools::{FastSweeping, SweepInput, SweepOptions, SweepValue};
 use oxvdb::tree::Grid;
 
 use super::CliResult;
-use super::files::{read_first_grid, write_grid};
+use super::files::edit_first_float_grid;
 use super::progress::CountBar;
 
 /// Arguments of `oxvdb fog-to-sdf`.
@@ -31,16 +30,16 @@ pub struct FogToSdfArgs {
     pub iterations: u32,
 }
 
-/// The distance field of `grid`, with a progress bar over the iterations.
-fn fog_to_sdf<T: SweepValue>(grid: &Grid<T>, args: &FogToSdfArgs) -> Result<Grid<T>, String> {
+/// Replaces `grid` by its distance field, with a progress bar over the iterations.
+fn fog_to_sdf<T: SweepValue>(grid: &mut Grid<T>, args: &FogToSdfArgs) -> CliResult {
     let name = grid.name.clone();
     let shown = args.input.display();
     let fail = |e: oxvdb::tools::SweepError| format!("{shown}: grid {name:?}: {e}");
     if !args.isovalue.is_finite() {
-        return Err(format!("--isovalue {}: must be finite", args.isovalue));
+        return Err(format!("--isovalue {}: must be finite", args.isovalue).into());
     }
     if args.iterations == 0 {
-        return Err("--iterations 0: fast sweeping needs at least one".to_owned());
+        return Err("--iterations 0: fast sweeping needs at least one".into());
     }
     let mut fs = FastSweeping::<T>::init_sdf(grid, T::from_f64(args.isovalue), SweepInput::Fog)
         .map_err(|e| {
@@ -60,28 +59,18 @@ fn fog_to_sdf<T: SweepValue>(grid: &Grid<T>, args: &FogToSdfArgs) -> Result<Grid
         ..SweepOptions::default()
     };
     fs.sweep(options, &mut |_| bar.inc()).map_err(fail)?;
-    Ok(fs.into_sdf())
+    let sdf = fs.into_sdf();
+    *grid = sdf;
+    Ok(())
 }
 
 /// Runs `oxvdb fog-to-sdf`.
 pub(crate) fn run(args: &FogToSdfArgs) -> CliResult {
-    let mut first = read_first_grid(&args.input)?;
-    first.grid = match &first.grid {
-        AnyGrid::Float(g) => AnyGrid::Float(fog_to_sdf(g, args)?),
-        AnyGrid::Double(g) => AnyGrid::Double(fog_to_sdf(g, args)?),
-        other => {
-            return Err(format!(
-                "{}: fog-to-sdf needs a float or double grid, the first grid is {}",
-                args.input.display(),
-                other.value_type().name()
-            )
-            .into());
-        }
-    };
-    write_grid(
+    edit_first_float_grid(
+        &args.input,
         &args.output,
-        &first.grid,
-        Some(&first.info),
-        first.file_metadata,
+        "fog-to-sdf",
+        |g| fog_to_sdf(g, args),
+        |g| fog_to_sdf(g, args),
     )
 }

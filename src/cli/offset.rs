@@ -7,12 +7,11 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use oxvdb::io::AnyGrid;
 use oxvdb::tools::{LevelSetFilter, LevelSetValue, TrackerOptions};
 use oxvdb::tree::Grid;
 
 use super::CliResult;
-use super::files::{read_first_grid, write_grid};
+use super::files::edit_first_float_grid;
 use super::progress::CountBar;
 
 /// Arguments of `oxvdb offset`.
@@ -51,23 +50,11 @@ pub(crate) fn run(args: &OffsetArgs) -> CliResult {
     if !args.distance.is_finite() {
         return Err("--distance must be a finite number".into());
     }
-    let mut first = read_first_grid(&args.input)?;
-    match &mut first.grid {
-        AnyGrid::Float(g) => offset(g, args)?,
-        AnyGrid::Double(g) => offset(g, args)?,
-        other => {
-            return Err(format!(
-                "{}: offset needs a float or double level set, the first grid is {}",
-                args.input.display(),
-                other.value_type().name()
-            )
-            .into());
-        }
-    }
-    write_grid(
+    edit_first_float_grid(
+        &args.input,
         &args.output,
-        &first.grid,
-        Some(&first.info),
-        first.file_metadata,
+        "offset",
+        |g| offset(g, args),
+        |g| offset(g, args),
     )
 }

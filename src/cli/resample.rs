@@ -7,14 +7,13 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use oxvdb::io::AnyGrid;
 use oxvdb::math::Transform;
 use oxvdb::tools::sampler::Interpolate;
 use oxvdb::tools::{LevelSetValue, SamplerKind, resample_to_match};
 use oxvdb::tree::Grid;
 
 use super::CliResult;
-use super::files::{read_first_grid, write_grid};
+use super::files::edit_first_float_grid;
 use super::progress::CountBar;
 
 /// The samplers, by their command-line names.
@@ -70,23 +69,11 @@ pub(crate) fn run(args: &ResampleArgs) -> CliResult {
     if !(args.voxel_size > 0.0 && args.voxel_size.is_finite()) {
         return Err(format!("--voxel-size must be positive, not {}", args.voxel_size).into());
     }
-    let mut first = read_first_grid(&args.input)?;
-    match &mut first.grid {
-        AnyGrid::Float(g) => resample(g, args)?,
-        AnyGrid::Double(g) => resample(g, args)?,
-        other => {
-            return Err(format!(
-                "{}: resample needs a float or double grid, the first grid is {}",
-                args.input.display(),
-                other.value_type().name()
-            )
-            .into());
-        }
-    }
-    write_grid(
+    edit_first_float_grid(
+        &args.input,
         &args.output,
-        &first.grid,
-        Some(&first.info),
-        first.file_metadata,
+        "resample",
+        |g| resample(g, args),
+        |g| resample(g, args),
     )
 }

@@ -7,12 +7,11 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use oxvdb::io::AnyGrid;
 use oxvdb::tools::{FogValue, sdf_to_fog_volume};
 use oxvdb::tree::Grid;
 
 use super::CliResult;
-use super::files::{read_first_grid, write_grid};
+use super::files::edit_first_float_grid;
 use super::progress::CountBar;
 
 /// Arguments of `oxvdb to-fog`.
@@ -45,23 +44,11 @@ fn to_fog<T: FogValue>(grid: &mut Grid<T>, args: &ToFogArgs) -> CliResult {
 
 /// Runs `oxvdb to-fog`.
 pub(crate) fn run(args: &ToFogArgs) -> CliResult {
-    let mut first = read_first_grid(&args.input)?;
-    match &mut first.grid {
-        AnyGrid::Float(g) => to_fog(g, args)?,
-        AnyGrid::Double(g) => to_fog(g, args)?,
-        other => {
-            return Err(format!(
-                "{}: to-fog needs a float or double level set, the first grid is {}",
-                args.input.display(),
-                other.value_type().name()
-            )
-            .into());
-        }
-    }
-    write_grid(
+    edit_first_float_grid(
+        &args.input,
         &args.output,
-        &first.grid,
-        Some(&first.info),
-        first.file_metadata,
+        "to-fog",
+        |g| to_fog(g, args),
+        |g| to_fog(g, args),
     )
 }
