@@ -4,7 +4,7 @@ CARGO ?= cargo
 # Where cargo builds (honours CARGO_TARGET_DIR, as cargo does).
 TARGET_DIR ?= $(if $(CARGO_TARGET_DIR),$(CARGO_TARGET_DIR),target)
 
-.PHONY: all test rust-test lint release install header header-check capi-test
+.PHONY: all test rust-test lint bench-check release install header header-check capi-test
 
 VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
 MAJOR := $(firstword $(subst ., ,$(VERSION)))
@@ -25,11 +25,11 @@ all:
 release:
 	$(CARGO) build --release --lib
 
-# Every test: lint, Rust unit/property tests, a short fuzz campaign of the .vdb reader,
+# Every test: lint, the bench harness's compile check, Rust unit/property tests, a short fuzz campaign of the .vdb reader,
 # the header check, the C API tests, then the operation-by-operation comparison with
 # Debian's OpenVDB, the .vdb round trips, the tools and oxvdb render against vdb_render.
-test: lint rust-test fuzz-smoke header-check capi-test openvdb-test io-test tools-test \
-	render-test
+test: lint bench-check rust-test fuzz-smoke header-check capi-test openvdb-test io-test \
+	tools-test render-test
 
 # Regenerates include/oxvdb.h from src/capi.
 header:
@@ -67,6 +67,10 @@ capi-test:
 lint:
 	$(CARGO) fmt --check
 	$(CARGO) clippy --all-targets -- -D warnings
+
+# bench-compare parses and its native crate passes clippy (bench-compare/Makefile).
+bench-check:
+	$(MAKE) -C bench-compare check
 
 # The benches are not built here: lint's clippy --all-targets already checks them.
 rust-test:

@@ -39,8 +39,17 @@ OVL_OBJS = build/ovl_tools.o build/ovl_ray.o
 # The PNG bar chart of the ratios (plot/, a small Rust binary; shares native's target dir).
 PLOT    = native/target/release/bench-plot
 
-.PHONY: all run full build install-lib native-lib plot-bin clean FORCE
+.PHONY: all run full build check install-lib native-lib plot-bin clean FORCE
 all: run
+
+# What the test command checks of the harness without building it (a bench that does not
+# compile is otherwise found only by whoever runs it next): the C++ sources parse and
+# type-check against the source header and OpenVDB's, and the native crate passes clippy.
+check:
+	$(CXX) $(CXXFLAGS) $(NATIVE_DEFS) -I../include -fsyntax-only bench_compare.cpp
+	$(CXX) $(CXXFLAGS) -fsyntax-only openvdb_local.cpp
+	$(CXX) $(CXXFLAGS) -fsyntax-only openvdb_local_ray.cpp
+	cargo clippy --manifest-path native/Cargo.toml --target-dir native/target -- -D warnings
 
 install-lib:
 	RUSTFLAGS="$(BENCH_RUSTFLAGS)" CARGO_TARGET_DIR=$(abspath build/cargo) \
