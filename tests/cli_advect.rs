@@ -3,61 +3,26 @@
 //! output read back and compared with what the engine computes from the same inputs
 //! (tree equality), then the bad inputs: non-zero exit and a message naming the problem.
 
-use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
-use std::process::Output;
 
 use glam::Vec3;
-use oxvdb::io::{FileWriter, GridRef, VdbReader, WriteOptions};
+use oxvdb::io::{GridRef, MetaMap, VdbReader};
 use oxvdb::math::{Coord, Transform};
 use oxvdb::tools::velocity_field::GridField;
 use oxvdb::tools::{AdvectionOptions, LevelSetAdvection, TemporalScheme, level_set_sphere};
 use oxvdb::tree::{Grid, ValueWrite};
 
+mod cli_common;
+use cli_common::{fails, ok, oxvdb, s, write_grids};
+
+/// A fresh scratch directory for one test.
 fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("oxvdb-cli-advect-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    cli_common::scratch("advect", test)
 }
 
-fn oxvdb<S: AsRef<OsStr>>(args: &[S]) -> Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_oxvdb"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn ok(out: Output) {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-fn fails(out: Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "succeeded; stderr: {err}");
-    for n in needles {
-        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
-    }
-}
-
-fn write<'a>(path: &Path, grids: Vec<GridRef<'a>>) {
-    let mut w = FileWriter::new(WriteOptions {
-        grid_stats: false,
-        ..WriteOptions::default()
-    });
-    for g in grids {
-        w.add(g);
-    }
-    w.write_file(path).unwrap();
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+/// Writes the test's input grids.
+fn write(path: &Path, grids: Vec<GridRef<'_>>) {
+    write_grids(path, &grids, MetaMap::new())
 }
 
 /// A constant vec3 grid over the box around the sphere, voxel 0.5.

@@ -4,75 +4,24 @@
 //! same input (tree equality), plus the name and metadata the subcommand must keep; then
 //! the bad inputs: non-zero exit and a message on stderr that names the problem.
 
-use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
-use std::process::Output;
 
-use oxvdb::io::{FileWriter, MetaMap, MetaValue, VdbReader, WriteOptions};
+use oxvdb::io::{GridRef, MetaMap};
 use oxvdb::math::Transform;
 use oxvdb::tools::{SamplerKind, level_set_sphere, resample_to_match, sdf_to_fog_volume};
 use oxvdb::tree::{Grid, ValueWrite};
 
+mod cli_common;
+use cli_common::{fails, file_meta, ok, oxvdb, read_f32, s, write_grids};
+
 /// A fresh scratch directory for one test.
 fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("oxvdb-cli-convert-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    cli_common::scratch("convert", test)
 }
 
-/// Runs the binary with `args`.
-fn oxvdb<S: AsRef<OsStr>>(args: &[S]) -> Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_oxvdb"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-/// Asserts that the run succeeded, showing its stderr if not.
-fn ok(out: Output) {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-/// Asserts that the run failed with every one of `needles` in its stderr.
-fn fails(out: Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "succeeded; stderr: {err}");
-    for n in needles {
-        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
-    }
-}
-
-/// Writes `grid` alone to `path` with file metadata `file_meta` (no statistics).
-fn write<'a>(path: &Path, grid: impl Into<oxvdb::io::GridRef<'a>>, file_meta: MetaMap) {
-    let mut w = FileWriter::new(WriteOptions {
-        grid_stats: false,
-        ..WriteOptions::default()
-    });
-    w.set_metadata(file_meta);
-    w.add(grid);
-    w.write_file(path).unwrap();
-}
-
-/// The first grid of `path` as a float grid, and the file's metadata.
-fn read_f32(path: &Path) -> (Grid<f32>, MetaMap) {
-    let mut r = VdbReader::open(path).unwrap();
-    (r.read_grid_as::<f32>(0).unwrap(), r.metadata().clone())
-}
-
-fn file_meta() -> MetaMap {
-    let mut m = MetaMap::new();
-    m.insert("creator", MetaValue::String("cli test".into()));
-    m
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+/// Writes the test's input grids.
+fn write<'a>(path: &Path, grid: impl Into<GridRef<'a>>, file_meta: MetaMap) {
+    write_grids(path, &[grid.into()], file_meta)
 }
 
 #[test]

@@ -4,66 +4,23 @@
 //! the same input (tree equality), plus the name and file metadata; then the bad
 //! inputs: non-zero exit and a message on stderr that names the problem.
 
-use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
-use std::process::Output;
 
-use oxvdb::io::{FileWriter, MetaMap, MetaValue, VdbReader, WriteOptions};
 use oxvdb::math::Coord;
 use oxvdb::tools::{LevelSetFilter, TrackerOptions, level_set_sphere};
 use oxvdb::tree::{Grid, Leaf, Node};
 
+mod cli_common;
+use cli_common::{fails, file_meta, ok, oxvdb, read_f32, s, write_grids};
+
+/// A fresh scratch directory for one test.
 fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("oxvdb-cli-filter-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    cli_common::scratch("filter", test)
 }
 
-fn oxvdb<S: AsRef<OsStr>>(args: &[S]) -> Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_oxvdb"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn ok(out: Output) -> String {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-fn fails(out: Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "succeeded; stderr: {err}");
-    for n in needles {
-        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
-    }
-}
-
+/// Writes the test's input grids.
 fn write(path: &Path, grid: &Grid<f32>) {
-    let mut w = FileWriter::new(WriteOptions {
-        grid_stats: false,
-        ..WriteOptions::default()
-    });
-    let mut m = MetaMap::new();
-    m.insert("creator", MetaValue::String("cli test".into()));
-    w.set_metadata(m);
-    w.add(grid);
-    w.write_file(path).unwrap();
-}
-
-fn read_f32(path: &Path) -> (Grid<f32>, MetaMap) {
-    let mut r = VdbReader::open(path).unwrap();
-    (r.read_grid_as::<f32>(0).unwrap(), r.metadata().clone())
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+    write_grids(path, &[grid.into()], file_meta())
 }
 
 /// A sphere of radius 5 (voxel 0.5) with a deterministic bump on every active value.

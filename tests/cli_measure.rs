@@ -7,54 +7,30 @@ use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use oxvdb::io::{FileWriter, GridRef, WriteOptions};
+use oxvdb::io::{GridRef, MetaMap};
 use oxvdb::math::Coord;
 use oxvdb::tools::{LevelSetMeasure, LevelSetMeasures, level_set_sphere};
 use oxvdb::tree::{Grid, ValueWrite};
 use serde_json::{Value, json};
 
+mod cli_common;
+use cli_common::{fails_one_line, ok, write_grids};
+
+/// A fresh scratch directory for one test.
 fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("oxvdb-cli-measure-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    cli_common::scratch("measure", test)
 }
 
+/// Runs `oxvdb measure` with `args`.
 fn oxvdb<S: AsRef<OsStr>>(args: &[S]) -> Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_oxvdb"))
-        .arg("measure")
-        .args(args)
-        .output()
-        .unwrap()
+    let mut all: Vec<&OsStr> = vec![OsStr::new("measure")];
+    all.extend(args.iter().map(|a| a.as_ref()));
+    cli_common::oxvdb(&all)
 }
 
-/// The run's stdout, asserting that it succeeded.
-fn ok(out: Output) -> String {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
-/// Asserts that the run failed with one line on stderr holding every one of `needles`.
-fn fails(out: Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "succeeded; stderr: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    for n in needles {
-        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
-    }
-}
-
-fn write<'a>(path: &Path, grids: &[GridRef<'a>]) {
-    let mut w = FileWriter::new(WriteOptions::default());
-    for &g in grids {
-        w.add(g);
-    }
-    w.write_file(path).unwrap();
+/// Writes the test's input grids.
+fn write(path: &Path, grids: &[GridRef<'_>]) {
+    write_grids(path, grids, MetaMap::new())
 }
 
 /// The test grids.
@@ -188,26 +164,26 @@ fn bad_inputs_say_why() {
         ],
     );
     let missing = dir.join("missing.vdb");
-    fails(oxvdb(&[missing.as_os_str()]), &["missing.vdb"]);
+    fails_one_line(oxvdb(&[missing.as_os_str()]), &["missing.vdb"]);
     let grid = |name: &str| oxvdb(&[file.as_os_str(), OsStr::new("--grid"), OsStr::new(name)]);
-    fails(
+    fails_one_line(
         grid("nope"),
         &["no grid named \"nope\"", "ball, density, ids, nothing"],
     );
-    fails(
+    fails_one_line(
         grid("density"),
         &["grid \"density\" is not a level set (class \"fog volume\")"],
     );
-    fails(
+    fails_one_line(
         grid("ids"),
         &["grid \"ids\" holds int32, not float or double"],
     );
-    fails(grid("nothing"), &["grid \"nothing\"", "the grid is empty"]);
+    fails_one_line(grid("nothing"), &["grid \"nothing\"", "the grid is empty"]);
     // Without --grid every level set is measured: the empty one fails the run.
-    fails(oxvdb(&[file.as_os_str()]), &["the grid is empty"]);
+    fails_one_line(oxvdb(&[file.as_os_str()]), &["the grid is empty"]);
     let no_level_set = dir.join("fog.vdb");
     write(&no_level_set, &[(&fog).into(), (&ids).into()]);
-    fails(
+    fails_one_line(
         oxvdb(&[no_level_set.as_os_str(), OsStr::new("--json")]),
         &["fog.vdb", "no float or double level-set grid"],
     );

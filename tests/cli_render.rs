@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 
 use glam::DVec3;
-use oxvdb::io::{FileWriter, GridRef, WriteOptions};
+use oxvdb::io::{GridRef, MetaMap};
 use oxvdb::math::Coord;
 use oxvdb::tools::level_set_sphere;
 use oxvdb::tools::ray::LevelSetRayIntersector;
@@ -18,44 +18,24 @@ use oxvdb::tools::render::{
 };
 use oxvdb::tree::{Grid, ValueWrite};
 
+mod cli_common;
+use cli_common::{fails, ok, write_grids};
+
+/// A fresh scratch directory for one test.
 fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("oxvdb-cli-render-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    cli_common::scratch("render", test)
 }
 
+/// Runs `oxvdb render` with `args`.
 fn oxvdb<S: AsRef<OsStr>>(args: &[S]) -> Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_oxvdb"))
-        .arg("render")
-        .args(args)
-        .output()
-        .unwrap()
+    let mut all: Vec<&OsStr> = vec![OsStr::new("render")];
+    all.extend(args.iter().map(|a| a.as_ref()));
+    cli_common::oxvdb(&all)
 }
 
-fn ok(out: Output) {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-fn fails(out: Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "succeeded; stderr: {err}");
-    for n in needles {
-        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
-    }
-}
-
-fn write<'a>(path: &Path, grids: &[GridRef<'a>]) {
-    let mut w = FileWriter::new(WriteOptions::default());
-    for &g in grids {
-        w.add(g);
-    }
-    w.write_file(path).unwrap();
+/// Writes the test's input grids.
+fn write(path: &Path, grids: &[GridRef<'_>]) {
+    write_grids(path, grids, MetaMap::new())
 }
 
 /// A radius-6 sphere (voxel size 0.25) centred at (1, 2, -3).

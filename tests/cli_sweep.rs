@@ -3,60 +3,24 @@
 //! grid's name and the file's metadata, and be a level set; bad inputs exit non-zero
 //! with a message on stderr that names the problem.
 
-use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
-use std::process::Output;
 
-use oxvdb::io::{FileWriter, MetaMap, MetaValue, VdbReader, WriteOptions};
+use oxvdb::io::{GridRef, VdbReader};
 use oxvdb::math::Coord;
 use oxvdb::tools::{SweepOptions, fog_to_sdf};
 use oxvdb::tree::{Grid, ValueWrite};
 
+mod cli_common;
+use cli_common::{fails, file_meta, ok, oxvdb, s, write_grids};
+
+/// A fresh scratch directory for one test.
 fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("oxvdb-cli-sweep-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    cli_common::scratch("sweep", test)
 }
 
-fn oxvdb<S: AsRef<OsStr>>(args: &[S]) -> Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_oxvdb"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn ok(out: Output) {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-fn fails(out: Output, needles: &[&str]) {
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "succeeded; stderr: {err}");
-    for n in needles {
-        assert!(err.contains(n), "stderr lacks {n:?}: {err}");
-    }
-}
-
-fn write<'a>(path: &Path, grid: impl Into<oxvdb::io::GridRef<'a>>) {
-    let mut w = FileWriter::new(WriteOptions {
-        grid_stats: false,
-        ..WriteOptions::default()
-    });
-    let mut m = MetaMap::new();
-    m.insert("creator", MetaValue::String("cli test".into()));
-    w.set_metadata(m);
-    w.add(grid);
-    w.write_file(path).unwrap();
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
+/// Writes the test's input grids.
+fn write<'a>(path: &Path, grid: impl Into<GridRef<'a>>) {
+    write_grids(path, &[grid.into()], file_meta())
 }
 
 /// A fog ball of radius `r`: 1 inside, a ramp to 0 over the last 3 voxels.
