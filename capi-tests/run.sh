@@ -29,8 +29,8 @@ symbols() {
     | tr -d '(' | sort -u)
   header=$(grep -oE '\boxvdb_[a-z0-9_]+\(' "$HEADER" | tr -d '(' | sort -u | comm -23 - <(echo "$inline"))
   diff <(echo "$header") <(echo "$exported") || { echo "header (<) and exports (>) differ"; return 1; }
-  # Everything the header defines carries the prefix.
-  grep -E '^(#define|typedef|\}|enum) ' "$HEADER" | grep -vE '^(#define|typedef [a-z0-9_ ]+|typedef struct [a-z0-9_]+|\}|enum) (oxvdb_|OXVDB_)|^typedef (struct|union) \{$|^\}  //' \
+  # Everything the header defines carries the prefix (callback typedefs included).
+  grep -E '^(#define|typedef|\}|enum) ' "$HEADER" | grep -vE '^(#define|typedef [a-z0-9_ ]+|typedef struct [a-z0-9_]+|\}|enum) (oxvdb_|OXVDB_)|^typedef [a-z0-9_ ]+\(\*oxvdb_|^typedef (struct|union) \{$|^\}  //' \
     && { echo "^ header names without the prefix"; return 1; }
   # The tests call every export and inline function (preprocessed with the header hidden
   # by its guards): these
