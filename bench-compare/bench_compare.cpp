@@ -2261,8 +2261,8 @@ int main(int argc, char** argv) {
     // the same voxels: the native copy is made voxel by voxel). native: at 1 and 2
     // threads, OpenVDB's TBB limited around it, the engine in a rayon pool of as many;
     // the library's copy and the copy compiled here (openvdb_local.cpp). Checked after
-    // every run: active voxel count exactly, the sum of the active values within
-    // kPerResultTol per voxel. ns/op: per active voxel of the fog.
+    // every run: active voxel count exactly, the sum of the active values (tolerance
+    // below). ns/op: per active voxel of the fog.
     if (wanted({"fog_to_sdf"})) {
         using namespace openvdb::tools;
         const float fr = 100.f;
@@ -2291,7 +2291,11 @@ int main(int argc, char** argv) {
                      ovl_fog_to_sdf(&g, fog.get(), 0.5f);
                      return 0.0;
                  }, ov_reset, ov_verify};
-        const double tol = kPerResultTol * nops;
+        // The library's copy and oxvdb agree to kPerResultTol per voxel; the copy compiled
+        // here may fuse a*b+c (-march=native) in the Godunov solve, which moves distances
+        // of up to 100 voxels by a float ulp or two (7.6e-6 each): 1e-6 of the sum, as
+        // for ls_measure.
+        const double tol = std::max(kPerResultTol * nops, 1e-6 * std::fabs(sum_active(*fogToSdf(*fog, 0.5f, 1))));
 #ifdef OXBN_NATIVE
         std::vector<oxvdb_coord> pts;
         std::vector<float> vals;
