@@ -1210,10 +1210,7 @@ pub fn fog_to_sdf<T: SweepValue>(
     isovalue: T,
     options: SweepOptions,
 ) -> Result<(Grid<T>, SweepReport), SweepError> {
-    check(&options)?;
-    let mut fs = FastSweeping::<T>::init_sdf(grid, isovalue, SweepInput::Fog)?;
-    let report = fs.sweep(options, &mut |_| {})?;
-    Ok((fs.into_sdf(), report))
+    sweep_to_sdf(grid, isovalue, SweepInput::Fog, options)
 }
 
 /// The level set `grid` redistanced to its `isovalue` surface (OpenVDB's `sdfToSdf`).
@@ -1222,8 +1219,18 @@ pub fn sdf_to_sdf<T: SweepValue>(
     isovalue: T,
     options: SweepOptions,
 ) -> Result<(Grid<T>, SweepReport), SweepError> {
+    sweep_to_sdf(grid, isovalue, SweepInput::Sdf, options)
+}
+
+/// The distance field of `grid` (a fog or a level set, as `input` says) at `isovalue`.
+fn sweep_to_sdf<T: SweepValue>(
+    grid: &Grid<T>,
+    isovalue: T,
+    input: SweepInput,
+    options: SweepOptions,
+) -> Result<(Grid<T>, SweepReport), SweepError> {
     check(&options)?;
-    let mut fs = FastSweeping::<T>::init_sdf(grid, isovalue, SweepInput::Sdf)?;
+    let mut fs = FastSweeping::<T>::init_sdf(grid, isovalue, input)?;
     let report = fs.sweep(options, &mut |_| {})?;
     Ok((fs.into_sdf(), report))
 }
