@@ -16,6 +16,7 @@ mod level_set_filter;
 mod level_set_measure;
 mod level_set_tracker;
 mod level_set_util;
+mod mesh;
 mod morphology;
 mod prune;
 mod resample;
@@ -63,6 +64,7 @@ pub use level_set_tracker::{
     LevelSetTracker, TemporalScheme, TrackerError, TrackerOptions, TrimMode,
 };
 pub use level_set_util::{FogValue, sdf_interior_mask, sdf_to_fog_volume};
+pub use mesh::{MeshError, PolygonMesh};
 pub use morphology::{
     MorphNode, NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values,
 };
