@@ -78,7 +78,6 @@ fn shape(bbox: &CoordBBox, layout: DenseLayout, len: usize) -> Result<Shape, Den
         max: bbox.max,
         strides,
         slow,
-        layout,
     })
 }
 
@@ -88,45 +87,22 @@ struct Shape {
     max: Coord,
     strides: [usize; 3],
     slow: usize,
-    layout: DenseLayout,
 }
 
 impl Shape {
     /// The leaf-aligned slabs `[a, b]` of the slow axis.
     fn slabs(&self) -> Vec<(i32, i32)> {
-        let (lo, hi) = (ax(self.min, self.slow), ax(self.max, self.slow));
-        let mut v = Vec::new();
-        let mut a = lo;
-        loop {
-            let b = ((a as i64 & !7) + 7).min(hi as i64) as i32;
-            v.push((a, b));
-            if b >= hi {
-                break;
-            }
-            a = b + 1;
-        }
-        v
+        leaf_ranges(ax(self.min, self.slow), ax(self.max, self.slow))
     }
 
     /// The leaf-aligned blocks of the box whose slow axis is `[a, b]`.
     fn blocks(&self, a: i32, b: i32) -> impl Iterator<Item = CoordBBox> + '_ {
         let axis_ranges = move |axis: usize| {
-            let (lo, hi) = if axis == self.slow {
-                (a, b)
+            if axis == self.slow {
+                leaf_ranges(a, b)
             } else {
-                (ax(self.min, axis), ax(self.max, axis))
-            };
-            let mut v = Vec::new();
-            let mut s = lo;
-            loop {
-                let e = ((s as i64 & !7) + 7).min(hi as i64) as i32;
-                v.push((s, e));
-                if e >= hi {
-                    break;
-                }
-                s = e + 1;
+                leaf_ranges(ax(self.min, axis), ax(self.max, axis))
             }
-            v
         };
         let (xs, ys, zs) = (axis_ranges(0), axis_ranges(1), axis_ranges(2));
         xs.into_iter().flat_map(move |x| {
@@ -184,12 +160,35 @@ fn leaf_offset(c: Coord) -> usize {
     (((c.x & 7) << 6) | ((c.y & 7) << 3) | (c.z & 7)) as usize
 }
 
+/// The leaf-aligned ranges `[s, e]` of `[lo, hi]`.
+fn leaf_ranges(lo: i32, hi: i32) -> Vec<(i32, i32)> {
+    let mut v = Vec::new();
+    let mut s = lo;
+    loop {
+        let e = ((s as i64 & !7) + 7).min(hi as i64) as i32;
+        v.push((s, e));
+        if e >= hi {
+            break;
+        }
+        s = e + 1;
+    }
+    v
+}
+
+/// Where the values of one block come from.
+enum Source<'t, T: LevelSetValue> {
+    Leaf(&'t Leaf3<T>),
+    Tile(T),
+}
+
 /// Copies the value (active or not) of every voxel of `bbox` from `tree` into `out` in
 /// `layout` (OpenVDB's `tools::copyToDense`). `out` may be longer than the box; the
 /// values past it are left alone. Fails, writing nothing, if the box is empty or larger
 /// than `out`.
 ///
-/// Runs in parallel over leaf-thick slabs of the slowest axis.
+/// Runs in parallel over leaf-thick slabs of the slowest axis. Each slab looks up its
+/// blocks once, then writes its chunk of the array in memory order, a block-long run at
+/// a time, so the stores stream.
 pub fn copy_to_dense<T: LevelSetValue>(
     tree: &Tree<Upper<T>>,
     bbox: CoordBBox,
@@ -199,74 +198,60 @@ pub fn copy_to_dense<T: LevelSetValue>(
     let sh = shape(&bbox, layout, out.len())?;
     let slabs = sh.slabs();
     let chunks = sh.chunks(&slabs, out);
+    // The fast axis is the one of stride 1; the middle one is y for both layouts.
+    let fast = 2 - sh.slow;
+    let (mid_lo, mid_hi) = (sh.min.y, sh.max.y);
+    let fast_lo = ax(sh.min, fast);
+    let mids = leaf_ranges(mid_lo, mid_hi);
+    let fasts = leaf_ranges(fast_lo, ax(sh.max, fast));
+    let at = |slow: i32, mid: i32, f: i32| {
+        let mut c = [0; 3];
+        (c[sh.slow], c[1], c[fast]) = (slow, mid, f);
+        Coord::new(c[0], c[1], c[2])
+    };
     slabs.par_iter().zip(chunks).for_each(|(&(a, b), chunk)| {
         let mut acc = tree.read_accessor();
-        for blk in sh.blocks(a, b) {
-            match acc.probe_leaf(blk.min) {
-                Some(leaf) => copy_leaf_out(&sh, a, &blk, leaf, chunk),
-                None => {
-                    let v = acc.get_value(blk.min);
-                    fill_out(&sh, a, &blk, v, chunk);
+        let sources: Vec<Source<T>> = mids
+            .iter()
+            .flat_map(|m| fasts.iter().map(move |f| (m.0, f.0)))
+            .map(|(m, f)| {
+                let c = at(a, m, f);
+                match acc.probe_leaf(c) {
+                    Some(leaf) => Source::Leaf(leaf),
+                    None => Source::Tile(acc.get_value(c)),
+                }
+            })
+            .collect();
+        for slow in a..=b {
+            for mid in mid_lo..=mid_hi {
+                let row = (slow - a) as usize * sh.strides[sh.slow]
+                    + (mid - mid_lo) as usize * sh.strides[1];
+                let block_row = ((mid >> 3) - (mid_lo >> 3)) as usize * fasts.len();
+                for (j, &(f0, f1)) in fasts.iter().enumerate() {
+                    let o = row + (f0 - fast_lo) as usize;
+                    let dst = &mut chunk[o..=o + (f1 - f0) as usize];
+                    match sources[block_row + j] {
+                        Source::Tile(v) => dst.fill(v),
+                        Source::Leaf(leaf) => {
+                            let base = leaf_offset(at(slow, mid, f0));
+                            match (layout, leaf.values_slice()) {
+                                (DenseLayout::XMajor, Some(values)) => {
+                                    dst.copy_from_slice(&values[base..base + dst.len()]);
+                                }
+                                _ => {
+                                    // x is the leaf's slowest axis: a stride of 64.
+                                    for (k, d) in dst.iter_mut().enumerate() {
+                                        *d = leaf.value_at(base + 64 * k);
+                                    }
+                                }
+                            }
+                        }
+                    }
                 }
             }
         }
     });
     Ok(())
-}
-
-fn copy_leaf_out<T: LevelSetValue>(
-    sh: &Shape,
-    a: i32,
-    blk: &CoordBBox,
-    leaf: &Leaf3<T>,
-    chunk: &mut [T],
-) {
-    match (sh.layout, leaf.values_slice()) {
-        (DenseLayout::XMajor, Some(values)) => {
-            let n = (blk.max.z - blk.min.z + 1) as usize;
-            for x in blk.min.x..=blk.max.x {
-                for y in blk.min.y..=blk.max.y {
-                    let c = Coord::new(x, y, blk.min.z);
-                    let o = sh.offset(c, a);
-                    let l = leaf_offset(c);
-                    chunk[o..o + n].copy_from_slice(&values[l..l + n]);
-                }
-            }
-        }
-        _ => {
-            for z in blk.min.z..=blk.max.z {
-                for y in blk.min.y..=blk.max.y {
-                    for x in blk.min.x..=blk.max.x {
-                        let c = Coord::new(x, y, z);
-                        chunk[sh.offset(c, a)] = leaf.value_at(leaf_offset(c));
-                    }
-                }
-            }
-        }
-    }
-}
-
-fn fill_out<T: LevelSetValue>(sh: &Shape, a: i32, blk: &CoordBBox, v: T, chunk: &mut [T]) {
-    match sh.layout {
-        DenseLayout::XMajor => {
-            let n = (blk.max.z - blk.min.z + 1) as usize;
-            for x in blk.min.x..=blk.max.x {
-                for y in blk.min.y..=blk.max.y {
-                    let o = sh.offset(Coord::new(x, y, blk.min.z), a);
-                    chunk[o..o + n].fill(v);
-                }
-            }
-        }
-        DenseLayout::ZMajor => {
-            let n = (blk.max.x - blk.min.x + 1) as usize;
-            for z in blk.min.z..=blk.max.z {
-                for y in blk.min.y..=blk.max.y {
-                    let o = sh.offset(Coord::new(blk.min.x, y, z), a);
-                    chunk[o..o + n].fill(v);
-                }
-            }
-        }
-    }
 }
 
 /// `math::isApproxEqual(a, b, tolerance)`: `!(|a - b| > tolerance)`.

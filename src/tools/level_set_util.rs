@@ -6,8 +6,8 @@
 //! - [`sdf_interior_mask`]: a bool grid, true and active where the field is below an
 //!   isovalue, as `tools::sdfInteriorMask`.
 //!
-//! Both rebuild the tree from the leaves they keep, the way OpenVDB does, so that they
-//! agree with it node for node, quirks included:
+//! Both keep the nodes OpenVDB's versions keep (the fog rewrites them in place, the mask
+//! builds a new tree), so that they agree with it node for node, quirks included:
 //!
 //! - a leaf survives only if it keeps an active voxel, an internal node only if a leaf
 //!   under it survives;
@@ -23,7 +23,7 @@
 
 use rayon::prelude::*;
 
-use crate::tree::{Grid, Leaf, Leaf3, Lower, Node, RootSlot, Tree, Upper};
+use crate::tree::{Grid, Leaf, Leaf3, LeafBuffer, Lower, Node, RootSlot, Tree, Upper};
 
 use super::level_set::LevelSetValue;
 
@@ -92,48 +92,63 @@ fn lowers_of<T: FogValue>(tree: &Tree<Upper<T>>) -> Vec<&Lower<T>> {
     v
 }
 
-/// The fog leaf of the level-set leaf `leaf`, if it has an active voxel: `0` where the
-/// field is positive, `phi * weight` elsewhere, active where that is positive.
-fn fog_leaf<T: FogValue>(leaf: &Leaf3<T>, weight: T) -> Option<Box<Leaf3<T>>> {
+/// Turns the level-set leaf `leaf` into its fog leaf in place: `0` where the field is
+/// positive, `phi * weight` elsewhere, active where that is positive. Returns whether a
+/// voxel is active.
+fn fog_leaf<T: FogValue>(leaf: &mut Leaf3<T>, weight: T) -> bool {
     let zero = T::default();
-    let mut out = Box::new(Leaf3::<T>::new_filled(leaf.origin(), zero, false));
-    let mut any = false;
-    for i in 0..Leaf3::<T>::SIZE {
-        let v = leaf.value_at(i);
-        let f = if v > zero { zero } else { v * weight };
-        out.set_value_at(i, f);
-        if f > zero {
-            out.set_active_at(i, true);
-            any = true;
+    let mut words = [0u64; 8];
+    let values = leaf
+        .buffer_mut()
+        .as_mut_slice()
+        .expect("float leaves store one value per voxel");
+    for (word, chunk) in words.iter_mut().zip(values.chunks_exact_mut(64)) {
+        for (bit, v) in chunk.iter_mut().enumerate() {
+            let f = if *v > zero { zero } else { *v * weight };
+            *v = f;
+            *word |= u64::from(f > zero) << bit;
         }
     }
-    any.then_some(out)
+    *leaf.value_mask_mut().words_mut() = words;
+    words.iter().any(|&w| w != 0)
 }
 
-/// The fog lower node of `lower`, if one of its leaves survives; tiles 1 (active) where
-/// the input's tile is negative, or where a leaf was and the background is.
-fn fog_lower<T: FogValue>(lower: &Lower<T>, weight: T, background: T) -> Option<Box<Lower<T>>> {
-    let zero = T::default();
-    let one = T::from_f32(1.0);
-    let mut out = Box::new(Lower::<T>::new_filled(lower.origin(), zero, false));
+/// The fog tile of a level-set tile (or a dropped node) of value `v`: active 1 inside,
+/// inactive 0 elsewhere.
+fn fog_tile<T: FogValue>(v: T) -> (T, bool) {
+    if v < T::default() {
+        (T::from_f32(1.0), true)
+    } else {
+        (T::default(), false)
+    }
+}
+
+/// Turns `lower` into its fog node in place: leaves without an active voxel become the
+/// tile of the background, tiles become [`fog_tile`]s. Returns `None` if a leaf survives,
+/// else the input's value at the node's origin with its leaves taken (the background
+/// where a leaf was), which decides the tile that replaces the node.
+fn fog_lower<T: FogValue>(lower: &mut Lower<T>, weight: T, background: T) -> Option<T> {
+    let origin_value = if lower.child_mask().is_on(0) {
+        background
+    } else {
+        lower.tile(0).0
+    };
     let mut any = false;
     for i in 0..Lower::<T>::SIZE {
-        let stolen = match lower.child(i) {
-            Some(leaf) => match fog_leaf(leaf, weight) {
-                Some(f) => {
-                    out.set_child(i, f);
+        let value = match lower.child_mut(i) {
+            Some(leaf) => {
+                if fog_leaf(leaf, weight) {
                     any = true;
                     continue;
                 }
-                None => background,
-            },
+                background
+            }
             None => lower.tile(i).0,
         };
-        if stolen < zero {
-            out.set_tile(i, one, true);
-        }
+        let (v, on) = fog_tile(value);
+        lower.set_tile(i, v, on);
     }
-    any.then_some(out)
+    (!any).then_some(origin_value)
 }
 
 /// Turns the level set `grid` into a fog volume in place, as OpenVDB's
@@ -145,76 +160,71 @@ fn fog_lower<T: FogValue>(lower: &Lower<T>, weight: T, background: T) -> Option<
 /// [`FogValue::MAX`] (OpenVDB's default) ramps across the whole interior band. The grid's
 /// class becomes "fog volume"; transform, name and other metadata stay.
 ///
-/// Runs in parallel over the lower nodes; the result is the same at any thread count.
+/// The leaves are rewritten where they are (OpenVDB moves them into a new tree); runs in
+/// parallel over the lower nodes; the result is the same at any thread count.
 pub fn sdf_to_fog_volume<T: FogValue>(grid: &mut Grid<T>, cutoff: T) {
-    let tree = &grid.tree;
     let zero = T::default();
-    let background = tree.background();
-    let lowers = lowers_of(tree);
+    let background = grid.tree.background();
+    let lowers = lowers_of(&grid.tree);
     let mut min = min_lower_tile(&lowers);
     if min > zero {
         min = cpp_min(min, min_voxel(&lowers));
     }
+    drop(lowers);
     let mut cutoff = -cutoff.abs();
     if min > cutoff {
         cutoff = min;
     }
     let weight = T::from_f32(1.0) / cutoff;
-    let one = T::from_f32(1.0);
 
-    let mut fog = Tree::<Upper<T>>::new(zero);
-    for (key, slot) in tree.root().entries() {
+    let root = grid.tree.root_mut();
+    let mut gone = Vec::new();
+    let mut uppers = Vec::new();
+    for (key, slot) in root.entries_mut() {
         match slot {
-            RootSlot::Tile { value, .. } => {
+            RootSlot::Tile { value, active } => {
                 if *value < zero {
-                    fog.root_mut().insert_slot(
-                        key,
-                        RootSlot::Tile {
-                            value: one,
-                            active: true,
-                        },
-                    );
+                    (*value, *active) = fog_tile(*value);
+                } else {
+                    gone.push(key);
                 }
             }
-            RootSlot::Child(upper) => {
-                let slots: Vec<usize> = (0..Upper::<T>::SIZE)
-                    .filter(|&i| upper.child_mask().is_on(i))
-                    .collect();
-                let built: Vec<Option<Box<Lower<T>>>> = slots
-                    .par_iter()
-                    .map(|&i| fog_lower(upper.child(i).unwrap(), weight, background))
-                    .collect();
-                if built.iter().all(Option::is_none) {
-                    continue;
-                }
-                let mut out = Box::new(Upper::<T>::new_filled(upper.origin(), zero, false));
-                let mut built = slots.into_iter().zip(built).peekable();
-                for i in 0..Upper::<T>::SIZE {
-                    let stolen = match built.next_if(|(j, _)| *j == i) {
-                        Some((_, Some(lower))) => {
-                            out.set_child(i, lower);
-                            continue;
-                        }
-                        // The input's value at the lower node's origin, its leaves taken.
-                        Some((_, None)) => {
-                            let lower = upper.child(i).unwrap();
-                            if lower.child_mask().is_on(0) {
-                                background
-                            } else {
-                                lower.tile(0).0
-                            }
-                        }
-                        None => upper.tile(i).0,
-                    };
-                    if stolen < zero {
-                        out.set_tile(i, one, true);
-                    }
-                }
-                fog.root_mut().insert_slot(key, RootSlot::Child(out));
-            }
+            RootSlot::Child(upper) => uppers.push((key, &mut **upper)),
         }
     }
-    grid.tree = fog;
+    let dropped: Vec<Option<T>> = uppers
+        .iter_mut()
+        .flat_map(|(_, upper)| upper.children_mut())
+        .collect::<Vec<_>>()
+        .into_par_iter()
+        .map(|lower| fog_lower(lower, weight, background))
+        .collect();
+    let mut dropped = dropped.into_iter();
+    for (key, upper) in uppers {
+        let mut any = false;
+        for i in 0..Upper::<T>::SIZE {
+            let value = if upper.child_mask().is_on(i) {
+                match dropped.next().expect("one result per lower node") {
+                    None => {
+                        any = true;
+                        continue;
+                    }
+                    Some(origin_value) => origin_value,
+                }
+            } else {
+                upper.tile(i).0
+            };
+            let (v, on) = fog_tile(value);
+            upper.set_tile(i, v, on);
+        }
+        if !any {
+            gone.push(key);
+        }
+    }
+    for key in gone {
+        root.remove_slot(key);
+    }
+    root.set_background_only(zero);
     grid.metadata.insert("class", "fog volume");
 }
 
