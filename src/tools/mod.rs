@@ -22,6 +22,7 @@ mod prune;
 mod resample;
 mod statistics;
 mod topology;
+mod winding_number;
 
 pub mod operators;
 pub mod ray;
@@ -75,3 +76,4 @@ pub use prune::{
 pub use resample::{ResampleError, SamplerKind, resample_grid, resample_to_match};
 pub use statistics::{Histogram, HistogramError, StatValue, Stats, histogram, statistics};
 pub use topology::{TopologyNode, topology_difference, topology_intersection, topology_union};
+pub use winding_number::{DEFAULT_WINDING_BETA, WindingNumber};
