@@ -40,6 +40,8 @@ mod dump;
 mod error;
 mod grid;
 mod header;
+#[cfg(feature = "mesh-io")]
+pub mod mesh;
 mod metadata;
 mod node;
 mod reader;
