@@ -57,11 +57,11 @@
 //! Mesh-to-volume computes unsigned distances near the surface, then a sign:
 //! - **sweep** (OpenVDB's): flood the exterior inward from the bounding box, so every
 //!   voxel not reached from outside is inside. Exact and fast for closed, watertight
-//!   meshes (whatever their orientation). It fails on bad meshes: a hole lets the
-//!   exterior leak into the interior (a sphere with a missing triangle comes out
-//!   hollow, or unsigned on one side), and cavities sealed off from the outside (the
-//!   inner sphere of two nested ones) count as inside even when the intent is a hollow
-//!   shell.
+//!   meshes (whatever their orientation). It fails on bad meshes: a hole wider than a
+//!   voxel lets the exterior leak in, so the interior of a sphere with a missing
+//!   triangle comes out positive (outside), wholly or in streaks; and cavities sealed off
+//!   from the outside count as inside whatever their orientation, so two nested spheres
+//!   are always one solid ball, never a hollow shell.
 //! - **winding**: the sign of each voxel is `|w| >= 0.5` at its centre (this module).
 //!   Robust to holes and cracks (they are bridged where w crosses ½), to triangle soups,
 //!   to nested shells (same orientation: solid throughout; opposite orientation: the
@@ -116,16 +116,16 @@ impl Triangle {
             spread,
         }
     }
+}
 
-    /// The solid angle this triangle subtends at `p` (van Oosterom and Strackee 1983):
-    /// positive when its normal points away from `p`, 0 at its vertices, ±2π on it.
-    fn solid_angle(&self, p: DVec3) -> f64 {
-        let [a, b, c] = self.vertices.map(|v| v - p);
-        let (la, lb, lc) = (a.length(), b.length(), c.length());
-        let numerator = a.dot(b.cross(c));
-        let denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-        2.0 * numerator.atan2(denominator)
-    }
+/// The solid angle the triangle `corners` subtends at `p` (van Oosterom and Strackee
+/// 1983): positive when its normal points away from `p`, 0 at its corners, ±2π on it.
+fn solid_angle(corners: &[DVec3; 3], p: DVec3) -> f64 {
+    let [a, b, c] = corners.map(|v| v - p);
+    let (la, lb, lc) = (a.length(), b.length(), c.length());
+    let numerator = a.dot(b.cross(c));
+    let denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    2.0 * numerator.atan2(denominator)
 }
 
 /// A node of the hierarchy: the triangles `first..first + count` of the reordered list.
@@ -316,8 +316,8 @@ fn outer(u: DVec3, v: DVec3) -> DMat3 {
 /// thread count).
 #[derive(Clone, Debug)]
 pub struct WindingNumber {
-    /// The triangles in hierarchy order (each node's triangles are contiguous).
-    triangles: Vec<Triangle>,
+    /// The triangles' corners in hierarchy order (each node's triangles are contiguous).
+    triangles: Vec<[DVec3; 3]>,
     /// The hierarchy, depth first: a node's left child follows it.
     nodes: Vec<Node>,
     beta: f64,
@@ -356,7 +356,10 @@ impl WindingNumber {
         let mut order: Vec<u32> = (0..unordered.len() as u32).collect();
         let mut nodes = vec![Node::default(); node_count(order.len())];
         build(&mut nodes, &mut order, 0, &unordered);
-        let triangles = order.par_iter().map(|&t| unordered[t as usize]).collect();
+        let triangles = order
+            .par_iter()
+            .map(|&t| unordered[t as usize].vertices)
+            .collect();
         Ok(WindingNumber {
             triangles,
             nodes,
@@ -373,7 +376,11 @@ impl WindingNumber {
     /// O(n); for tests and references. At a point on the surface the triangles under it
     /// contribute ±½ each, so the value there is not meaningful.
     pub fn exact(&self, p: DVec3) -> f64 {
-        self.triangles.iter().map(|t| t.solid_angle(p)).sum::<f64>() * INV_4PI
+        self.triangles
+            .iter()
+            .map(|t| solid_angle(t, p))
+            .sum::<f64>()
+            * INV_4PI
     }
 
     /// The winding number at `p` by the hierarchy: within about 1e-2 of [`exact`] at the
@@ -397,7 +404,7 @@ impl WindingNumber {
                 let range = node.first as usize..(node.first + node.count) as usize;
                 angles += self.triangles[range]
                     .iter()
-                    .map(|t| t.solid_angle(p))
+                    .map(|t| solid_angle(t, p))
                     .sum::<f64>();
             } else {
                 // The left child on top, so it is summed first. A halving tree over u32
@@ -546,7 +553,8 @@ mod tests {
         let mut rng = Rng(seed);
         let mut points: Vec<DVec3> = (0..200).map(|_| rng.in_box(half)).collect();
         for k in 0..200 {
-            let t = &wn.triangles[(rng.next_f64() * (wn.triangles.len() - 1) as f64) as usize];
+            let pick = (rng.next_f64() * (wn.triangles.len() - 1) as f64) as usize;
+            let t = Triangle::new(wn.triangles[pick]);
             let eps = [1e-2, -1e-3, 1e-4, -1e-5][k % 4];
             points.push(t.centroid + t.area_normal.normalize() * eps);
         }
