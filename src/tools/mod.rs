@@ -22,13 +22,14 @@ mod prune;
 mod resample;
 mod statistics;
 mod topology;
-mod winding_number;
 
 pub mod operators;
 pub mod ray;
 pub mod render;
 pub mod sampler;
 pub mod velocity_field;
+// Public for its documentation: which mesh sign mode suits which mesh.
+pub mod winding_number;
 
 pub use change_background::{ChangeBackgroundNode, change_level_set_background};
 pub use clip::{ClipError, clip_box, clip_mask, world_box_to_index};

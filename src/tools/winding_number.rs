@@ -309,7 +309,7 @@ fn outer(u: DVec3, v: DVec3) -> DMat3 {
 
 /// A polygon mesh prepared for generalized winding number queries: its triangles in `f64`
 /// under a bounding volume hierarchy with per-node dipole expansions. See the [module
-/// documentation](self).
+/// documentation](crate::tools::winding_number).
 ///
 /// Queries take `&self` and may run concurrently from any number of threads; every
 /// result is a deterministic function of the mesh, `beta` and the point (the same at any
