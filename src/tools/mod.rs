@@ -28,6 +28,8 @@ pub mod ray;
 pub mod render;
 pub mod sampler;
 pub mod velocity_field;
+// Public for its documentation: which mesh sign mode suits which mesh.
+pub mod winding_number;
 
 pub use change_background::{ChangeBackgroundNode, change_level_set_background};
 pub use clip::{ClipError, clip_box, clip_mask, world_box_to_index};
@@ -75,3 +77,4 @@ pub use prune::{
 pub use resample::{ResampleError, SamplerKind, resample_grid, resample_to_match};
 pub use statistics::{Histogram, HistogramError, StatValue, Stats, histogram, statistics};
 pub use topology::{TopologyNode, topology_difference, topology_intersection, topology_union};
+pub use winding_number::{DEFAULT_WINDING_BETA, WindingNumber};
