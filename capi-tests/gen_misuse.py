@@ -23,7 +23,7 @@ VALUE_C = {"f32": "float", "f64": "double", "i32": "int32_t", "i64": "int64_t",
            "bool": "bool", "vec3f": "oxvdb_vec3f", "mask": "bool"}
 
 # Opaque handle types: C type -> handle id in test_misuse.c.
-HANDLES = {"oxvdb_file": "H_FILE", "oxvdb_file_writer": "H_WRITER"}
+HANDLES = {"oxvdb_file": "H_FILE", "oxvdb_file_writer": "H_WRITER", "oxvdb_mesh": "H_MESH"}
 for t in TYPES:
     HANDLES[f"oxvdb_grid_{t}"] = f"H_GRID_{t.upper()}"
     HANDLES[f"oxvdb_accessor_{t}"] = f"H_ACC_{t.upper()}"
@@ -95,7 +95,8 @@ INPUTS = {"oxvdb_coord": "IN_ZERO", "oxvdb_vec3d": "IN_ZERO", "oxvdb_mat34": "IN
           "float": "IN_ZERO", "double": "IN_ZERO", "int32_t": "IN_ZERO", "int64_t": "IN_ZERO",
           "bool": "IN_ZERO", "oxvdb_vec3f": "IN_ZERO", "double[3]": "IN_ZERO",
           "oxvdb_ray_options": "IN_ZERO", "oxvdb_tracker_options": "IN_ZERO",
-          "oxvdb_advection_options": "IN_ZERO", "oxvdb_sweep_options": "IN_ZERO"}
+          "oxvdb_advection_options": "IN_ZERO", "oxvdb_sweep_options": "IN_ZERO",
+          "oxvdb_volume_to_mesh_options": "IN_ZERO"}
 
 # Output pointed-to types (written by the call; buffers of 16 KiB each).
 OUTPUTS = {"bool", "size_t", "uint32_t", "uint64_t", "int32_t", "int64_t", "float",
@@ -103,7 +104,8 @@ OUTPUTS = {"bool", "size_t", "uint32_t", "uint64_t", "int32_t", "int64_t", "floa
            "oxvdb_mat34", "oxvdb_stats", "oxvdb_level_set_issue", "oxvdb_level_set_measures",
            "uint8_t", "double[2]", "double[3]", "oxvdb_tracker_options",
            "oxvdb_advection_options", "oxvdb_sweep_options", "oxvdb_sweep_report",
-           "void"} | \
+           "void", "oxvdb_volume_to_mesh_options", "float[3]", "uint32_t[3]",
+           "uint32_t[4]"} | \
           {f"oxvdb_leaf_{t}" for t in TYPES} | {f"oxvdb_value_item_{t}" for t in TYPES}
 
 # Output pointers that may be NULL (documented in the function's comment: "unless NULL"):
@@ -127,6 +129,7 @@ OPTIONAL_IN = {
     r"oxvdb_grid_f(32|64)_level_set_advect(_enright|_fn)?": {"options"},
     r"oxvdb_grid_f(32|64)_(fog_to_sdf|sdf_to_sdf|dilate_sdf|mask_sdf|extend_field(_vec3)?)":
         {"options"},
+    r"oxvdb_grid_f(32|64)_volume_to_mesh": {"options"},
 }
 
 # What a valid call needs of its grid handles beyond test_misuse.c's grid (one active
@@ -203,11 +206,12 @@ def declarations(header):
         args = []
         if params != "void":
             for p in params.split(","):
-                # A pointer to rows of a fixed size: `const double (*origins)[3]`.
-                am = re.fullmatch(r"\s*(.*?)\(\s*\*\s*(\w+)\s*\)\s*\[(\d+)\]\s*", p)
+                # A pointer to rows of a fixed size: `const double (*origins)[3]`, or an
+                # output of such a pointer: `const float (**points_out)[3]`.
+                am = re.fullmatch(r"\s*(.*?)\(\s*(\*+)\s*(\w+)\s*\)\s*\[(\d+)\]\s*", p)
                 if am:
-                    args.append((f"{' '.join(am.group(1).split())} (*)[{am.group(3)}]",
-                                 am.group(2)))
+                    args.append((f"{' '.join(am.group(1).split())} ({am.group(2)})"
+                                 f"[{am.group(4)}]", am.group(3)))
                     continue
                 pm = re.fullmatch(r"\s*(.*?)\s*\b(\w+)\s*", p)
                 if not pm:
@@ -277,7 +281,7 @@ def classify(fn, args, opaque):
         base = ctype.replace("const", "").replace("*", "").strip()
         stars = ctype.count("*")
         const = ctype.startswith("const ")
-        rows = re.fullmatch(r"(?:const )?(\w+) \(\*\)\[(\d+)\]", ctype)
+        rows = re.fullmatch(r"(?:const )?(\w+) \(\*+\)\[(\d+)\]", ctype)
         if rows:  # an array of rows: its element type is the row
             base = f"{rows.group(1)}[{rows.group(2)}]"
         if base in opaque and base not in HANDLES:
@@ -319,6 +323,11 @@ def classify(fn, args, opaque):
                 fail(f"{fn}: no valid value for `{ctype} {arg}`: add it to VALUES")
             kinds.append(("A_VALUE", "0", "NULL"))
             exprs.append(v)
+        elif stars == 2 and rows:  # an output of a pointer to rows
+            if base not in OUTPUTS:
+                fail(f"{fn}: unknown output type `{ctype} {arg}`: add it to OUTPUTS")
+            kinds.append(("A_OUT", "0", "NULL"))
+            exprs.append(f"({ctype})p[{i}]")
         else:
             fail(f"{fn}: cannot classify the argument `{ctype} {arg}`")
     return kinds, exprs

@@ -48,8 +48,8 @@
   X(vec3f, VEC3F, oxvdb_vec3f, V3F(1.0f), V3F(0.5f))                                 \
   X(mask, MASK, bool, false, true)
 
-/* Handle ids: four families per value type (in VALUE_TYPES order), then files and
- * file writers. */
+/* Handle ids: four families per value type (in VALUE_TYPES order), then files, file
+ * writers and meshes. */
 enum { F_GRID, F_ACC, F_ITER, F_CURSOR, FAMILIES };
 enum handle_id {
 #define HANDLE_IDS(t, T, V, BG, VAL) H_GRID_##T, H_ACC_##T, H_ITER_##T, H_CURSOR_##T,
@@ -57,6 +57,7 @@ enum handle_id {
 #undef HANDLE_IDS
   H_FILE,
   H_WRITER,
+  H_MESH,
   H_COUNT
 };
 #define N_TYPES (H_FILE / FAMILIES)
@@ -228,6 +229,7 @@ static oxvdb_status release(int id, void *h)
 {
   if (id == H_FILE) return oxvdb_file_free(h);
   if (id == H_WRITER) return oxvdb_file_writer_free(h);
+  if (id == H_MESH) return oxvdb_mesh_free(h);
   return OPS[id / FAMILIES].release[id % FAMILIES](h);
 }
 
@@ -264,6 +266,11 @@ static void *make(struct pool *p, int id)
   if (id == H_WRITER) {
     oxvdb_file_writer *w = writer_with_grids(p, NULL);
     return pool_add(p, id, w);
+  }
+  if (id == H_MESH) { /* the test grid has no surface: an empty mesh */
+    oxvdb_mesh *m = NULL;
+    SETUP(oxvdb_grid_f32_volume_to_mesh(pool_add(p, H_GRID_F32, OPS[0].grid()), NULL, &m));
+    return pool_add(p, id, m);
   }
   const struct type_ops *ops = &OPS[id / FAMILIES];
   void *g = pool_add(p, id - id % FAMILIES, ops->grid());
@@ -308,6 +315,7 @@ static int wrong(int id, int variant)
 {
   if (id == H_FILE) return variant == 0 ? H_WRITER : H_GRID_F32;
   if (id == H_WRITER) return variant == 0 ? H_FILE : H_GRID_F32;
+  if (id == H_MESH) return variant == 0 ? H_FILE : H_GRID_F32;
   const int t = id / FAMILIES, f = id % FAMILIES;
   if (variant == 0) return (t == 0 ? 1 : 0) * FAMILIES + f;
   return t * FAMILIES + (f == F_GRID ? F_ACC : F_GRID);

@@ -26,9 +26,10 @@
  *   OXVDB_STATUS_NULL_POINTER. Arrays of n elements may be NULL when n == 0, and
  *   input and output arrays must not overlap. Strings are NUL-terminated UTF-8.
  *
- * Rule 2, handles. Grids, accessors, value iterators, leaf cursors, files and
- *   file writers are opaque handles: made by *_new (or *_clone, oxvdb_file_open,
- *   oxvdb_file_read_grid_*), owned by the caller, freed with the matching *_free.
+ * Rule 2, handles. Grids, accessors, value iterators, leaf cursors, files,
+ *   file writers and meshes are opaque handles: made by *_new (or *_clone,
+ *   oxvdb_file_open, oxvdb_file_read_grid_*, oxvdb_grid_*_volume_to_mesh), owned by
+ *   the caller, freed with the matching *_free.
  *   *_free(NULL) does nothing. A handle is never reused after *_free: a later
  *   call with it (including a second *_free, also one racing the first on another
  *   thread) fails with OXVDB_STATUS_FREED_HANDLE, a handle of another type with
@@ -1090,6 +1091,16 @@ typedef struct oxvdb_leaf_cursor_mask oxvdb_leaf_cursor_mask;
 typedef struct oxvdb_leaf_cursor_vec3f oxvdb_leaf_cursor_vec3f;
 
 /**
+ * A polygon mesh in world space: points, triangles and quads (quad `[a, b, c, d]` is
+ * the polygon a-b-c-d), faces counter-clockwise seen from outside.
+ *
+ * Opaque: made by `oxvdb_grid_f32_volume_to_mesh` / `_f64_`, freed by `oxvdb_mesh_free`.
+ * Never changed after it is made: every call but `_free` may run on any thread,
+ * concurrently.
+ */
+typedef struct oxvdb_mesh oxvdb_mesh;
+
+/**
  * An iterator over the values of an `oxvdb_grid_bool` (voxels and tiles),
  * in the tree's order: root entries by coordinate, each subtree in storage order.
  *
@@ -1798,6 +1809,31 @@ typedef struct {
    */
   uint32_t iterations;
 } oxvdb_ray_options;
+
+/**
+ * How `_volume_to_mesh` meshes. NULL options mean `oxvdb_volume_to_mesh_options_default`'s:
+ * isovalue 0, adaptivity 0, relaxation on, quads kept (OpenVDB's defaults).
+ */
+typedef struct {
+  /**
+   * The value whose isosurface is meshed; not NaN.
+   */
+  double isovalue;
+  /**
+   * How much the mesh may coarsen where the surface is flat: 0 (one point per surface
+   * cell) to 1.
+   */
+  double adaptivity;
+  /**
+   * With adaptivity above 0, moves the points of triangles that face against the
+   * gradient (OpenVDB's `relaxDisorientedTriangles`).
+   */
+  bool relax_disoriented_triangles;
+  /**
+   * Split every quad into two triangles: the mesh then has no quads.
+   */
+  bool triangles_only;
+} oxvdb_volume_to_mesh_options;
 
 /**
  * One value of any type, as `_get` answers it: the region value of
@@ -11455,6 +11491,109 @@ oxvdb_status oxvdb_grid_mask_topology_vec3f(oxvdb_grid_mask *a,
 oxvdb_status oxvdb_grid_mask_topology_mask(oxvdb_grid_mask *a,
                                            const oxvdb_grid_mask *b,
                                            uint32_t op);
+
+/**
+ * Writes the defaults (isovalue 0, adaptivity 0, relaxation on, quads kept) to
+ * `*options_out`.
+ *
+ * Ownership: writes the caller's struct. Threads: any thread.
+ */
+oxvdb_status oxvdb_volume_to_mesh_options_default(oxvdb_volume_to_mesh_options *options_out);
+
+/**
+ * The isosurface of `grid` at `options->isovalue` as a polygon mesh in world
+ * space (OpenVDB's `tools::volumeToMesh` with triangles and quads): at
+ * adaptivity 0 one point per surface cell and quads only; above 0 flat
+ * regions merge into larger polygons, some of them triangles. Faces are
+ * counter-clockwise seen from outside (toward positive values for a level
+ * set): the reverse of OpenVDB's order. A grid whose class is not "level
+ * set" is meshed as a density, facing toward lower values, as OpenVDB. An
+ * empty surface gives an empty mesh. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT for a NaN isovalue, an adaptivity that is
+ * NaN or outside 0..1, or NaN or infinite values at the surface.
+ *
+ * Ownership: borrows `grid` for the call; `*mesh_out` is a new handle owned by
+ * the caller (free it with `oxvdb_mesh_free`). Threads: reads `grid`; runs on
+ * the library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f32_volume_to_mesh(const oxvdb_grid_f32 *grid,
+                                           const oxvdb_volume_to_mesh_options *options,
+                                           oxvdb_mesh **mesh_out);
+
+/**
+ * The isosurface of `grid` at `options->isovalue` as a polygon mesh in world
+ * space (OpenVDB's `tools::volumeToMesh` with triangles and quads): at
+ * adaptivity 0 one point per surface cell and quads only; above 0 flat
+ * regions merge into larger polygons, some of them triangles. Faces are
+ * counter-clockwise seen from outside (toward positive values for a level
+ * set): the reverse of OpenVDB's order. A grid whose class is not "level
+ * set" is meshed as a density, facing toward lower values, as OpenVDB. An
+ * empty surface gives an empty mesh. Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT for a NaN isovalue, an adaptivity that is
+ * NaN or outside 0..1, or NaN or infinite values at the surface.
+ *
+ * Ownership: borrows `grid` for the call; `*mesh_out` is a new handle owned by
+ * the caller (free it with `oxvdb_mesh_free`). Threads: reads `grid`; runs on
+ * the library's thread pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_grid_f64_volume_to_mesh(const oxvdb_grid_f64 *grid,
+                                           const oxvdb_volume_to_mesh_options *options,
+                                           oxvdb_mesh **mesh_out);
+
+/**
+ * Frees the mesh. NULL is a no-op. The arrays `oxvdb_mesh_points`, `_triangles` and
+ * `_quads` returned die with it.
+ *
+ * Ownership: takes `mesh`; the pointer is dead afterwards. Threads: nothing else may use
+ * the mesh (or its arrays) meanwhile or afterwards.
+ */
+oxvdb_status oxvdb_mesh_free(oxvdb_mesh *mesh);
+
+/**
+ * The number of points of the mesh.
+ *
+ * Ownership: borrows `mesh` for the call. Threads: reads `mesh`.
+ */
+oxvdb_status oxvdb_mesh_point_count(const oxvdb_mesh *mesh, size_t *count_out);
+
+/**
+ * The number of triangles of the mesh.
+ *
+ * Ownership: borrows `mesh` for the call. Threads: reads `mesh`.
+ */
+oxvdb_status oxvdb_mesh_triangle_count(const oxvdb_mesh *mesh, size_t *count_out);
+
+/**
+ * The number of quads of the mesh.
+ *
+ * Ownership: borrows `mesh` for the call. Threads: reads `mesh`.
+ */
+oxvdb_status oxvdb_mesh_quad_count(const oxvdb_mesh *mesh, size_t *count_out);
+
+/**
+ * The mesh's points, `oxvdb_mesh_point_count` rows of x, y, z (world space), without a
+ * copy: `*points_out` points into the mesh and stays valid until `oxvdb_mesh_free`;
+ * do not write through it. With no points it is a non-NULL pointer not to be read.
+ *
+ * Ownership: the array belongs to the mesh. Threads: reads `mesh`.
+ */
+oxvdb_status oxvdb_mesh_points(const oxvdb_mesh *mesh, const float (**points_out)[3]);
+
+/**
+ * The mesh's triangles, `oxvdb_mesh_triangle_count` rows of three point indices, without
+ * a copy: valid until `oxvdb_mesh_free`, as `oxvdb_mesh_points`.
+ *
+ * Ownership: the array belongs to the mesh. Threads: reads `mesh`.
+ */
+oxvdb_status oxvdb_mesh_triangles(const oxvdb_mesh *mesh, const uint32_t (**triangles_out)[3]);
+
+/**
+ * The mesh's quads, `oxvdb_mesh_quad_count` rows of four point indices (the polygon
+ * a-b-c-d), without a copy: valid until `oxvdb_mesh_free`, as `oxvdb_mesh_points`.
+ *
+ * Ownership: the array belongs to the mesh. Threads: reads `mesh`.
+ */
+oxvdb_status oxvdb_mesh_quads(const oxvdb_mesh *mesh, const uint32_t (**quads_out)[4]);
 
 #ifdef __cplusplus
 }  // extern "C"

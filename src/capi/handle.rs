@@ -42,10 +42,12 @@ pub(crate) const LEAF_CURSOR: u32 = 4;
 pub(crate) const FILE: u32 = 5;
 /// File writers.
 pub(crate) const FILE_WRITER: u32 = 6;
+/// Polygon meshes.
+pub(crate) const MESH: u32 = 7;
 /// The value type index of the families that hold no value type (files, writers).
 pub(crate) const UNTYPED: u32 = 0xFF;
 
-const FAMILIES: [&str; 7] = [
+const FAMILIES: [&str; 8] = [
     "",
     "grid",
     "accessor",
@@ -53,6 +55,7 @@ const FAMILIES: [&str; 7] = [
     "leaf_cursor",
     "file",
     "file_writer",
+    "mesh",
 ];
 /// Value type suffixes, indexed by `CValue::INDEX`.
 pub(crate) const SUFFIXES: [&str; 7] = ["f32", "f64", "i32", "i64", "bool", "vec3f", "mask"];

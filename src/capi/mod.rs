@@ -42,6 +42,7 @@ mod ray;
 mod sampler;
 mod topology;
 mod types;
+mod volume_to_mesh;
 
 #[cfg(test)]
 mod file_tests;

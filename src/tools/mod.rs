@@ -22,6 +22,7 @@ mod prune;
 mod resample;
 mod statistics;
 mod topology;
+mod volume_to_mesh;
 
 pub mod operators;
 pub mod ray;
@@ -75,3 +76,6 @@ pub use prune::{
 pub use resample::{ResampleError, SamplerKind, resample_grid, resample_to_match};
 pub use statistics::{Histogram, HistogramError, StatValue, Stats, histogram, statistics};
 pub use topology::{TopologyNode, topology_difference, topology_intersection, topology_union};
+pub use volume_to_mesh::{
+    VolumeToMeshError, VolumeToMeshOptions, volume_to_mesh, volume_to_mesh_any,
+};
