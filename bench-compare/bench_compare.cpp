@@ -96,6 +96,7 @@ void oxbn_level_set_normalize(const BnPool*, Bn*);
 void oxbn_level_set_track(const BnPool*, Bn*);
 double oxbn_ls_measure(const BnPool*, const Bn*);
 Bn* oxbn_fog_to_sdf(const BnPool*, const Bn*);
+bool oxbn_volume_to_mesh(const BnPool*, const Bn*, double adaptivity, size_t* counts);
 // LevelSetFilter: op 0 mean, 1 gaussian, 2 median (of `width`), 3 offset by `offset`.
 void oxbn_level_set_filter(const BnPool*, Bn*, int op, int width, float offset);
 // conversion rows (issue 17, item 6)
@@ -2332,6 +2333,95 @@ int main(int argc, char** argv) {
         }
         oxbn_free(xf);
 #endif
+    }
+
+    // -------------------------------------------------------- volume_to_mesh --
+    // Issue 15's level set to mesh: tools::volumeToMesh(sphere, points, triangles, quads,
+    // isovalue 0, adaptivity 0 or 0.5, relaxation on) of the level-set sphere of
+    // --tool-radius (default 300; voxel size 1, half width 3; each side made by its own
+    // creation tool, the same bits). Each run builds the mesh into its own arrays and
+    // frees them. native: at 1 and 2 threads, OpenVDB's TBB limited around it, the engine
+    // in a rayon pool of as many; the library's copy and the copy compiled here
+    // (openvdb_local.cpp). per_call: oxvdb_grid_f32_volume_to_mesh and oxvdb_mesh_free at
+    // both libraries' default threads. Checked after every run: the point count, and the
+    // triangle and quad counts (checksum triangles * 1e7 + quads), exactly. ns/op: per
+    // point of the adaptivity-0 mesh.
+    if (wanted({"volume_to_mesh"})) {
+        const float tr = (float)tool_radius;
+        std::fprintf(stderr, "volume_to_mesh: sphere R=%d ...\n", tool_radius);
+        FloatGrid::Ptr ls =
+            openvdb::tools::createLevelSetSphere<FloatGrid>(tr, openvdb::Vec3f(0.f), 1.f, 3.f);
+        size_t counts[3] = {0, 0, 0};
+        auto verify = [&]() {
+            return std::make_pair((double)counts[0], (double)counts[1] * 1e7 + (double)counts[2]);
+        };
+        auto reset = [&]() { counts[0] = counts[1] = counts[2] = 0; };
+        double nops = 0;
+        {
+            ovl_volume_to_mesh(ls.get(), 0.0, counts);
+            nops = (double)counts[0];
+        }
+        oxvdb_grid_f32* cs = nullptr;
+        CK(oxvdb_level_set_sphere_f32(tr, {0.f, 0.f, 0.f}, 1.f, 3.f, &cs));
+#ifdef OXBN_NATIVE
+        Bn* xs = oxbn_level_set_sphere(pools[2], tr, 0.f, 0.f, 0.f, 1.f, 3.f);
+        const int lib_threads = (int)oxbn_threads();
+#else
+        const int lib_threads = (int)std::thread::hardware_concurrency();
+#endif
+        for (double adaptivity : {0.0, 0.5}) {
+            const std::string name = adaptivity == 0.0 ? "volume_to_mesh_a0" : "volume_to_mesh_a05";
+            if (name.find(g_only) == std::string::npos) continue;
+            Side ov{{}, [&, adaptivity]() {
+                        std::vector<openvdb::Vec3s> points;
+                        std::vector<openvdb::Vec3I> tris;
+                        std::vector<openvdb::Vec4I> quads;
+                        openvdb::tools::volumeToMesh(*ls, points, tris, quads, 0.0, adaptivity, true);
+                        counts[0] = points.size();
+                        counts[1] = tris.size();
+                        counts[2] = quads.size();
+                        return 0.0;
+                    }, reset, verify};
+            Side ovl{{}, [&, adaptivity]() {
+                         ovl_volume_to_mesh(ls.get(), adaptivity, counts);
+                         return 0.0;
+                     }, reset, verify};
+            g_settle = true;
+#ifdef OXBN_NATIVE
+            for (int n : {1, 2}) {
+                tbb::global_control gc(tbb::global_control::max_allowed_parallelism, n);
+                g_threads_label = n;
+                const BnPool* p = pools[n];
+                Side nx{{}, [&, p, adaptivity]() {
+                            if (!oxbn_volume_to_mesh(p, xs, adaptivity, counts)) counts[0] = 0;
+                            return 0.0;
+                        }, reset, verify};
+                Row r = compare(name, "native", nops, ov, nx, 0, 0, &ovl);
+                r.threads = n;
+                if (r.check != "skipped") rows.push_back(r);
+            }
+#endif
+            g_threads_label = lib_threads;
+            oxvdb_volume_to_mesh_options opts;
+            CK(oxvdb_volume_to_mesh_options_default(&opts));
+            opts.adaptivity = adaptivity;
+            Side pc{{}, [&, opts]() {
+                        oxvdb_mesh* m = nullptr;
+                        CK(oxvdb_grid_f32_volume_to_mesh(cs, &opts, &m));
+                        CK(oxvdb_mesh_point_count(m, &counts[0]));
+                        CK(oxvdb_mesh_triangle_count(m, &counts[1]));
+                        CK(oxvdb_mesh_quad_count(m, &counts[2]));
+                        CK(oxvdb_mesh_free(m));
+                        return 0.0;
+                    }, reset, verify};
+            Row r = compare(name, "per_call", nops, ov, pc, 0, 0, &ovl);
+            r.threads = lib_threads;
+            if (r.check != "skipped") rows.push_back(r);
+            g_threads_label = 0;
+            g_settle = false;
+        }
+        NATIVE(oxbn_free(xs);)
+        oxvdb_grid_f32_free(cs);
     }
 
     // ------------------------------------------------------------------ rays --

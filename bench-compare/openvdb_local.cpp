@@ -21,12 +21,22 @@
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/SignedFloodFill.h>
+#include <openvdb/tools/VolumeToMesh.h>
 
 #include "openvdb_local.h"
 
 using namespace openvdb;
 
 extern "C" {
+void ovl_volume_to_mesh(const FloatGrid* grid, double adaptivity, size_t counts[3]) {
+    std::vector<Vec3s> points;
+    std::vector<Vec3I> triangles;
+    std::vector<Vec4I> quads;
+    tools::volumeToMesh(*grid, points, triangles, quads, 0.0, adaptivity, true);
+    counts[0] = points.size();
+    counts[1] = triangles.size();
+    counts[2] = quads.size();
+}
 void ovl_fog_to_sdf(FloatGrid::Ptr* out, const FloatGrid* fog, float isovalue) {
     *out = tools::fogToSdf(*fog, isovalue, 1);
 }

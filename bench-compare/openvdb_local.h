@@ -20,6 +20,9 @@ extern "C" {
 /// tools::createLevelSetSphere<FloatGrid>(radius, centre, voxel size, half width).
 void ovl_level_set_sphere(openvdb::FloatGrid::Ptr* out, float radius, const openvdb::Vec3f* center,
                           float voxel_size, float half_width);
+/// tools::volumeToMesh(grid, points, triangles, quads, 0, adaptivity, true): the counts of
+/// points, triangles and quads.
+void ovl_volume_to_mesh(const openvdb::FloatGrid* grid, double adaptivity, size_t counts[3]);
 /// tools::fogToSdf(fog, isovalue, 1): fast sweeping, one iteration of 8 sweeps.
 void ovl_fog_to_sdf(openvdb::FloatGrid::Ptr* out, const openvdb::FloatGrid* fog, float isovalue);
 /// tools::signedFloodFill(tree).

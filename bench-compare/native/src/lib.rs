@@ -882,3 +882,31 @@ pub unsafe extern "C" fn oxbn_resample_box(
         }
     }
 }
+
+/// `tools::volume_to_mesh(t, isovalue 0, adaptivity, relaxation on)`: writes the counts of
+/// points, triangles and quads to `counts[0..3]` (the mesh is dropped inside the call, as
+/// OpenVDB's vectors are in its row); false on an error.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_volume_to_mesh(
+    p: *const BnPool,
+    t: *const Bn,
+    adaptivity: f64,
+    counts: *mut usize,
+) -> bool {
+    let grid = &unsafe { &*t }.0;
+    let options = oxvdb::tools::VolumeToMeshOptions {
+        adaptivity,
+        ..Default::default()
+    };
+    match pool(p).install(|| oxvdb::tools::volume_to_mesh(grid, &options)) {
+        Ok(m) => {
+            let c = [m.points.len(), m.triangles.len(), m.quads.len()];
+            unsafe { std::slice::from_raw_parts_mut(counts, 3) }.copy_from_slice(&c);
+            true
+        }
+        Err(e) => {
+            eprintln!("oxbn_volume_to_mesh: {e}");
+            false
+        }
+    }
+}
