@@ -7,8 +7,10 @@ use glam::Vec3;
 
 /// A polygon mesh: points and triangle and quad faces indexing them.
 ///
-/// A quad `[a, b, c, d]` stands for the triangles `(a, b, c)` and `(a, d, c)`, as in
-/// OpenVDB. Primitive `i` is triangle `i` for `i < triangles.len()`, then the quads in
+/// A quad `[a, b, c, d]` stands for the triangles `(a, b, c)` and `(a, c, d)`, split
+/// along `a`-`c` as in OpenVDB (which writes the second `(a, d, c)`: the same triangle,
+/// which a distance does not orient; the winding number keeps the quad's orientation).
+/// Primitive `i` is triangle `i` for `i < triangles.len()`, then the quads in
 /// order: OpenVDB's polygon index numbers them the same way.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PolygonMesh {

@@ -185,10 +185,13 @@ pub struct PlyPoints {
     pub positions: Vec<Vec3>,
     /// Each vertex's `radius` (or `pscale`) when the file has that property.
     pub radii: Option<Vec<f32>>,
+    /// Each vertex's velocity when the file has `vx`, `vy` and `vz` properties.
+    pub velocities: Option<Vec<Vec3>>,
 }
 
-/// Reads the points of a PLY file (any encoding): x, y, z and an optional `radius` or
-/// `pscale` vertex property (`radius` wins when both exist). Faces, if any, are skipped.
+/// Reads the points of a PLY file (any encoding): x, y, z, an optional `radius` or
+/// `pscale` vertex property (`radius` wins when both exist) and optional velocities
+/// `vx`, `vy`, `vz`. Faces, if any, are skipped.
 /// Fails on a missing or malformed file and on a NaN or infinite position.
 pub fn read_ply_points(path: &Path) -> Result<PlyPoints, MeshIoError> {
     let points = ply::read_points(path)?;

@@ -44,11 +44,13 @@ fn scalar(p: &Property) -> Option<f64> {
     })
 }
 
-/// A vertex as read: position, radius and pscale (of any scalar type).
+/// A vertex as read: position, radius, pscale and velocity (of any scalar type).
 struct VertexIn {
     position: [f32; 3],
     radius: Option<f32>,
     pscale: Option<f32>,
+    /// vx, vy, vz, each where present.
+    velocity: [Option<f32>; 3],
 }
 
 impl PropertyAccess for VertexIn {
@@ -57,6 +59,7 @@ impl PropertyAccess for VertexIn {
             position: [0.0; 3],
             radius: None,
             pscale: None,
+            velocity: [None; 3],
         }
     }
 
@@ -68,6 +71,9 @@ impl PropertyAccess for VertexIn {
             "z" => self.position[2] = v as f32,
             "radius" => self.radius = Some(v as f32),
             "pscale" => self.pscale = Some(v as f32),
+            "vx" => self.velocity[0] = Some(v as f32),
+            "vy" => self.velocity[1] = Some(v as f32),
+            "vz" => self.velocity[2] = Some(v as f32),
             _ => {}
         }
     }
@@ -225,7 +231,8 @@ pub(super) fn read_mesh(path: &Path) -> Result<PolygonMesh, MeshIoError> {
     Ok(mesh)
 }
 
-/// The vertices of the PLY file at `path`, with radii from `radius` or else `pscale`.
+/// The vertices of the PLY file at `path`, with radii from `radius` or else `pscale`,
+/// and velocities from `vx`, `vy`, `vz` when the vertices have all three.
 pub(super) fn read_points(path: &Path) -> Result<PlyPoints, MeshIoError> {
     let vertices = read_contents(path, false)?.vertices;
     let radius = vertices
@@ -236,12 +243,22 @@ pub(super) fn read_points(path: &Path) -> Result<PlyPoints, MeshIoError> {
         Some((false, true)) => Some(vertices.iter().map(|v| v.pscale.unwrap_or(0.0)).collect()),
         _ => None,
     };
+    let moving = vertices
+        .first()
+        .is_some_and(|v| v.velocity.iter().all(Option::is_some));
+    let velocities = moving.then(|| {
+        vertices
+            .iter()
+            .map(|v| Vec3::from_array(v.velocity.map(|c| c.unwrap_or(0.0))))
+            .collect()
+    });
     Ok(PlyPoints {
         positions: vertices
             .iter()
             .map(|v| Vec3::from_array(v.position))
             .collect(),
         radii,
+        velocities,
     })
 }
 

@@ -175,6 +175,17 @@ fn ply_points_with_and_without_radii() {
         header("property float pscale\nproperty double radius\n") + "1 2 3 9 0.5\n4 5 6 9 2\n",
     );
     assert_eq!(read_ply_points(&both).unwrap().radii, Some(vec![0.5, 2.0]));
+    assert_eq!(points.velocities, None);
+    let moving = write_file(
+        &dir,
+        "moving.ply",
+        header("property float vx\nproperty float vy\nproperty double vz\n")
+            + "1 2 3 0.5 0 -1\n4 5 6 0 2 0\n",
+    );
+    assert_eq!(
+        read_ply_points(&moving).unwrap().velocities,
+        Some(vec![Vec3::new(0.5, 0.0, -1.0), Vec3::new(0.0, 2.0, 0.0)])
+    );
     // A binary point file as written for meshes reads back too (its faces skipped).
     let bin = dir.join("mesh.ply");
     write_mesh(&bin, &cube()).unwrap();
