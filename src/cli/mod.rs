@@ -23,6 +23,7 @@ mod renormalize;
 mod resample;
 mod sphere;
 mod to_fog;
+mod to_mesh;
 mod topology;
 
 use std::ffi::OsString;
@@ -122,6 +123,10 @@ pub enum Command {
     /// field at --isovalue (default 0.5) by fast sweeping (OpenVDB's tools::fogToSdf:
     /// negative where the fog is above the isovalue), and write it to OUT.
     FogToSdf(fog_to_sdf::FogToSdfArgs),
+    /// Mesh the isosurface of a float or double grid of IN (--grid NAME, default the
+    /// first) at --isovalue (OpenVDB's tools::volumeToMesh, faces turned outward) and
+    /// write it to OUT, an .obj or .ply file.
+    ToMesh(to_mesh::ToMeshArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -160,6 +165,7 @@ where
         Command::ToFog(a) => to_fog::run(&a),
         Command::Resample(a) => resample::run(&a),
         Command::FogToSdf(a) => fog_to_sdf::run(&a),
+        Command::ToMesh(a) => to_mesh::run(&a),
     }
 }
 
