@@ -17,6 +17,7 @@ mod level_set_measure;
 mod level_set_tracker;
 mod level_set_util;
 mod mesh;
+mod mesh_to_volume;
 mod morphology;
 mod prune;
 mod resample;
@@ -65,6 +66,9 @@ pub use level_set_tracker::{
 };
 pub use level_set_util::{FogValue, sdf_interior_mask, sdf_to_fog_volume};
 pub use mesh::{MeshError, PolygonMesh};
+pub use mesh_to_volume::{
+    MeshToVolumeError, MeshToVolumeOptions, MeshVolume, SignMode, mesh_to_volume,
+};
 pub use morphology::{
     MorphNode, NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values,
 };

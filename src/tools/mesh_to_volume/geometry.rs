@@ -1,0 +1,187 @@
+//! The mesh in index space and the closest point on a triangle, in OpenVDB's double
+//! precision arithmetic and argument orders (the orders change the rounding, so each
+//! caller passes the vertices as OpenVDB's code at that step does).
+
+use glam::DVec3;
+
+use crate::math::Transform;
+use crate::tools::PolygonMesh;
+
+/// The fourth index of a triangle in [`IndexMesh::prims`].
+const NO_VERTEX: u32 = u32::MAX;
+
+/// A validated mesh with its points in index space, rounded to f32 as OpenVDB stores them
+/// (`doMeshConversion` transforms `Vec3s` points into `Vec3s`), then read as doubles.
+pub(super) struct IndexMesh {
+    points: Vec<DVec3>,
+    /// Triangles then quads, as OpenVDB packs them; a triangle's fourth index is
+    /// [`NO_VERTEX`].
+    prims: Vec<[u32; 4]>,
+}
+
+impl IndexMesh {
+    pub(super) fn new(mesh: &PolygonMesh, transform: &Transform) -> Self {
+        let points = mesh
+            .points
+            .iter()
+            .map(|p| transform.world_to_index(p.as_dvec3()).as_vec3().as_dvec3())
+            .collect();
+        let prims = mesh
+            .triangles
+            .iter()
+            .map(|&[a, b, c]| [a, b, c, NO_VERTEX])
+            .chain(mesh.quads.iter().copied())
+            .collect();
+        IndexMesh { points, prims }
+    }
+
+    pub(super) fn len(&self) -> usize {
+        self.prims.len()
+    }
+
+    /// The vertices of primitive `n`: three, or four for a quad.
+    #[inline]
+    pub(super) fn vertices(&self, n: usize) -> ([DVec3; 3], Option<DVec3>) {
+        let [a, b, c, d] = self.prims[n];
+        let p = |i: u32| self.points[i as usize];
+        ([p(a), p(b), p(c)], (d != NO_VERTEX).then(|| p(d)))
+    }
+
+    /// The point of primitive `n` closest to `p` (OpenVDB's
+    /// `ComputeIntersectingVoxelSign::closestPoint`: triangle (a, c, b), then for a quad
+    /// (a, d, c) if strictly closer).
+    pub(super) fn closest_point(&self, n: usize, p: DVec3) -> DVec3 {
+        let ([a, b, c], d) = self.vertices(n);
+        let cp = closest_point_on_triangle(a, c, b, p);
+        match d {
+            Some(d) => {
+                let cq = closest_point_on_triangle(a, d, c, p);
+                if (p - cq).length_squared() < (p - cp).length_squared() {
+                    cq
+                } else {
+                    cp
+                }
+            }
+            None => cp,
+        }
+    }
+
+    /// The squared distance from `p` to primitive `n` (OpenVDB's
+    /// `ExpandNarrowband::computeDistance`: the same triangles as [`Self::closest_point`]).
+    pub(super) fn distance_squared(&self, n: usize, p: DVec3) -> f64 {
+        let ([a, b, c], d) = self.vertices(n);
+        let mut dist = (p - closest_point_on_triangle(a, c, b, p)).length_squared();
+        if let Some(d) = d {
+            let q = (p - closest_point_on_triangle(a, d, c, p)).length_squared();
+            if q < dist {
+                dist = q;
+            }
+        }
+        dist
+    }
+}
+
+/// OpenVDB's `isApproxEqual(Vec3d, Vec3d)`: every component within 1e-7, absolutely or
+/// relatively.
+fn approx_eq(a: DVec3, b: DVec3) -> bool {
+    let eq = |a: f64, b: f64| {
+        let diff = (a - b).abs();
+        if !(diff > 1e-7) {
+            return true;
+        }
+        let rel = if b.abs() > a.abs() {
+            ((a - b) / b).abs()
+        } else {
+            ((a - b) / a).abs()
+        };
+        rel <= 1e-7
+    };
+    eq(a.x, b.x) && eq(a.y, b.y) && eq(a.z, b.z)
+}
+
+/// The point of segment `a`..`b` closest to `p`.
+fn closest_point_on_segment(a: DVec3, b: DVec3, p: DVec3) -> DVec3 {
+    let ab = b - a;
+    let t = (p - a).dot(ab);
+    if t <= 0.0 {
+        return a;
+    }
+    let denom = ab.dot(ab);
+    if t >= denom { b } else { a + ab * (t / denom) }
+}
+
+/// The point of triangle `a b c` closest to `p`, by the Voronoi regions of its vertices,
+/// edges and face (Ericson, "Real-Time Collision Detection" 5.1.5; OpenVDB's
+/// `math::closestPointOnTriangleToPoint`, with its handling of degenerate triangles).
+pub(super) fn closest_point_on_triangle(a: DVec3, b: DVec3, c: DVec3, p: DVec3) -> DVec3 {
+    if approx_eq(a, b) && approx_eq(a, c) {
+        return a;
+    }
+    let (ab, ac, ap) = (b - a, c - a, p - a);
+    let (d1, d2) = (ab.dot(ap), ac.dot(ap));
+    if approx_eq(a, b) {
+        return closest_point_on_segment(a, c, p);
+    } else if approx_eq(a, c) || approx_eq(b, c) {
+        return closest_point_on_segment(a, b, p);
+    }
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return a;
+    }
+    let bp = p - b;
+    let (d3, d4) = (ab.dot(bp), ac.dot(bp));
+    if d3 >= 0.0 && d4 <= d3 {
+        return b;
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        return a + ab * (d1 / (d1 - d3));
+    }
+    let cp = p - c;
+    let (d5, d6) = (ab.dot(cp), ac.dot(cp));
+    if d6 >= 0.0 && d5 <= d6 {
+        return c;
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        return a + ac * (d2 / (d2 - d6));
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    }
+    let denom = 1.0 / (va + vb + vc);
+    let (w, v) = (vc * denom, vb * denom);
+    a + ab * v + ac * w
+}
+
+/// OpenVDB's `Vec3d::normalize()`: unchanged if the length is within 1e-7 of zero, else
+/// multiplied by the reciprocal of the length.
+#[inline]
+pub(super) fn normalize(v: DVec3) -> DVec3 {
+    let d = v.length();
+    if !(d.abs() > 1e-7) { v } else { v * (1.0 / d) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn closest_points_in_each_region() {
+        let (a, b, c) = (DVec3::ZERO, DVec3::X, DVec3::Y);
+        let t = |p: DVec3| closest_point_on_triangle(a, b, c, p);
+        assert_eq!(t(DVec3::new(0.25, 0.25, 3.0)), DVec3::new(0.25, 0.25, 0.0));
+        assert_eq!(t(DVec3::new(-1.0, -1.0, 0.0)), a);
+        assert_eq!(t(DVec3::new(2.0, -0.5, 0.0)), b);
+        assert_eq!(t(DVec3::new(-0.5, 2.0, 1.0)), c);
+        assert_eq!(t(DVec3::new(0.5, -1.0, 0.0)), DVec3::new(0.5, 0.0, 0.0));
+        assert_eq!(t(DVec3::new(-1.0, 0.5, 0.0)), DVec3::new(0.0, 0.5, 0.0));
+        assert_eq!(t(DVec3::new(1.0, 1.0, 0.0)), DVec3::new(0.5, 0.5, 0.0));
+        // Degenerate: a segment, a point.
+        assert_eq!(
+            closest_point_on_triangle(a, a, b, DVec3::new(0.5, 1.0, 0.0)),
+            DVec3::new(0.5, 0.0, 0.0)
+        );
+        assert_eq!(closest_point_on_triangle(b, b, b, DVec3::Y), b);
+    }
+}
