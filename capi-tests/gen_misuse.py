@@ -155,6 +155,15 @@ _LS_FILTERS = (r"oxvdb_grid_f(32|64)_level_set_(mean|median|gaussian|laplacian|"
 OPTIONAL_IN[_LS_FILTERS] = {"options"}
 PREP[_LS_FILTERS] = "P_LEVEL_SET"
 
+# Mesh to volume (src/capi/mesh_to_volume.rs): two points, one triangle and one quad, all
+# zero (a degenerate mesh at the origin, which converts).
+INPUTS.update({"float[3]": "IN_ZERO", "uint32_t[3]": "IN_ZERO", "uint32_t[4]": "IN_ZERO",
+               "oxvdb_mesh_to_volume_options": "IN_ZERO"})
+OUTPUTS.add("oxvdb_mesh_to_volume_options")
+VALUES.update({("size_t", "n_points"): "2", ("size_t", "n_tris"): "1",
+               ("size_t", "n_quads"): "1"})
+OPTIONAL_IN[r"oxvdb_mesh_to_level_set(_index)?_f(32|64)"] = {"options"}
+
 # Functions not swept, with the reason. Keep it short: each entry is a function whose
 # misuse nobody checks.
 SKIP = {}

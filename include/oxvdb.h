@@ -880,6 +880,28 @@ typedef uint32_t oxvdb_sweep_domain;
 #endif // __cplusplus
 
 /**
+ * How a signed conversion tells inside from outside.
+ */
+enum oxvdb_mesh_sign
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * OpenVDB's exterior sweeps: right for closed meshes (manifold or not,
+   * self-intersecting, nested); a hole lets the outside leak in.
+   */
+  OXVDB_MESH_SIGN_SWEEP = 0,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum oxvdb_mesh_sign oxvdb_mesh_sign;
+#else
+typedef uint32_t oxvdb_mesh_sign;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A cached accessor of an `oxvdb_grid_bool`: remembers the nodes
  * of its last lookup so that nearby lookups skip the root (OpenVDB's
  * ValueAccessor).
@@ -1773,6 +1795,45 @@ typedef struct {
    */
   int64_t genus;
 } oxvdb_level_set_measures;
+
+/**
+ * The settings of a mesh conversion. NULL options mean
+ * `oxvdb_mesh_to_volume_options_default`'s: OpenVDB's `meshToLevelSet` with a half width
+ * of 3 voxels.
+ */
+typedef struct {
+  /**
+   * Band width outside the surface, in voxels: positive and finite (default 3).
+   */
+  float exterior_width;
+  /**
+   * Band width inside, in voxels: positive (default 3); INFINITY fills the whole
+   * inside with distances.
+   */
+  float interior_width;
+  /**
+   * An unsigned distance field (OpenVDB's `meshToUnsignedDistanceField`): band
+   * `exterior_width` on both sides, no sign, grid class "unknown"; the mesh need not
+   * be closed (default false).
+   */
+  bool unsigned_distance;
+  /**
+   * An `oxvdb_mesh_sign` (default OXVDB_MESH_SIGN_SWEEP).
+   */
+  uint32_t sign;
+  /**
+   * Removes the voxels of surfaces lying inside the solid (default true).
+   */
+  bool remove_intersecting_voxels;
+  /**
+   * Renormalizes the values next to the surface (default true).
+   */
+  bool renormalize;
+  /**
+   * Deactivates values beyond the widths when a width is under 4 voxels (default true).
+   */
+  bool trim_band;
+} oxvdb_mesh_to_volume_options;
 
 /**
  * Options of the level-set ray calls. A NULL pointer stands for all zeros: world
@@ -8885,6 +8946,113 @@ oxvdb_status oxvdb_grid_f64_level_set_resize(oxvdb_grid_f64 *grid,
                                              const oxvdb_tracker_options *options,
                                              uint32_t half_width,
                                              bool *changed_out);
+
+/**
+ * Writes the defaults to `*options_out`.
+ *
+ * Ownership: writes the caller's struct. Threads: any thread.
+ */
+oxvdb_status oxvdb_mesh_to_volume_options_default(oxvdb_mesh_to_volume_options *options_out);
+
+/**
+ * Converts a mesh into a `f32` narrow-band level set (or, with
+ * `unsigned_distance`, an unsigned distance field) on a linear transform of
+ * `voxel_size` (OpenVDB's `meshToLevelSet` / `meshToSignedDistanceField` /
+ * `meshToUnsignedDistanceField`): `points` in world space, triangles `tris` and
+ * quads `quads` (a quad (a, b, c, d) is the triangles (a, b, c), (a, d, c)) as
+ * indices into `points`; any polygon orientation. Active signed distances
+ * (world units, negative inside) within the band widths, inactive values and
+ * tiles the background `exterior_width * voxel_size` outside and minus the
+ * interior width inside, class "level set". Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT for a mesh without faces, an index out of
+ * range, a NaN or infinite coordinate, a voxel size that is not positive and
+ * finite, or a bad width; OXVDB_STATUS_INVALID_ENUM for an unknown sign mode.
+ * NULL `options`: the defaults; an array may be NULL when its count is 0.
+ *
+ * Ownership: borrows the arrays for the call; `*grid_out` is a new handle owned
+ * by the caller (free it with `_free`). Threads: may run on any thread; runs on
+ * the library's thread pool; the result does not depend on the thread count.
+ */
+oxvdb_status oxvdb_mesh_to_level_set_f32(const float (*points)[3],
+                                         size_t n_points,
+                                         const uint32_t (*tris)[3],
+                                         size_t n_tris,
+                                         const uint32_t (*quads)[4],
+                                         size_t n_quads,
+                                         double voxel_size,
+                                         const oxvdb_mesh_to_volume_options *options,
+                                         oxvdb_grid_f32 **grid_out);
+
+/**
+ * As `oxvdb_mesh_to_level_set_f32`, and also the closest-primitive grid
+ * (OpenVDB's `polygonIndexGrid`): at each voxel of the band before trimming,
+ * the index of the nearest primitive, triangles first (0 to n_tris - 1), then
+ * quads; background -1, the same transform. On a tie the smaller index.
+ *
+ * Ownership: borrows the arrays for the call; `*grid_out` and `*index_out` are
+ * new handles owned by the caller, both written on success only. Threads: as
+ * `oxvdb_mesh_to_level_set_*`.
+ */
+oxvdb_status oxvdb_mesh_to_level_set_index_f32(const float (*points)[3],
+                                               size_t n_points,
+                                               const uint32_t (*tris)[3],
+                                               size_t n_tris,
+                                               const uint32_t (*quads)[4],
+                                               size_t n_quads,
+                                               double voxel_size,
+                                               const oxvdb_mesh_to_volume_options *options,
+                                               oxvdb_grid_f32 **grid_out,
+                                               oxvdb_grid_i32 **index_out);
+
+/**
+ * Converts a mesh into a `f64` narrow-band level set (or, with
+ * `unsigned_distance`, an unsigned distance field) on a linear transform of
+ * `voxel_size` (OpenVDB's `meshToLevelSet` / `meshToSignedDistanceField` /
+ * `meshToUnsignedDistanceField`): `points` in world space, triangles `tris` and
+ * quads `quads` (a quad (a, b, c, d) is the triangles (a, b, c), (a, d, c)) as
+ * indices into `points`; any polygon orientation. Active signed distances
+ * (world units, negative inside) within the band widths, inactive values and
+ * tiles the background `exterior_width * voxel_size` outside and minus the
+ * interior width inside, class "level set". Fails with
+ * OXVDB_STATUS_INVALID_ARGUMENT for a mesh without faces, an index out of
+ * range, a NaN or infinite coordinate, a voxel size that is not positive and
+ * finite, or a bad width; OXVDB_STATUS_INVALID_ENUM for an unknown sign mode.
+ * NULL `options`: the defaults; an array may be NULL when its count is 0.
+ *
+ * Ownership: borrows the arrays for the call; `*grid_out` is a new handle owned
+ * by the caller (free it with `_free`). Threads: may run on any thread; runs on
+ * the library's thread pool; the result does not depend on the thread count.
+ */
+oxvdb_status oxvdb_mesh_to_level_set_f64(const float (*points)[3],
+                                         size_t n_points,
+                                         const uint32_t (*tris)[3],
+                                         size_t n_tris,
+                                         const uint32_t (*quads)[4],
+                                         size_t n_quads,
+                                         double voxel_size,
+                                         const oxvdb_mesh_to_volume_options *options,
+                                         oxvdb_grid_f64 **grid_out);
+
+/**
+ * As `oxvdb_mesh_to_level_set_f64`, and also the closest-primitive grid
+ * (OpenVDB's `polygonIndexGrid`): at each voxel of the band before trimming,
+ * the index of the nearest primitive, triangles first (0 to n_tris - 1), then
+ * quads; background -1, the same transform. On a tie the smaller index.
+ *
+ * Ownership: borrows the arrays for the call; `*grid_out` and `*index_out` are
+ * new handles owned by the caller, both written on success only. Threads: as
+ * `oxvdb_mesh_to_level_set_*`.
+ */
+oxvdb_status oxvdb_mesh_to_level_set_index_f64(const float (*points)[3],
+                                               size_t n_points,
+                                               const uint32_t (*tris)[3],
+                                               size_t n_tris,
+                                               const uint32_t (*quads)[4],
+                                               size_t n_quads,
+                                               double voxel_size,
+                                               const oxvdb_mesh_to_volume_options *options,
+                                               oxvdb_grid_f64 **grid_out,
+                                               oxvdb_grid_i32 **index_out);
 
 /**
  * The int64 value of metadata `key`: OXVDB_STATUS_NOT_FOUND

@@ -35,6 +35,7 @@ mod level_set_advection;
 mod level_set_filter;
 mod level_set_measure;
 mod level_set_tracker;
+mod mesh_to_volume;
 mod metadata;
 mod morphology;
 mod operators;

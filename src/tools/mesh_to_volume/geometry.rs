@@ -21,10 +21,11 @@ pub(super) struct IndexMesh {
 
 impl IndexMesh {
     pub(super) fn new(mesh: &PolygonMesh, transform: &Transform) -> Self {
+        let to_index = world_to_index(transform);
         let points = mesh
             .points
             .iter()
-            .map(|p| transform.world_to_index(p.as_dvec3()).as_vec3().as_dvec3())
+            .map(|p| to_index(p.as_dvec3()).as_vec3().as_dvec3())
             .collect();
         let prims = mesh
             .triangles
@@ -78,6 +79,28 @@ impl IndexMesh {
             }
         }
         dist
+    }
+}
+
+/// World to index space as OpenVDB's maps compute it: for a scale and translation
+/// (`ScaleTranslateMap`, what a linear transform of a voxel size is) `(p - t) * (1 / s)`
+/// per axis, which rounds differently from the inverse matrix; else the inverse matrix.
+fn world_to_index(transform: &Transform) -> impl Fn(DVec3) -> DVec3 + '_ {
+    let m = transform.affine().matrix3;
+    let diagonal = m.x_axis.y == 0.0
+        && m.x_axis.z == 0.0
+        && m.y_axis.x == 0.0
+        && m.y_axis.z == 0.0
+        && m.z_axis.x == 0.0
+        && m.z_axis.y == 0.0;
+    let inv = DVec3::new(1.0 / m.x_axis.x, 1.0 / m.y_axis.y, 1.0 / m.z_axis.z);
+    let t = transform.affine().translation;
+    move |p| {
+        if diagonal {
+            (p - t) * inv
+        } else {
+            transform.world_to_index(p)
+        }
     }
 }
 
