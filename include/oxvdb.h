@@ -893,6 +893,12 @@ enum oxvdb_mesh_sign
    * self-intersecting, nested); a hole lets the outside leak in.
    */
   OXVDB_MESH_SIGN_SWEEP = 0,
+  /**
+   * The generalized winding number: survives holes, open patches, nested and
+   * overlapping shells and mixed orientations (a hierarchical query per voxel next
+   * to the surface).
+   */
+  OXVDB_MESH_SIGN_WINDING = 1,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L

@@ -21,6 +21,10 @@ pub enum oxvdb_mesh_sign {
     /// OpenVDB's exterior sweeps: right for closed meshes (manifold or not,
     /// self-intersecting, nested); a hole lets the outside leak in.
     OXVDB_MESH_SIGN_SWEEP = 0,
+    /// The generalized winding number: survives holes, open patches, nested and
+    /// overlapping shells and mixed orientations (a hierarchical query per voxel next
+    /// to the surface).
+    OXVDB_MESH_SIGN_WINDING = 1,
 }
 
 /// The settings of a mesh conversion. NULL options mean
@@ -92,9 +96,12 @@ fn options_of(
     use oxvdb_mesh_sign::*;
     let sign = enum_arg(
         o.sign,
-        &[(OXVDB_MESH_SIGN_SWEEP as u32, SignMode::Sweep)],
+        &[
+            (OXVDB_MESH_SIGN_SWEEP as u32, SignMode::Sweep),
+            (OXVDB_MESH_SIGN_WINDING as u32, SignMode::Winding),
+        ],
         "sign",
-        "an oxvdb_mesh_sign (OXVDB_MESH_SIGN_SWEEP)",
+        "an oxvdb_mesh_sign (OXVDB_MESH_SIGN_SWEEP or _WINDING)",
     )?;
     Ok(MeshToVolumeOptions {
         exterior_width: o.exterior_width,

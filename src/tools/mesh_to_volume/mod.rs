@@ -43,6 +43,7 @@ use super::flood_fill::signed_flood_fill_with_values;
 use super::level_set::LevelSetValue;
 use super::mesh::{MeshError, PolygonMesh};
 use super::prune::prune_level_set_with_values;
+use super::winding_number::WindingNumber;
 use band::Widths;
 use blocks::{Blocks, NO_PRIM, far};
 use geometry::IndexMesh;
@@ -56,6 +57,11 @@ pub enum SignMode {
     /// self-intersecting, nested); a hole lets the outside leak in.
     #[default]
     Sweep,
+    /// The generalized winding number (`|w| >= 0.5` inside, [`WindingNumber`]) at each
+    /// voxel next to the surface: survives holes, open patches, nested and overlapping
+    /// shells and mixed orientations; see [`super::winding_number`]'s "Which sign mode
+    /// for which mesh". Costs a hierarchical query per voxel of the shell.
+    Winding,
 }
 
 /// The settings of [`mesh_to_volume`]; the defaults are OpenVDB's `meshToLevelSet`
@@ -159,9 +165,6 @@ impl From<MeshError> for MeshToVolumeError {
 }
 
 /// How a signed conversion decides inside from outside.
-// `Predicate` is reached through `mesh_to_volume_signed_by`, which the winding-number
-// sign mode calls; until it lands only the tests do.
-#[cfg_attr(not(test), allow(dead_code))]
 #[derive(Clone, Copy)]
 pub(crate) enum Sign<'a> {
     /// OpenVDB's exterior sweeps and flood, then its sign of the crossed voxels.
@@ -197,23 +200,15 @@ pub fn mesh_to_volume<T: LevelSetValue>(
     transform: &Transform,
     options: &MeshToVolumeOptions,
 ) -> Result<MeshVolume<T>, MeshToVolumeError> {
-    let sign = match options.sign {
-        SignMode::Sweep => Sign::Sweep,
-    };
-    convert(mesh, transform, options, sign)
-}
-
-/// [`mesh_to_volume`] with a signed field's inside told by `inside(world point)` at
-/// each voxel next to the surface instead of [`MeshToVolumeOptions::sign`]; the rest
-/// (removal of inner surfaces, band growth, renormalization, trimming) as the sweep.
-#[cfg_attr(not(test), allow(dead_code))]
-pub(crate) fn mesh_to_volume_signed_by<T: LevelSetValue>(
-    mesh: &PolygonMesh,
-    transform: &Transform,
-    options: &MeshToVolumeOptions,
-    inside: &(dyn Fn(DVec3) -> bool + Sync),
-) -> Result<MeshVolume<T>, MeshToVolumeError> {
-    convert(mesh, transform, options, Sign::Predicate(inside))
+    match options.sign {
+        // (An unsigned field has no sign to find.)
+        SignMode::Winding if !options.unsigned_distance => {
+            let winding = WindingNumber::new(mesh)?;
+            let inside = |p: DVec3| winding.is_inside(p);
+            convert(mesh, transform, options, Sign::Predicate(&inside))
+        }
+        _ => convert(mesh, transform, options, Sign::Sweep),
+    }
 }
 
 fn convert<T: LevelSetValue>(

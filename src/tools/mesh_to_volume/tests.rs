@@ -135,12 +135,11 @@ fn a_full_interior_reaches_the_centre() {
 }
 
 #[test]
-fn a_predicate_signs_a_mesh_with_a_hole() {
+fn the_winding_number_signs_a_mesh_with_a_hole() {
     let mut mesh = sphere(1.0, 24, 48);
     mesh.quads.remove(100);
     let dx = 0.05;
     let xform = Transform::from_voxel_size(dx).unwrap();
-    let options = MeshToVolumeOptions::default();
     let wrong = |ls: &Grid<f32>| {
         ls.tree
             .iter_value_on()
@@ -150,14 +149,38 @@ fn a_predicate_signs_a_mesh_with_a_hole() {
             })
             .count()
     };
-    let swept = mesh_to_volume::<f32>(&mesh, &xform, &options).unwrap().grid;
+    let sweep = MeshToVolumeOptions::default();
+    let swept = mesh_to_volume::<f32>(&mesh, &xform, &sweep).unwrap().grid;
     assert!(wrong(&swept) > 1000, "the sweep leaks through the hole");
-    let inside = |p: DVec3| p.length() < 1.0;
-    let signed = mesh_to_volume_signed_by::<f32>(&mesh, &xform, &options, &inside)
-        .unwrap()
-        .grid;
+    let winding = MeshToVolumeOptions {
+        sign: SignMode::Winding,
+        ..sweep
+    };
+    let signed = mesh_to_volume::<f32>(&mesh, &xform, &winding).unwrap().grid;
     assert_eq!(wrong(&signed), 0);
     assert!(signed.tree.get_value(Coord::ZERO) < 0.0);
+}
+
+#[test]
+fn on_a_closed_mesh_the_winding_number_agrees_with_the_sweep_either_way_round() {
+    let mesh = sphere(1.0, 16, 32);
+    let winding = MeshToVolumeOptions {
+        sign: SignMode::Winding,
+        ..Default::default()
+    };
+    let swept = convert(&mesh, 0.1, &MeshToVolumeOptions::default()).grid;
+    // Each face turned round on the same diagonal: (a, d, c, b), (a, c, b).
+    let mut flipped = mesh.clone();
+    for q in &mut flipped.quads {
+        q.swap(1, 3);
+    }
+    for t in &mut flipped.triangles {
+        t.swap(1, 2);
+    }
+    for m in [&mesh, &flipped] {
+        let signed = convert(m, 0.1, &winding).grid;
+        assert!(signed.tree == swept.tree, "the two signs differ");
+    }
 }
 
 #[test]
