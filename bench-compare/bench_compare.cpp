@@ -96,6 +96,8 @@ void oxbn_level_set_normalize(const BnPool*, Bn*);
 void oxbn_level_set_track(const BnPool*, Bn*);
 double oxbn_ls_measure(const BnPool*, const Bn*);
 Bn* oxbn_fog_to_sdf(const BnPool*, const Bn*);
+Bn* oxbn_mesh_to_level_set(const BnPool*, const float (*points)[3], size_t n_points,
+                           const uint32_t (*quads)[4], size_t n_quads, double voxel_size);
 // LevelSetFilter: op 0 mean, 1 gaussian, 2 median (of `width`), 3 offset by `offset`.
 void oxbn_level_set_filter(const BnPool*, Bn*, int op, int width, float offset);
 // conversion rows (issue 17, item 6)
@@ -2332,6 +2334,146 @@ int main(int argc, char** argv) {
         }
         oxbn_free(xf);
 #endif
+    }
+
+    // ---------------------------------------------------------- mesh_to_ls --
+    // Issue 15's mesh to level set: tools::meshToLevelSet<FloatGrid>(linear transform,
+    // points, quads, half width 3) of a torus (R 1, r 0.35, 320 x 160 quads: 102400
+    // triangles) at voxel size 0.016 and of a cube-sphere (radius 1, 6 x 178^2 = 190104
+    // quads) at 0.008, about one quad per voxel. native: at 1 and 2 threads (OpenVDB's
+    // TBB limited around it, the engine in a rayon pool of as many), the library's copy
+    // and the copy compiled here; per_call: oxvdb_mesh_to_level_set_f32 against TBB's
+    // default. Checked after every run: active voxel count exactly, the sum of the
+    // active values within 1e-6 of it. ns/op: per quad.
+    if (wanted({"mesh_to_ls_torus", "mesh_to_ls_sphere"})) {
+        using openvdb::Vec3s;
+        using openvdb::Vec4I;
+        struct MeshRow {
+            const char* name;
+            std::vector<Vec3s> pts;
+            std::vector<Vec4I> quads;
+            double dx;
+        };
+        std::vector<MeshRow> meshes;
+        {
+            MeshRow t{"mesh_to_ls_torus", {}, {}, 0.016};
+            const int n = 320, k = 160;
+            const double pi = 3.14159265358979323846;
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < k; ++j) {
+                    const double u = 2 * pi * i / n, v = 2 * pi * j / k;
+                    t.pts.push_back(Vec3s(float((1 + 0.35 * std::cos(v)) * std::cos(u)),
+                                          float((1 + 0.35 * std::cos(v)) * std::sin(u)),
+                                          float(0.35 * std::sin(v))));
+                }
+            auto at = [&](int i, int j) { return uint32_t((i % n) * k + j % k); };
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < k; ++j)
+                    t.quads.push_back(Vec4I(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)));
+            meshes.push_back(std::move(t));
+        }
+        {
+            MeshRow s{"mesh_to_ls_sphere", {}, {}, 0.008};
+            const int m = 178;
+            // Each cube face's (m+1)^2 grid projected onto the unit sphere (shared edges
+            // duplicated: the surface is closed, the quads meet exactly).
+            for (int f = 0; f < 6; ++f) {
+                const uint32_t base = uint32_t(s.pts.size());
+                for (int a = 0; a <= m; ++a)
+                    for (int b = 0; b <= m; ++b) {
+                        const double u = 2.0 * a / m - 1, v = 2.0 * b / m - 1;
+                        double p[3];
+                        const int ax = f / 2;
+                        const double sign = f % 2 ? 1.0 : -1.0;
+                        p[ax] = sign;
+                        p[(ax + 1) % 3] = u;
+                        p[(ax + 2) % 3] = v;
+                        const double len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+                        s.pts.push_back(Vec3s(float(p[0] / len), float(p[1] / len), float(p[2] / len)));
+                    }
+                auto at = [&](int a, int b) { return base + uint32_t(a * (m + 1) + b); };
+                for (int a = 0; a < m; ++a)
+                    for (int b = 0; b < m; ++b)
+                        s.quads.push_back(Vec4I(at(a, b), at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)));
+            }
+            meshes.push_back(std::move(s));
+        }
+        auto push = [&](Row r, int threads) {
+            r.threads = threads;
+            if (r.check != "skipped") rows.push_back(r);
+        };
+        auto sum_active = [](const FloatGrid& g) {
+            double s = 0;
+            for (auto it = g.cbeginValueOn(); it; ++it) s += (double)*it;
+            return s;
+        };
+        for (const MeshRow& mr : meshes) {
+            if (std::string(mr.name).find(g_only) == std::string::npos) continue;
+            std::fprintf(stderr, "%s: %zu quads, voxel size %g ...\n", mr.name, mr.quads.size(), mr.dx);
+            const double nops = (double)mr.quads.size();
+            auto xf = openvdb::math::Transform::createLinearTransform(mr.dx);
+            FloatGrid::Ptr g;
+            auto ov_reset = [&]() { g.reset(); };
+            auto ov_verify = [&]() { return std::make_pair((double)g->activeVoxelCount(), sum_active(*g)); };
+            Side ov{{}, [&]() {
+                        g = openvdb::tools::meshToLevelSet<FloatGrid>(*xf, mr.pts, mr.quads, 3.f);
+                        return 0.0;
+                    }, ov_reset, ov_verify};
+            Side ovl{{}, [&]() {
+                         ovl_mesh_to_level_set(&g, &mr.pts, &mr.quads, mr.dx);
+                         return 0.0;
+                     }, ov_reset, ov_verify};
+            const double tol = 1e-6 * std::fabs(sum_active(*openvdb::tools::meshToLevelSet<FloatGrid>(
+                                          *xf, mr.pts, mr.quads, 3.f)));
+            const auto* cp = reinterpret_cast<const float(*)[3]>(mr.pts.data());
+            const auto* cq = reinterpret_cast<const uint32_t(*)[4]>(mr.quads.data());
+#ifdef OXBN_NATIVE
+            Bn* x = nullptr;
+            for (int n : {1, 2}) {
+                tbb::global_control gc(tbb::global_control::max_allowed_parallelism, n);
+                g_settle = true;
+                g_threads_label = n;
+                const BnPool* p = pools[n];
+                Side nx{{}, [&, p]() {
+                            x = oxbn_mesh_to_level_set(p, cp, mr.pts.size(), cq, mr.quads.size(), mr.dx);
+                            return 0.0;
+                        },
+                        [&]() {
+                            oxbn_free(x);
+                            x = nullptr;
+                        },
+                        [&]() {
+                            return std::make_pair((double)oxbn_active_voxel_count(x), oxbn_sum_active(x));
+                        }};
+                push(compare(mr.name, "native", nops, ov, nx, tol, 0, &ovl), n);
+                g_settle = false;
+                g_threads_label = 0;
+            }
+            const int lib_threads = (int)oxbn_threads();
+#else
+            const int lib_threads = (int)std::thread::hardware_concurrency();
+#endif
+            oxvdb_grid_f32* c = nullptr;
+            Side cx{{}, [&]() {
+                        CK(oxvdb_mesh_to_level_set_f32(cp, mr.pts.size(), nullptr, 0, cq,
+                                                       mr.quads.size(), mr.dx, nullptr, &c));
+                        return 0.0;
+                    },
+                    [&]() {
+                        oxvdb_grid_f32_free(c);
+                        c = nullptr;
+                    },
+                    [&]() {
+                        oxvdb_stats st;
+                        CK(oxvdb_grid_f32_statistics(c, &st));
+                        return std::make_pair((double)st.count, st.mean * (double)st.count);
+                    }};
+            g_settle = true;
+            g_threads_label = lib_threads;
+            push(compare(mr.name, "per_call", nops, ov, cx, tol, 0, &ovl), lib_threads);
+            g_settle = false;
+            g_threads_label = 0;
+        }
     }
 
     // ------------------------------------------------------------------ rays --

@@ -19,6 +19,7 @@
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tools/LevelSetUtil.h>
+#include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/Morphology.h>
 #include <openvdb/tools/SignedFloodFill.h>
 
@@ -75,5 +76,10 @@ void ovl_sdf_to_fog(FloatGrid* grid) { tools::sdfToFogVolume(*grid); }
 void ovl_resample_box(const FloatGrid* in, FloatGrid* out) {
     util::NullInterrupter interrupt;
     tools::doResampleToMatch<tools::BoxSampler>(*in, *out, interrupt);
+}
+void ovl_mesh_to_level_set(FloatGrid::Ptr* out, const std::vector<Vec3s>* points,
+                           const std::vector<Vec4I>* quads, double voxel_size) {
+    *out = tools::meshToLevelSet<FloatGrid>(*math::Transform::createLinearTransform(voxel_size),
+                                            *points, *quads, 3.f);
 }
 }

@@ -54,4 +54,7 @@ void ovl_sdf_to_fog(openvdb::FloatGrid* grid);
 /// tools::doResampleToMatch<BoxSampler>(in, out): `out` (empty, with the target
 /// transform) receives `in` resampled (its GridTransformer, threaded).
 void ovl_resample_box(const openvdb::FloatGrid* in, openvdb::FloatGrid* out);
+/// tools::meshToLevelSet<FloatGrid>(linear transform of voxel_size, points, quads, 3).
+void ovl_mesh_to_level_set(openvdb::FloatGrid::Ptr* out, const std::vector<openvdb::Vec3s>* points,
+                           const std::vector<openvdb::Vec4I>* quads, double voxel_size);
 }

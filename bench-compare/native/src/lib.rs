@@ -882,3 +882,40 @@ pub unsafe extern "C" fn oxbn_resample_box(
         }
     }
 }
+/// `tools::mesh_to_volume::<f32>` with the defaults (OpenVDB's `meshToLevelSet`, half
+/// width 3) of the mesh of `n_points` points (x, y, z) and `n_quads` quads, voxel size
+/// `voxel_size`; free with oxbn_free; null if refused.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_mesh_to_level_set(
+    p: *const BnPool,
+    points: *const [f32; 3],
+    n_points: usize,
+    quads: *const [u32; 4],
+    n_quads: usize,
+    voxel_size: f64,
+) -> *mut Bn {
+    // SAFETY: the harness passes arrays of these lengths.
+    let (points, quads) = unsafe {
+        (
+            slice::from_raw_parts(points, n_points),
+            slice::from_raw_parts(quads, n_quads),
+        )
+    };
+    let mesh = oxvdb::tools::PolygonMesh {
+        points: points.iter().map(|&p| Vec3::from_array(p)).collect(),
+        triangles: Vec::new(),
+        quads: quads.to_vec(),
+    };
+    let Ok(transform) = oxvdb::math::Transform::from_voxel_size(voxel_size) else {
+        return std::ptr::null_mut();
+    };
+    match pool(p)
+        .install(|| oxvdb::tools::mesh_to_volume::<f32>(&mesh, &transform, &Default::default()))
+    {
+        Ok(v) => Box::into_raw(Box::new(Bn(v.grid))),
+        Err(e) => {
+            eprintln!("oxbn_mesh_to_level_set: {e}");
+            std::ptr::null_mut()
+        }
+    }
+}
