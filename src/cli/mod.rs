@@ -11,6 +11,7 @@ mod files;
 mod filter;
 mod flood_fill;
 mod fog_to_sdf;
+mod from_mesh;
 mod measure;
 mod morphology;
 mod offset;
@@ -127,6 +128,11 @@ pub enum Command {
     /// first) at --isovalue (OpenVDB's tools::volumeToMesh, faces turned outward) and
     /// write it to OUT, an .obj or .ply file.
     ToMesh(to_mesh::ToMeshArgs),
+    /// Turn a mesh (IN: .obj, .ply or .stl) into a narrow-band level set, or with
+    /// --unsigned an unsigned distance field, of --voxel-size (OpenVDB's
+    /// tools::meshToLevelSet); --sign winding survives holes and nested or overlapping
+    /// shells. Writes one float grid (default name "surface") to OUT.
+    FromMesh(from_mesh::FromMeshArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -166,6 +172,7 @@ where
         Command::Resample(a) => resample::run(&a),
         Command::FogToSdf(a) => fog_to_sdf::run(&a),
         Command::ToMesh(a) => to_mesh::run(&a),
+        Command::FromMesh(a) => from_mesh::run(&a),
     }
 }
 
