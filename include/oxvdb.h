@@ -1775,6 +1775,70 @@ typedef struct {
 } oxvdb_level_set_measures;
 
 /**
+ * How particles become a level set. NULL options mean
+ * `oxvdb_particles_options_default`'s, which are OpenVDB's.
+ */
+typedef struct {
+  /**
+   * Half width of the narrow band in voxels, above 1 (default 3); the background is
+   * `half_width * voxel_size`.
+   */
+  double half_width;
+  /**
+   * The radius of every particle when `radii` is NULL, world units, finite and not
+   * negative (default 1).
+   */
+  double radius;
+  /**
+   * Multiplies every radius: finite, above 0 (default 1).
+   */
+  double radius_scale;
+  /**
+   * Particles under this radius in voxels are left out and trails end at it: finite,
+   * not negative, above 0 with trails (default 1.5, OpenVDB's).
+   */
+  double min_radius;
+  /**
+   * Particles over this radius in voxels are left out: at least `min_radius`, may be
+   * infinite (default 100, OpenVDB's).
+   */
+  double max_radius;
+  /**
+   * Rasterize each particle as a trail of spheres against its velocity (OpenVDB's
+   * `rasterizeTrails`) instead of one sphere; needs `velocities` (default false).
+   */
+  bool trails;
+  /**
+   * OpenVDB's trail `delta`: consecutive spheres lie `0.5 * delta * R` apart (`R` the
+   * radius in voxels of the one before); finite, above 0 (default 1).
+   */
+  double trail_delta;
+  /**
+   * Multiplies every velocity; a trail is as long as the scaled speed. Finite, not
+   * negative (default 1).
+   */
+  double velocity_scale;
+} oxvdb_particles_options;
+
+/**
+ * How many particles were rasterized and how many left out by their size.
+ */
+typedef struct {
+  /**
+   * Particles rasterized.
+   */
+  uint64_t rasterized;
+  /**
+   * Particles left out: radius under `min_radius` voxels (OpenVDB's `getMinCount`).
+   */
+  uint64_t too_small;
+  /**
+   * Particles left out: radius over `max_radius` voxels (OpenVDB's `getMaxCount`).
+   */
+  uint64_t too_large;
+} oxvdb_particles_report;
+
+/**
  * Options of the level-set ray calls. A NULL pointer stands for all zeros: world
  * space, the nearest crossing, isovalue 0, no refinement iterations.
  */
@@ -10273,6 +10337,84 @@ oxvdb_status oxvdb_grid_vec3f_curl(const oxvdb_grid_vec3f *grid, oxvdb_grid_vec3
  */
 oxvdb_status oxvdb_grid_vec3f_magnitude(const oxvdb_grid_vec3f *grid,
                                         oxvdb_grid_f32 **magnitude_out);
+
+/**
+ * Writes the defaults (OpenVDB's: half width 3, radius 1, radius scale 1, min radius
+ * 1.5, max radius 100, no trails, trail delta 1, velocity scale 1) to `*options_out`.
+ *
+ * Ownership: writes the caller's struct. Threads: any thread.
+ */
+oxvdb_status oxvdb_particles_options_default(oxvdb_particles_options *options_out);
+
+/**
+ * Rasterizes `n` particles into a new `f32` narrow-band level set of
+ * `voxel_size` (OpenVDB's `particlesToSdf`, or `particleTrailsToSdf` with
+ * `options->trails`): the CSG union of a sphere per particle at
+ * `positions[i]` with radius `radii[i]` (world units; NULL: every particle
+ * has `options->radius`), times `options->radius_scale`. With trails, each
+ * particle is a trail of shrinking spheres against `velocities[i]` (world
+ * units; ignored without trails). Particles whose radius in voxels is under
+ * `min_radius` or over `max_radius` are left out and counted. Active signed
+ * distances within `half_width` voxels of the surface, inactive
+ * -background inside the spheres and +background (`half_width *
+ * voxel_size`) elsewhere, pruned; linear transform of `voxel_size`; class
+ * "level set". `n == 0` gives an empty grid.
+ *
+ * Fails with OXVDB_STATUS_NULL_POINTER if `positions` is NULL with `n > 0`,
+ * or `velocities` with trails; OXVDB_STATUS_INVALID_ARGUMENT for a voxel
+ * size that is not positive and finite, options out of range, a NaN or
+ * infinite position or velocity, a negative, NaN or infinite radius, or a
+ * sphere reaching beyond 2^30 voxels.
+ *
+ * Ownership: borrows `positions[0..n]`, `radii[0..n]` and
+ * `velocities[0..n]` (each unless NULL) and `*options` for the call;
+ * `*grid_out` is a new handle owned by the caller (free it with `_free`);
+ * writes `*report_out` unless NULL. Threads: runs on the library's thread
+ * pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_particles_to_level_set_f32(const float (*positions)[3],
+                                              const float *radii,
+                                              const float (*velocities)[3],
+                                              size_t n,
+                                              double voxel_size,
+                                              const oxvdb_particles_options *options,
+                                              oxvdb_grid_f32 **grid_out,
+                                              oxvdb_particles_report *report_out);
+
+/**
+ * Rasterizes `n` particles into a new `f64` narrow-band level set of
+ * `voxel_size` (OpenVDB's `particlesToSdf`, or `particleTrailsToSdf` with
+ * `options->trails`): the CSG union of a sphere per particle at
+ * `positions[i]` with radius `radii[i]` (world units; NULL: every particle
+ * has `options->radius`), times `options->radius_scale`. With trails, each
+ * particle is a trail of shrinking spheres against `velocities[i]` (world
+ * units; ignored without trails). Particles whose radius in voxels is under
+ * `min_radius` or over `max_radius` are left out and counted. Active signed
+ * distances within `half_width` voxels of the surface, inactive
+ * -background inside the spheres and +background (`half_width *
+ * voxel_size`) elsewhere, pruned; linear transform of `voxel_size`; class
+ * "level set". `n == 0` gives an empty grid.
+ *
+ * Fails with OXVDB_STATUS_NULL_POINTER if `positions` is NULL with `n > 0`,
+ * or `velocities` with trails; OXVDB_STATUS_INVALID_ARGUMENT for a voxel
+ * size that is not positive and finite, options out of range, a NaN or
+ * infinite position or velocity, a negative, NaN or infinite radius, or a
+ * sphere reaching beyond 2^30 voxels.
+ *
+ * Ownership: borrows `positions[0..n]`, `radii[0..n]` and
+ * `velocities[0..n]` (each unless NULL) and `*options` for the call;
+ * `*grid_out` is a new handle owned by the caller (free it with `_free`);
+ * writes `*report_out` unless NULL. Threads: runs on the library's thread
+ * pool; the result is the same at any thread count.
+ */
+oxvdb_status oxvdb_particles_to_level_set_f64(const float (*positions)[3],
+                                              const float *radii,
+                                              const float (*velocities)[3],
+                                              size_t n,
+                                              double voxel_size,
+                                              const oxvdb_particles_options *options,
+                                              oxvdb_grid_f64 **grid_out,
+                                              oxvdb_particles_report *report_out);
 
 /**
  * Intersects `n` rays with the isosurface of level set `grid`: ray `i` is

@@ -38,6 +38,7 @@ mod level_set_tracker;
 mod metadata;
 mod morphology;
 mod operators;
+mod particles_to_level_set;
 mod ray;
 mod sampler;
 mod topology;

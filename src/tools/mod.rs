@@ -18,6 +18,7 @@ mod level_set_tracker;
 mod level_set_util;
 mod mesh;
 mod morphology;
+mod particles_to_level_set;
 mod prune;
 mod resample;
 mod statistics;
@@ -67,6 +68,9 @@ pub use level_set_util::{FogValue, sdf_interior_mask, sdf_to_fog_volume};
 pub use mesh::{MeshError, PolygonMesh};
 pub use morphology::{
     MorphNode, NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values,
+};
+pub use particles_to_level_set::{
+    ParticleError, ParticleReport, Particles, ParticlesOptions, Trails, particles_to_level_set,
 };
 pub use prune::{
     PruneError, PruneNode, prune_inactive, prune_inactive_with_value, prune_level_set,
