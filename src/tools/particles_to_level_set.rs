@@ -542,37 +542,41 @@ impl<T: LevelSetValue> Block<T> {
                     continue;
                 }
                 let (sy, oy) = ((sx + ((y - o.y) >> 3)) * LEAVES_PER_AXIS, ox | (y & 7) << 3);
-                for z in lo.z..=hi.z {
-                    let d2 = x2y2 + sq(z as f64 - s.p.z);
-                    if d2 >= max2 {
-                        continue;
-                    }
-                    let slot = (sy + ((z - o.z) >> 3)) as usize;
-                    let offset = (oy | (z & 7)) as usize;
-                    let leaf = self.slots[slot];
-                    let old = if leaf == NO_LEAF {
-                        self.background
-                    } else {
-                        self.leaves[leaf as usize][offset]
-                    };
-                    if old == inside {
-                        continue;
-                    }
-                    let v = if d2 <= min2 {
-                        inside
-                    } else {
-                        T::from_f64(dx * (d2.sqrt() - s.r))
-                    };
-                    if v < old {
-                        let leaf = if leaf == NO_LEAF {
-                            self.slots[slot] = self.leaves.len() as u32;
-                            self.leaves.push([self.background; 512]);
-                            self.leaves.len() - 1
+                // One leaf's stretch of the row at a time.
+                let mut z0 = lo.z;
+                while z0 <= hi.z {
+                    let z1 = (z0 | 7).min(hi.z);
+                    let slot = (sy + ((z0 - o.z) >> 3)) as usize;
+                    let mut leaf = self.slots[slot];
+                    for z in z0..=z1 {
+                        let d2 = x2y2 + sq(z as f64 - s.p.z);
+                        if d2 >= max2 {
+                            continue;
+                        }
+                        let offset = (oy | (z & 7)) as usize;
+                        let old = if leaf == NO_LEAF {
+                            self.background
                         } else {
-                            leaf as usize
+                            self.leaves[leaf as usize][offset]
                         };
-                        self.leaves[leaf][offset] = v;
+                        if old == inside {
+                            continue;
+                        }
+                        let v = if d2 <= min2 {
+                            inside
+                        } else {
+                            T::from_f64(dx * (d2.sqrt() - s.r))
+                        };
+                        if v < old {
+                            if leaf == NO_LEAF {
+                                leaf = self.leaves.len() as u32;
+                                self.slots[slot] = leaf;
+                                self.leaves.push([self.background; 512]);
+                            }
+                            self.leaves[leaf as usize][offset] = v;
+                        }
                     }
+                    z0 = z1 + 1;
                 }
             }
         }
