@@ -155,6 +155,14 @@ _LS_FILTERS = (r"oxvdb_grid_f(32|64)_level_set_(mean|median|gaussian|laplacian|"
 OPTIONAL_IN[_LS_FILTERS] = {"options"}
 PREP[_LS_FILTERS] = "P_LEVEL_SET"
 
+# Particles to a level set (src/capi/particles_to_level_set.rs): rows of positions and
+# velocities, the options filled with their defaults (zeros are out of range), the radii,
+# velocities, options and report optional.
+INPUTS.update({"float[3]": "IN_ZERO", "oxvdb_particles_options": "IN_PARTICLES_OPTIONS"})
+OUTPUTS |= {"oxvdb_particles_options", "oxvdb_particles_report"}
+OPTIONAL_IN[r"oxvdb_particles_to_level_set_f(32|64)"] = {"radii", "velocities", "options"}
+OPTIONAL[r"oxvdb_particles_to_level_set_f(32|64)"] = {"report_out"}
+
 # Functions not swept, with the reason. Keep it short: each entry is a function whose
 # misuse nobody checks.
 SKIP = {}

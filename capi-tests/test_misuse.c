@@ -66,7 +66,7 @@ enum arg_kind { A_VALUE, A_HANDLE, A_HANDLE_OUT, A_STR, A_IN, A_IN_OPTIONAL, A_O
 /* What the valid call needs of its grids: nothing, the class "level set", or voxels that
  * fast sweeping can solve (P_SWEEP). */
 enum prep { P_NONE, P_LEVEL_SET, P_SWEEP };
-enum in_fill { IN_ZERO, IN_IDENTITY };
+enum in_fill { IN_ZERO, IN_IDENTITY, IN_PARTICLES_OPTIONS };
 enum misuse { M_NONE, M_NULL, M_FREED, M_WRONG, M_NOT_HANDLE, M_PARENT_FREED };
 static const char *const MISUSE_NAME[] = {"none", "NULL", "freed handle", "wrong handle type",
                                           "not a handle", "parent freed"};
@@ -363,6 +363,8 @@ static void run(const struct fn_case *c, int m, int arg, int v)
     case A_IN_OPTIONAL:
       memset(bufs[i], 0, sizeof bufs[i]);
       if (a->id == IN_IDENTITY) memcpy(bufs[i], &identity, sizeof identity);
+      if (a->id == IN_PARTICLES_OPTIONS)
+        oxvdb_particles_options_default((oxvdb_particles_options *)bufs[i]);
       p[i] = bufs[i];
       break;
     case A_OUT:
