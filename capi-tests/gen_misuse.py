@@ -166,6 +166,13 @@ OUTPUTS.add("oxvdb_mesh_to_volume_options")
 VALUES.update({("size_t", "n_points"): "2", ("size_t", "n_tris"): "1",
                ("size_t", "n_quads"): "1"})
 OPTIONAL_IN[r"oxvdb_mesh_to_level_set(_index)?_f(32|64)"] = {"options"}
+# Particles to a level set (src/capi/particles_to_level_set.rs): rows of positions and
+# velocities, the options filled with their defaults (zeros are out of range), the radii,
+# velocities, options and report optional.
+INPUTS.update({"float[3]": "IN_ZERO", "oxvdb_particles_options": "IN_PARTICLES_OPTIONS"})
+OUTPUTS |= {"oxvdb_particles_options", "oxvdb_particles_report"}
+OPTIONAL_IN[r"oxvdb_particles_to_level_set_f(32|64)"] = {"radii", "velocities", "options"}
+OPTIONAL[r"oxvdb_particles_to_level_set_f(32|64)"] = {"report_out"}
 
 # Functions not swept, with the reason. Keep it short: each entry is a function whose
 # misuse nobody checks.

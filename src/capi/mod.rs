@@ -39,6 +39,7 @@ mod mesh_to_volume;
 mod metadata;
 mod morphology;
 mod operators;
+mod particles_to_level_set;
 mod ray;
 mod sampler;
 mod topology;

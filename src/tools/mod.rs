@@ -19,6 +19,7 @@ mod level_set_util;
 mod mesh;
 mod mesh_to_volume;
 mod morphology;
+mod particles_to_level_set;
 mod prune;
 mod resample;
 mod statistics;
@@ -74,6 +75,9 @@ pub use mesh_to_volume::{
 };
 pub use morphology::{
     MorphNode, NearestNeighbors, TilePolicy, dilate_active_values, erode_active_values,
+};
+pub use particles_to_level_set::{
+    ParticleError, ParticleReport, Particles, ParticlesOptions, Trails, particles_to_level_set,
 };
 pub use prune::{
     PruneError, PruneNode, prune_inactive, prune_inactive_with_value, prune_level_set,
