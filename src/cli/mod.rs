@@ -12,6 +12,7 @@ mod filter;
 mod flood_fill;
 mod fog_to_sdf;
 mod from_mesh;
+mod from_particles;
 mod measure;
 mod morphology;
 mod offset;
@@ -133,6 +134,11 @@ pub enum Command {
     /// tools::meshToLevelSet); --sign winding survives holes and nested or overlapping
     /// shells. Writes one float grid (default name "surface") to OUT.
     FromMesh(from_mesh::FromMeshArgs),
+    /// Rasterize the points of IN (a .ply with x, y, z and an optional radius or pscale
+    /// property; --radius otherwise) as the union of their spheres, or with --trails of
+    /// their velocity trails, into a narrow-band level set of --voxel-size (OpenVDB's
+    /// tools::ParticlesToLevelSet) and write it to OUT.
+    FromParticles(from_particles::FromParticlesArgs),
 }
 
 /// Runs the tool on `args` (the first being the program name).
@@ -173,6 +179,7 @@ where
         Command::FogToSdf(a) => fog_to_sdf::run(&a),
         Command::ToMesh(a) => to_mesh::run(&a),
         Command::FromMesh(a) => from_mesh::run(&a),
+        Command::FromParticles(a) => from_particles::run(&a),
     }
 }
 
