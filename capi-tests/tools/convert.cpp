@@ -438,16 +438,11 @@ void resampleAll()
 TOOLS_TEST("convert/resample f32") { resampleAll<TF32>(); }
 TOOLS_TEST("convert/resample f64") { resampleAll<TF64>(); }
 
-// resampleToMatch of level sets: OpenVDB rebuilds them through a mesh, oxvdb resamples
-// and renormalizes. Compared near the surface (OpenVDB's |value| below one new voxel):
-// the largest difference, in voxels of the new size, must stay under the shape's
-// tolerance: measured 0.11-0.16 voxel on the sphere; up to 0.76 on the CSG union (its
-// crease, which the mesh rebuild rounds differently) and 0.54 on the noisy sphere (whose
-// perturbation the rebuild smooths). Upsampled, the band keeps OpenVDB's background
-// (half width in voxels times the new voxel size); downsampled twofold, oxvdb's band
-// comes out half a voxel wider (background 3.5 voxels where OpenVDB's is 3: the
-// tracker's resize counts the old width in whole voxels), a known difference.
-double rebuildTol(const std::string& shape) { return shape == "sphere" ? 0.2 : 0.8; }
+// resampleToMatch of level sets: both rebuild them through a mesh (levelSetRebuild:
+// volumeToMesh, then meshToVolume on the new voxels without renormalization). Compared
+// as whole grids: values, states, tiles and background, to `kRebuildTol` of the new
+// voxel size. The rebuild really moved the band: the sphere's active voxel count changes.
+constexpr double kRebuildTol = 0.0;
 template <class T>
 void rebuildAll()
 {
@@ -461,32 +456,11 @@ void rebuildAll()
             if (tname == "quarter") continue; // a band of 3/4 voxel: not a level set any more
             const std::string name = fmt("convert %s resample_to_match %s %s", what.c_str(), tname.c_str(), T::name);
             auto v = ovResample<openvdb::tools::BoxSampler>(*g, m, true);
+            check(v->activeVoxelCount() != g->activeVoxelCount(), name + ": OpenVDB rebuilt the band");
             const oxvdb_mat34 mm = m34(m);
             typename T::Grid* r = nullptr;
             if (!okStatus(Conv<T>::resample_to_match(o, &mm, OXVDB_SAMPLER_BOX, &r), name)) continue;
-            typename T::CV bg{};
-            okStatus(T::background(r, &bg), "background");
-            if (tname != "double")
-                check(std::fabs(double(bg) - double(v->background())) < 1e-6,
-                      name + fmt(": background %g, OpenVDB's %g", double(bg), double(v->background())));
-            const double vs = v->voxelSize()[0];
-            double worst = 0;
-            size_t n = 0, missing = 0;
-            for (auto it = v->cbeginValueOn(); it; ++it) {
-                if (!it.isVoxelValue() || std::fabs(double(*it)) >= vs) continue;
-                typename T::CV x{};
-                bool on = false;
-                okStatus(T::probe(r, oc(it.getCoord()), &x, &on), "probe");
-                ++n;
-                if (!on) {
-                    ++missing;
-                    continue;
-                }
-                worst = std::max(worst, std::fabs(double(x) - double(*it)) / vs);
-            }
-            std::printf("  %s: %zu voxels near the surface, largest difference %.4f voxel, %zu inactive\n",
-                        name.c_str(), n, worst, missing);
-            check(n > 0 && missing == 0 && worst < rebuildTol(what), name + fmt(": %.4f voxel", worst));
+            compareGrids<T>(name, r, *v, kRebuildTol * v->voxelSize()[0]);
             T::grid_free(r);
         }
         T::grid_free(o);

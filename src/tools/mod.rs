@@ -14,6 +14,7 @@ mod level_set_advection;
 mod level_set_check;
 mod level_set_filter;
 mod level_set_measure;
+mod level_set_rebuild;
 mod level_set_tracker;
 mod level_set_util;
 mod mesh;
@@ -65,6 +66,7 @@ pub use level_set_measure::{
     LevelSetMeasure, LevelSetMeasureError, LevelSetMeasures, level_set_area,
     level_set_euler_characteristic, level_set_genus, level_set_volume,
 };
+pub use level_set_rebuild::{RebuildError, level_set_rebuild};
 pub use level_set_tracker::{
     LevelSetTracker, TemporalScheme, TrackerError, TrackerOptions, TrimMode,
 };

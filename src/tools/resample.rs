@@ -29,12 +29,8 @@
 //! merged; the serial run is the reference.
 //!
 //! [`resample_to_match`] is `resampleToMatch`: the same for every grid but level sets,
-//! which OpenVDB rebuilds through a mesh (`levelSetRebuild`). oxvdb has no mesh
-//! conversion yet, so a level set is resampled as above with the chosen sampler, its band
-//! set to the input's width in voxels of the new size, and renormalized with
-//! [`super::LevelSetTracker`] (OpenVDB's defaults: HJWENO5, TVD-RK1, 3 iterations).
-//! Near the surface (within one voxel) this agrees with OpenVDB's rebuild to about a
-//! tenth of a voxel (measured in `capi-tests/tools/convert.cpp`).
+//! which are rebuilt through a mesh on the new voxels as OpenVDB does
+//! ([`super::level_set_rebuild`], `levelSetRebuild`).
 
 use std::collections::HashMap;
 
@@ -46,7 +42,7 @@ use crate::tree::{Grid, Leaf, Leaf3, Node, ReadAccessor, RootSlot, Tree, Upper, 
 
 use super::level_set::LevelSetValue;
 use super::sampler::Interpolate;
-use super::{LevelSetTracker, TrackerOptions, prune_level_set, signed_flood_fill};
+use super::{level_set_rebuild, prune_level_set, signed_flood_fill};
 
 /// The interpolation of [`resample_grid`] (OpenVDB's `PointSampler`, `BoxSampler`,
 /// `QuadraticSampler`).
@@ -87,7 +83,7 @@ impl std::fmt::Display for ResampleError {
                 f.write_str("the resampled grid would cover too many voxels")
             }
             ResampleError::NotALevelSet => f.write_str(
-                "a level set needs uniform voxels and a non-negative background to be resampled",
+                "a level set needs uniform voxels, a positive background and finite values near its surface to be resampled",
             ),
         }
     }
@@ -508,9 +504,8 @@ pub fn resample_grid<T: LevelSetValue + Interpolate>(
 
 /// `input` resampled into the index space of `transform` as OpenVDB's
 /// `tools::resampleToMatch` does: [`resample_grid`] for every grid but level sets; a
-/// level set is resampled likewise, given a band of its width in voxels at the new voxel
-/// size, and renormalized (OpenVDB rebuilds it through a mesh instead; see the module
-/// docs for the difference).
+/// level set is rebuilt through a mesh on the new voxels with its band's half width in
+/// voxels ([`level_set_rebuild`], OpenVDB's `levelSetRebuild`), whatever `kind`.
 pub fn resample_to_match<T: LevelSetValue + Interpolate>(
     input: &Grid<T>,
     transform: Transform,
@@ -526,18 +521,11 @@ pub fn resample_to_match<T: LevelSetValue + Interpolate>(
     if !(input.transform.has_uniform_voxels() && transform.has_uniform_voxels()) {
         return Err(ResampleError::NotALevelSet);
     }
-    let mut out = resample_grid(input, transform, kind)?;
-    // The band keeps its half width in voxels (OpenVDB's rebuild does too).
-    let half_width = input.tree.background().to_f64() / input.transform.voxel_size().x;
-    let mut tracker = LevelSetTracker::new(&mut out, TrackerOptions::default())
-        .map_err(|_| ResampleError::NotALevelSet)?;
-    tracker.normalize();
-    tracker.prune();
-    let n = (half_width + 1e-6).floor() as u32;
-    if n >= 1 {
-        tracker.resize(n).map_err(|_| ResampleError::NotALevelSet)?;
-    }
-    Ok(out)
+    // OpenVDB's HalfWidthOp: background * (1 / voxel size), in the value type.
+    let half_width =
+        T::from_f64(input.tree.background().to_f64() * (1.0 / input.transform.voxel_size().x));
+    let hw = half_width.to_f64() as f32;
+    level_set_rebuild(input, 0.0, hw, hw, &transform).map_err(|_| ResampleError::NotALevelSet)
 }
 
 #[cfg(test)]
