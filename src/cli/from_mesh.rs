@@ -63,16 +63,19 @@ pub struct FromMeshArgs {
     pub name: String,
 }
 
+/// Refuses a `--voxel-size` that is not positive and finite (shared by `from-particles`).
+pub(super) fn check_voxel_size(v: f64) -> CliResult {
+    if v > 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("--voxel-size {v}: must be positive and finite").into())
+    }
+}
+
 /// Runs `oxvdb from-mesh`.
 pub(crate) fn run(args: &FromMeshArgs) -> CliResult {
     let shown = args.input.display();
-    if !(args.voxel_size > 0.0 && args.voxel_size.is_finite()) {
-        return Err(format!(
-            "--voxel-size {}: must be positive and finite",
-            args.voxel_size
-        )
-        .into());
-    }
+    check_voxel_size(args.voxel_size)?;
     let mesh = read_mesh(&args.input)?;
     let transform = Transform::from_voxel_size(args.voxel_size)
         .map_err(|e| format!("--voxel-size {}: {e}", args.voxel_size))?;

@@ -12,6 +12,7 @@ use oxvdb::tools::{Particles, ParticlesOptions, Trails, particles_to_level_set};
 
 use super::CliResult;
 use super::files::write_grid;
+use super::from_mesh::check_voxel_size;
 use super::progress::Spinner;
 
 /// Arguments of `oxvdb from-particles`.
@@ -62,13 +63,7 @@ pub struct FromParticlesArgs {
 /// Runs `oxvdb from-particles`.
 pub(crate) fn run(args: &FromParticlesArgs) -> CliResult {
     let shown = args.input.display();
-    if !(args.voxel_size > 0.0 && args.voxel_size.is_finite()) {
-        return Err(format!(
-            "--voxel-size {}: must be positive and finite",
-            args.voxel_size
-        )
-        .into());
-    }
+    check_voxel_size(args.voxel_size)?;
     let points = read_ply_points(&args.input)?;
     if points.positions.is_empty() {
         return Err(format!("{shown}: the file holds no points").into());
