@@ -24,6 +24,7 @@
 #include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
+#include <openvdb/tools/ParticlesToLevelSet.h>
 #include <openvdb/tools/RayIntersector.h>
 #include <openvdb/tools/RayTracer.h>
 #include <openvdb/tools/SignedFloodFill.h>
@@ -38,6 +39,7 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -96,6 +98,8 @@ void oxbn_level_set_normalize(const BnPool*, Bn*);
 void oxbn_level_set_track(const BnPool*, Bn*);
 double oxbn_ls_measure(const BnPool*, const Bn*);
 Bn* oxbn_fog_to_sdf(const BnPool*, const Bn*);
+Bn* oxbn_particles_to_level_set(const BnPool*, const float (*positions)[3], const float* radii,
+                                size_t n, double voxel_size, double half_width);
 // LevelSetFilter: op 0 mean, 1 gaussian, 2 median (of `width`), 3 offset by `offset`.
 void oxbn_level_set_filter(const BnPool*, Bn*, int op, int width, float offset);
 // conversion rows (issue 17, item 6)
@@ -2332,6 +2336,127 @@ int main(int argc, char** argv) {
         }
         oxbn_free(xf);
 #endif
+    }
+
+    // ----------------------------------------------------- particles_to_ls --
+    // Issue 15's particles to a level set: tools::particlesToSdf (ParticlesToLevelSet::
+    // rasterizeSpheres with a radius per particle, then pruneLevelSet) of 1,000,000
+    // particles (fixed seed) uniform in a box of 400 voxels, radii 2-4 voxels, voxel size
+    // 0.1, half width 3, into createLevelSet<FloatGrid>(0.1, 3). native: at 1 and 2
+    // threads, OpenVDB's TBB limited around it, the engine in a rayon pool of as many;
+    // per_call: oxvdb_particles_to_level_set_f32 at both libraries' default threads. The
+    // library's side and the copy compiled here (openvdb_local.cpp) are the same header
+    // template: both built with the harness's flags. Checked after every run: the active
+    // voxel count exactly, the sum of the active values to 1e-6 per voxel (the harness's
+    // -march=native fuses a*b+c in OpenVDB's squared distances, which moves a distance by
+    // a float ulp here and there; capi-tests/tools/particles.cpp compares bit for bit).
+    // ns/op: per particle.
+    if (wanted({"particles_to_ls"})) {
+        const size_t np = 1000000;
+        const double pdx = 0.1, phw = 3.0;
+        std::fprintf(stderr, "particles_to_ls: %zu particles ...\n", np);
+        std::vector<std::array<float, 3>> ppos(np);
+        std::vector<float> prad(np);
+        {
+            std::mt19937_64 prng(15);
+            auto u = [&](double lo, double hi) {
+                return lo + (hi - lo) * (double(prng() >> 11) * (1.0 / 9007199254740992.0));
+            };
+            for (size_t i = 0; i < np; ++i) {
+                for (float& c : ppos[i]) c = float(u(0.0, 400.0 * pdx));
+                prad[i] = float(u(2.0, 4.0) * pdx);
+            }
+        }
+        const auto* pp = reinterpret_cast<const float(*)[3]>(ppos.data());
+        const OvlParticles plist{pp, prad.data(), np};
+        auto push = [&](Row r, int threads) {
+            r.threads = threads;
+            if (r.check != "skipped") rows.push_back(r);
+        };
+        auto sum_active = [](const FloatGrid& g) {
+            double s = 0;
+            for (auto it = g.cbeginValueOn(); it; ++it) s += (double)*it * (double)it.getVoxelCount();
+            return s;
+        };
+        FloatGrid::Ptr g;
+        auto ov_reset = [&]() { g.reset(); };
+        auto ov_verify = [&]() { return std::make_pair((double)g->activeVoxelCount(), sum_active(*g)); };
+        Side ov{{}, [&]() {
+                    g = openvdb::createLevelSet<FloatGrid>(pdx, phw);
+                    openvdb::tools::particlesToSdf(plist, *g);
+                    return 0.0;
+                }, ov_reset, ov_verify};
+        Side ovl{{}, [&]() {
+                     ovl_particles_to_level_set(&g, &plist, pdx, phw);
+                     return 0.0;
+                 }, ov_reset, ov_verify};
+        ovl.body();
+        const double tol = kPerResultTol * (double)g->activeVoxelCount();
+        std::fprintf(stderr, "particles_to_ls: %llu active voxels\n",
+                     (unsigned long long)g->activeVoxelCount());
+        g.reset();
+#ifdef OXBN_NATIVE
+        Bn* x = nullptr;
+        for (int n : {1, 2}) {
+            tbb::global_control gc(tbb::global_control::max_allowed_parallelism, n);
+            g_settle = true;
+            g_threads_label = n;
+            const BnPool* p = pools[n];
+            Side nx{{}, [&, p]() {
+                        x = oxbn_particles_to_level_set(p, pp, prad.data(), np, pdx, phw);
+                        return 0.0;
+                    },
+                    [&]() {
+                        oxbn_free(x);
+                        x = nullptr;
+                    },
+                    [&]() {
+                        return std::make_pair((double)oxbn_active_voxel_count(x), oxbn_sum_active(x));
+                    }};
+            push(compare("particles_to_ls", "native", (double)np, ov, nx, tol, 0, &ovl), n);
+            g_settle = false;
+            g_threads_label = 0;
+        }
+        const int lib_threads = (int)oxbn_threads();
+#else
+        const int lib_threads = (int)std::thread::hardware_concurrency();
+#endif
+        oxvdb_particles_options po;
+        CK(oxvdb_particles_options_default(&po));
+        po.half_width = phw;
+        oxvdb_grid_f32* c = nullptr;
+        Side cx{{}, [&]() {
+                    CK(oxvdb_particles_to_level_set_f32(pp, prad.data(), nullptr, np, pdx, &po, &c,
+                                                        nullptr));
+                    return 0.0;
+                },
+                [&]() {
+                    oxvdb_grid_f32_free(c);
+                    c = nullptr;
+                },
+                [&]() {
+                    oxvdb_value_iter_f32* it;
+                    CK(oxvdb_value_iter_f32_new(c, OXVDB_VALUE_FILTER_ON, &it));
+                    const size_t cap = 4096;
+                    std::vector<oxvdb_coord> cc(cap);
+                    std::vector<float> vv(cap);
+                    std::vector<uint32_t> dd(cap);
+                    double s = 0;
+                    size_t got;
+                    do {
+                        CK(oxvdb_value_iter_f32_next_chunk(it, cap, cc.data(), vv.data(), dd.data(), &got));
+                        for (size_t i = 0; i < got; ++i) s += vv[i] * (double)dd[i] * dd[i] * dd[i];
+                    } while (got == cap);
+                    oxvdb_value_iter_f32_free(it);
+                    uint64_t n;
+                    CK(oxvdb_grid_f32_active_voxel_count(c, &n));
+                    return std::make_pair((double)n, s);
+                }};
+        g_settle = true;
+        g_threads_label = lib_threads;
+        push(compare("particles_to_ls", "per_call", (double)np, ov, cx, tol, 0, &ovl), lib_threads);
+        g_settle = false;
+        g_threads_label = 0;
     }
 
     // ------------------------------------------------------------------ rays --

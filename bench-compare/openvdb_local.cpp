@@ -20,6 +20,7 @@
 #include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/Morphology.h>
+#include <openvdb/tools/ParticlesToLevelSet.h>
 #include <openvdb/tools/SignedFloodFill.h>
 
 #include "openvdb_local.h"
@@ -76,4 +77,10 @@ void ovl_resample_box(const FloatGrid* in, FloatGrid* out) {
     util::NullInterrupter interrupt;
     tools::doResampleToMatch<tools::BoxSampler>(*in, *out, interrupt);
 }
+}
+// Particles to a level set (issue 15).
+extern "C" void ovl_particles_to_level_set(FloatGrid::Ptr* out, const OvlParticles* particles,
+                                           double voxel_size, double half_width) {
+    *out = createLevelSet<FloatGrid>(voxel_size, half_width);
+    tools::particlesToSdf(*particles, **out);
 }

@@ -55,3 +55,25 @@ void ovl_sdf_to_fog(openvdb::FloatGrid* grid);
 /// transform) receives `in` resampled (its GridTransformer, threaded).
 void ovl_resample_box(const openvdb::FloatGrid* in, openvdb::FloatGrid* out);
 }
+
+/// Particles of the particles_to_ls row as tools::ParticlesToLevelSet reads them:
+/// positions and radii in world units (float arrays of `n`).
+struct OvlParticles {
+    using PosType = openvdb::Vec3R;
+    const float (*pos)[3];
+    const float* radii;
+    size_t n;
+    size_t size() const { return n; }
+    void getPos(size_t i, openvdb::Vec3R& xyz) const { xyz = openvdb::Vec3R(pos[i][0], pos[i][1], pos[i][2]); }
+    void getPosRad(size_t i, openvdb::Vec3R& xyz, openvdb::Real& rad) const {
+        getPos(i, xyz);
+        rad = radii[i];
+    }
+};
+extern "C" {
+/// tools::particlesToSdf(particles, grid) into createLevelSet<FloatGrid>(voxel_size,
+/// half_width): ParticlesToLevelSet::rasterizeSpheres (a radius per particle), then
+/// pruneLevelSet.
+void ovl_particles_to_level_set(openvdb::FloatGrid::Ptr* out, const OvlParticles* particles,
+                                double voxel_size, double half_width);
+}

@@ -882,3 +882,37 @@ pub unsafe extern "C" fn oxbn_resample_box(
         }
     }
 }
+/// `tools::particles_to_level_set` of `n` particles (positions and radii, world units) at
+/// `voxel_size` and `half_width`, the other options OpenVDB's defaults (free with
+/// oxbn_free); null if refused.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn oxbn_particles_to_level_set(
+    p: *const BnPool,
+    positions: *const [f32; 3],
+    radii: *const f32,
+    n: usize,
+    voxel_size: f64,
+    half_width: f64,
+) -> *mut Bn {
+    // glam's Vec3 is `repr(C)` of three f32: the caller's rows as they are.
+    let positions = unsafe { slice::from_raw_parts(positions.cast::<Vec3>(), n) };
+    let radii = unsafe { slice::from_raw_parts(radii, n) };
+    let particles = oxvdb::tools::Particles {
+        positions,
+        radii: Some(radii),
+        velocities: None,
+    };
+    let options = oxvdb::tools::ParticlesOptions {
+        half_width,
+        ..Default::default()
+    };
+    match pool(p).install(|| {
+        oxvdb::tools::particles_to_level_set::<f32>(&particles, voxel_size, &options)
+    }) {
+        Ok((g, _)) => Box::into_raw(Box::new(Bn(g))),
+        Err(e) => {
+            eprintln!("oxbn_particles_to_level_set: {e}");
+            std::ptr::null_mut()
+        }
+    }
+}
