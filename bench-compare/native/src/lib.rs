@@ -906,9 +906,9 @@ pub unsafe extern "C" fn oxbn_particles_to_level_set(
         half_width,
         ..Default::default()
     };
-    match pool(p).install(|| {
-        oxvdb::tools::particles_to_level_set::<f32>(&particles, voxel_size, &options)
-    }) {
+    match pool(p)
+        .install(|| oxvdb::tools::particles_to_level_set::<f32>(&particles, voxel_size, &options))
+    {
         Ok((g, _)) => Box::into_raw(Box::new(Bn(g))),
         Err(e) => {
             eprintln!("oxbn_particles_to_level_set: {e}");
