@@ -21,6 +21,7 @@
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/Morphology.h>
+#include <openvdb/tools/ParticlesToLevelSet.h>
 #include <openvdb/tools/SignedFloodFill.h>
 #include <openvdb/tools/VolumeToMesh.h>
 
@@ -92,4 +93,10 @@ void ovl_mesh_to_level_set(FloatGrid::Ptr* out, const std::vector<Vec3s>* points
     *out = tools::meshToLevelSet<FloatGrid>(*math::Transform::createLinearTransform(voxel_size),
                                             *points, *quads, 3.f);
 }
+}
+// Particles to a level set (issue 15).
+extern "C" void ovl_particles_to_level_set(FloatGrid::Ptr* out, const OvlParticles* particles,
+                                           double voxel_size, double half_width) {
+    *out = createLevelSet<FloatGrid>(voxel_size, half_width);
+    tools::particlesToSdf(*particles, **out);
 }
