@@ -1,6 +1,7 @@
-// Level-set tools against OpenVDB 10.0.1: sphere creation (same algorithm: bit for bit), box and
-// platonic solids (OpenVDB uses mesh-to-volume, oxvdb the analytic distance: values
-// compared where both are active, the rest checked as properties), signed flood fill and
+// Level-set tools against OpenVDB 10.0.1: sphere creation (same algorithm: bit for bit),
+// platonic solids (both through mesh-to-volume: bit for bit), boxes (OpenVDB uses
+// mesh-to-volume, oxvdb the analytic distance: values compared where both are active,
+// the rest checked as properties), signed flood fill and
 // pruning (same algorithms on the same input: exact), statistics and histograms, and
 // the level-set check.
 #include "bridge.h"
@@ -251,8 +252,9 @@ void platonicCase(int faces, float scale, openvdb::Vec3f center, float dx, float
     typename T::Grid* g = nullptr;
     if (!okStatus(LS<T>::platonic(uint32_t(faces), scale, ov(center), dx, half, &g), what))
         return;
-    // Mesh-to-volume works in single precision in index space.
-    meshShapeCase<T>(what, g, *vdb, dx, half, 1e-4 * dx, 0.05);
+    // Both make the solid's mesh and convert it with mesh-to-volume: the same grid.
+    check(vdb->activeVoxelCount() > 0, what + ": OpenVDB made a band");
+    compareGrids<T>(what, g, *vdb, 0.0);
     T::grid_free(g);
 }
 

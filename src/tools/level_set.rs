@@ -15,20 +15,20 @@
 //! values are OpenVDB's bit for bit (capi-tests/tools/level_set.cpp compares every stored
 //! value's bits, f32 and f64, on spheres of several radii, centres and voxel sizes).
 //!
-//! OpenVDB builds boxes and platonic solids with mesh-to-volume, which renormalizes the
-//! values next to the surface and dilates its band by face neighbours; here the exact
-//! signed distance is evaluated analytically (outside: distance to the nearest face;
-//! inside: minus the distance to the nearest face plane, exact for a convex solid). The
-//! two are not the same grid. What capi-tests/tools/level_set.cpp checks against
-//! OpenVDB: where both are active, at least 98% of the values agree to 1e-4 voxel and none
-//! differs by more than 0.6 voxel (renormalization moves values near sharp edges); a
-//! voxel active only in OpenVDB lies within 0.05 voxel of the band's edge (oxvdb keeps
-//! band voxels around convex edges and corners that OpenVDB leaves out); every value
-//! has OpenVDB's sign where |OpenVDB's value| exceeds 1e-4 voxel; the result passes
-//! OpenVDB's level-set checks 1-8, and check 9 (|grad| = 1 at zero crossings) fails on no
-//! more voxels than OpenVDB's own grid.
+//! Platonic solids go through [`mesh_to_volume`] as OpenVDB's do, so they are OpenVDB's
+//! grids bit for bit. OpenVDB builds boxes with mesh-to-volume too, which renormalizes the
+//! values next to the surface and dilates its band by face neighbours; here a box's exact
+//! signed distance is evaluated analytically. The two are not the same grid. What
+//! capi-tests/tools/level_set.cpp checks against OpenVDB for boxes: where both are
+//! active, at least 98% of the values agree to 1e-4 voxel and none differs by more than
+//! 0.6 voxel (renormalization moves values near sharp edges); a voxel active only in
+//! OpenVDB lies within 0.05 voxel of the band's edge (oxvdb keeps band voxels around
+//! convex edges and corners that OpenVDB leaves out); every value has OpenVDB's sign
+//! where |OpenVDB's value| exceeds 1e-4 voxel; the result passes OpenVDB's level-set
+//! checks 1-8, and check 9 (|grad| = 1 at zero crossings) fails on no more voxels than
+//! OpenVDB's own grid.
 
-use glam::DVec3;
+use glam::{DVec3, Vec3};
 use rayon::prelude::*;
 
 use crate::math::stencil::Real;
@@ -36,6 +36,8 @@ use crate::math::{Coord, Transform};
 use crate::tree::{Grid, Leaf, Lower, Node, Tree543};
 
 use super::flood_fill::{SignedValue, signed_flood_fill};
+use super::mesh::PolygonMesh;
+use super::mesh_to_volume::{MeshToVolumeError, MeshToVolumeOptions, mesh_to_volume};
 
 /// Floating-point value types a level set can hold (f32, f64).
 pub trait LevelSetValue: Real + SignedValue + std::ops::Div<Output = Self> {
@@ -354,88 +356,6 @@ pub fn level_set_box<T: LevelSetValue>(
     Ok(level_set_grid(tree, dx))
 }
 
-/// A convex polytope: its triangles and its outward face planes (unit normal, offset).
-struct Polytope {
-    triangles: Vec<[DVec3; 3]>,
-    planes: Vec<(DVec3, f64)>,
-}
-
-impl Polytope {
-    /// From vertices and faces (each a convex polygon given by vertex indices).
-    fn new(vertices: &[DVec3], faces: &[&[usize]]) -> Polytope {
-        let centroid = vertices.iter().copied().sum::<DVec3>() / vertices.len() as f64;
-        let mut triangles = Vec::new();
-        let mut planes = Vec::new();
-        for face in faces {
-            let p: Vec<DVec3> = face.iter().map(|&i| vertices[i]).collect();
-            let mut n = (p[1] - p[0]).cross(p[2] - p[0]).normalize();
-            if n.dot(p[0] - centroid) < 0.0 {
-                n = -n;
-            }
-            planes.push((n, n.dot(p[0])));
-            for t in 1..p.len() - 1 {
-                triangles.push([p[0], p[t], p[t + 1]]);
-            }
-        }
-        Polytope { triangles, planes }
-    }
-
-    /// The exact signed distance from `p` (negative inside).
-    fn distance(&self, p: DVec3) -> f64 {
-        let outside = self
-            .planes
-            .iter()
-            .map(|&(n, d)| n.dot(p) - d)
-            .fold(f64::NEG_INFINITY, f64::max);
-        if outside <= 0.0 {
-            return outside;
-        }
-        self.triangles
-            .iter()
-            .map(|t| point_triangle_distance_sq(p, t))
-            .fold(f64::INFINITY, f64::min)
-            .sqrt()
-    }
-}
-
-/// Squared distance from `p` to the triangle `t` (closest point by Voronoi regions).
-fn point_triangle_distance_sq(p: DVec3, t: &[DVec3; 3]) -> f64 {
-    let [a, b, c] = *t;
-    let (ab, ac, ap) = (b - a, c - a, p - a);
-    let (d1, d2) = (ab.dot(ap), ac.dot(ap));
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return ap.length_squared();
-    }
-    let bp = p - b;
-    let (d3, d4) = (ab.dot(bp), ac.dot(bp));
-    if d3 >= 0.0 && d4 <= d3 {
-        return bp.length_squared();
-    }
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        let v = d1 / (d1 - d3);
-        return (p - (a + ab * v)).length_squared();
-    }
-    let cp = p - c;
-    let (d5, d6) = (ab.dot(cp), ac.dot(cp));
-    if d6 >= 0.0 && d5 <= d6 {
-        return cp.length_squared();
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        let w = d2 / (d2 - d6);
-        return (p - (a + ac * w)).length_squared();
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0 {
-        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        return (p - (b + (c - b) * w)).length_squared();
-    }
-    let denom = 1.0 / (va + vb + vc);
-    let (v, w) = (vb * denom, vc * denom);
-    (p - (a + ab * v + ac * w)).length_squared()
-}
-
 /// A mesh: vertices and polygons (vertex indices).
 type Mesh = (Vec<[f32; 3]>, Vec<Vec<usize>>);
 
@@ -578,9 +498,9 @@ fn platonic_mesh(faces: u32) -> Result<Mesh, LevelSetError> {
 
 /// A narrow-band level set of the platonic solid with `faces` faces (4 tetrahedron,
 /// 6 cube, 8 octahedron, 12 dodecahedron, 20 icosahedron), OpenVDB's unit solid scaled by
-/// `scale` and moved to `center` (world units): the solid of `createLevelSetPlatonic`,
-/// but its exact signed distance, not OpenVDB's mesh-to-volume grid (the module notes
-/// say how far the two agree).
+/// `scale` and moved to `center` (world units), made as OpenVDB's
+/// `createLevelSetPlatonic` makes it: the solid's mesh (each dodecahedron pentagon a quad
+/// and a triangle) through [`mesh_to_volume`] with `half_width` voxels on both sides.
 pub fn level_set_platonic<T: LevelSetValue>(
     faces: u32,
     scale: f32,
@@ -596,29 +516,40 @@ pub fn level_set_platonic<T: LevelSetValue>(
     if !center.iter().all(|c| c.is_finite()) {
         return Err(LevelSetError::Bounds);
     }
-    // World vertices in single precision as OpenVDB computes them, then index space.
-    let index: Vec<DVec3> = vertices
+    // World vertices in single precision, as OpenVDB computes them.
+    let points = vertices
         .iter()
-        .map(|v| {
-            let world: [f32; 3] = std::array::from_fn(|a| scale * v[a] + center[a]);
-            DVec3::from(world.map(|c| c as f64)) / voxel_size as f64
-        })
+        .map(|v| Vec3::from_array(std::array::from_fn(|a| scale * v[a] + center[a])))
         .collect();
-    let faces: Vec<&[usize]> = polygons.iter().map(|f| f.as_slice()).collect();
-    let solid = Polytope::new(&index, &faces);
-    let lo = index.iter().copied().fold(DVec3::INFINITY, DVec3::min);
-    let hi = index.iter().copied().fold(DVec3::NEG_INFINITY, DVec3::max);
-    let bounds = Bounds::around(lo, hi, half_width as f64 + 1.0)?;
-    let (dx, w) = (T::from_f32(voxel_size), T::from_f32(half_width));
-    let tree = rasterize(
-        bounds,
-        w,
-        dx,
-        band_background(dx, w),
-        |i, j| (i as f64, j as f64),
-        |&(x, y), k| T::from_f64(solid.distance(DVec3::new(x, y, k as f64))),
-    );
-    Ok(level_set_grid(tree, dx))
+    let mut mesh = PolygonMesh {
+        points,
+        triangles: Vec::new(),
+        quads: Vec::new(),
+    };
+    for f in &polygons {
+        let f: Vec<u32> = f.iter().map(|&i| i as u32).collect();
+        match *f.as_slice() {
+            [a, b, c] => mesh.triangles.push([a, b, c]),
+            [a, b, c, d] => mesh.quads.push([a, b, c, d]),
+            [a, b, c, d, e] => {
+                mesh.quads.push([a, b, c, d]);
+                mesh.triangles.push([a, d, e]);
+            }
+            _ => unreachable!("platonic faces have 3 to 5 corners"),
+        }
+    }
+    let transform = Transform::from_voxel_size(voxel_size as f64)
+        .map_err(|_| LevelSetError::VoxelSize(voxel_size as f64))?;
+    let options = MeshToVolumeOptions {
+        exterior_width: half_width,
+        interior_width: half_width,
+        ..MeshToVolumeOptions::default()
+    };
+    let grid = mesh_to_volume::<T>(&mesh, &transform, &options).map_err(|e| match e {
+        MeshToVolumeError::VoxelSize(v) => LevelSetError::VoxelSize(v),
+        _ => LevelSetError::TooLarge,
+    })?;
+    Ok(grid.grid)
 }
 
 #[cfg(test)]
@@ -672,26 +603,7 @@ mod tests {
     }
 
     #[test]
-    fn platonic_distances_are_exact_at_known_points() {
-        // The cube of side 2 (scale 2): faces at +-1.
-        let cube = Polytope::new(
-            &platonic_mesh(6)
-                .unwrap()
-                .0
-                .iter()
-                .map(|v| DVec3::from(v.map(|c| 2.0 * c as f64)))
-                .collect::<Vec<_>>(),
-            &platonic_mesh(6)
-                .unwrap()
-                .1
-                .iter()
-                .map(|f| f.as_slice())
-                .collect::<Vec<_>>(),
-        );
-        assert!((cube.distance(DVec3::ZERO) + 1.0).abs() < 1e-12);
-        assert!((cube.distance(DVec3::new(3.0, 0.0, 0.0)) - 2.0).abs() < 1e-12);
-        assert!((cube.distance(DVec3::new(2.0, 2.0, 2.0)) - 3f64.sqrt()).abs() < 1e-12);
-        assert!((cube.distance(DVec3::new(2.0, 2.0, 0.5)) - 2f64.sqrt()).abs() < 1e-12);
+    fn platonic_solids_are_level_sets_of_their_meshes() {
         for faces in [4, 6, 8, 12, 20] {
             let g = level_set_platonic::<f32>(faces, 10.0, [0.5, 0.0, -1.0], 0.5, 3.0).unwrap();
             assert!(g.tree.active_voxel_count() > 0, "{faces}");
