@@ -542,10 +542,15 @@ impl<T: LevelSetValue> Block<T> {
                     continue;
                 }
                 let (sy, oy) = ((sx + ((y - o.y) >> 3)) * LEAVES_PER_AXIS, ox | (y & 7) << 3);
+                // The row's chord through the outer sphere, a voxel wider on each side
+                // than rounding could need: the voxels beyond fail the d2 test anyway.
+                let h = (max2 - x2y2).sqrt();
+                let z_lo = lo.z.max((s.p.z - h).floor() as i32 - 1);
+                let z_hi = hi.z.min((s.p.z + h).ceil() as i32 + 1);
                 // One leaf's stretch of the row at a time.
-                let mut z0 = lo.z;
-                while z0 <= hi.z {
-                    let z1 = (z0 | 7).min(hi.z);
+                let mut z0 = z_lo;
+                while z0 <= z_hi {
+                    let z1 = (z0 | 7).min(z_hi);
                     let slot = (sy + ((z0 - o.z) >> 3)) as usize;
                     let mut leaf = self.slots[slot];
                     for z in z0..=z1 {
