@@ -50,6 +50,11 @@ pub fn level_set_rebuild<T: LevelSetValue>(
         },
     )
     .map_err(RebuildError::Mesh)?;
+    // Back to OpenVDB's vertex order (volume_to_mesh reverses it to face outward): a
+    // quad's split diagonal and the closest-point arithmetic follow the order.
+    let mut mesh = mesh;
+    mesh.quads.iter_mut().for_each(|q| q.reverse());
+    mesh.triangles.iter_mut().for_each(|t| t.reverse());
     let options = MeshToVolumeOptions {
         exterior_width: exterior,
         interior_width: interior,
