@@ -42,7 +42,7 @@ pub fn level_set_rebuild<T: LevelSetValue>(
     interior: f32,
     transform: &Transform,
 ) -> Result<Grid<T>, RebuildError> {
-    let mesh = volume_to_mesh(
+    let mut mesh = volume_to_mesh(
         grid,
         &VolumeToMeshOptions {
             isovalue,
@@ -52,7 +52,6 @@ pub fn level_set_rebuild<T: LevelSetValue>(
     .map_err(RebuildError::Mesh)?;
     // Back to OpenVDB's vertex order (volume_to_mesh reverses it to face outward): a
     // quad's split diagonal and the closest-point arithmetic follow the order.
-    let mut mesh = mesh;
     mesh.quads.iter_mut().for_each(|q| q.reverse());
     mesh.triangles.iter_mut().for_each(|t| t.reverse());
     let options = MeshToVolumeOptions {
