@@ -59,6 +59,14 @@ struct Fragment {
     at: Coord,
 }
 
+/// The fragments of a mask leaf's region, ordered by primitive, and each primitive's run
+/// of them (primitive, start, end).
+#[derive(Default)]
+struct Fragments {
+    list: Vec<Fragment>,
+    runs: Vec<(i32, u32, u32)>,
+}
+
 /// What one mask leaf's pass produced: its updated leaf and the next mask voxels.
 struct Grown<T: LevelSetValue> {
     block: Option<Box<Block<T>>>,
@@ -66,7 +74,8 @@ struct Grown<T: LevelSetValue> {
 }
 
 /// The active voxels of the leaves over `region`, ordered by primitive.
-fn gather<T: LevelSetValue>(blocks: &Blocks<T>, region: CoordBBox, out: &mut Vec<Fragment>) {
+fn gather<T: LevelSetValue>(blocks: &Blocks<T>, region: CoordBBox, frags: &mut Fragments) {
+    let out = &mut frags.list;
     out.clear();
     let (lo, hi) = (leaf_origin(region.min), leaf_origin(region.max));
     for x in (lo.x..=hi.x).step_by(DIM as usize) {
@@ -98,51 +107,96 @@ fn gather<T: LevelSetValue>(blocks: &Blocks<T>, region: CoordBBox, out: &mut Vec
         }
     }
     out.sort_by_key(|f| f.prim);
+    frags.runs.clear();
+    for (k, f) in out.iter().enumerate() {
+        match frags.runs.last_mut() {
+            Some(run) if run.0 == f.prim => run.2 = k as u32 + 1,
+            _ => frags.runs.push((f.prim, k as u32, k as u32 + 1)),
+        }
+    }
 }
 
 /// OpenVDB's `computeDistance`: the world distance from `ijk` to the nearest primitive
-/// of the fragments within `limit` (Manhattan) voxels, and that primitive (the first in
-/// index order on a tie).
+/// of the fragments within `limit` (Manhattan) voxels, and that primitive (the smallest
+/// index on a tie). The first of the `hints` (the face neighbours' primitives) with such
+/// a fragment is measured first; after it every primitive whose bounding sphere lies
+/// beyond the best distance so far is skipped, as it cannot be as close, which leaves
+/// the result as OpenVDB's.
 fn nearest<T: LevelSetValue>(
     mesh: &IndexMesh,
-    fragments: &[Fragment],
+    frags: &Fragments,
+    hints: &[i32; 6],
     ijk: Coord,
     limit: i32,
     dx: T,
 ) -> (T, i32) {
     let p = ijk.to_dvec3();
+    let within = |run: &(i32, u32, u32)| {
+        frags.list[run.1 as usize..run.2 as usize].iter().any(|f| {
+            (f.at.x - ijk.x).abs() + (f.at.y - ijk.y).abs() + (f.at.z - ijk.z).abs() <= limit
+        })
+    };
+    // (The root of a best squared distance, widened past any rounding of the exact query.)
+    let reach = |dist: f64| dist.sqrt() * (1.0 + 1e-9) + 1e-9;
     let (mut dist, mut prim) = (f64::MAX, 0);
-    let mut last = NO_PRIM;
-    for f in fragments {
-        if f.prim == last {
-            continue;
-        }
-        let m = (f.at.x - ijk.x).abs() + (f.at.y - ijk.y).abs() + (f.at.z - ijk.z).abs();
-        if m > limit {
-            continue;
-        }
-        last = f.prim;
-        let d = mesh.distance_squared(f.prim as usize, p);
+    let seed = hints.iter().copied().filter(|&h| h != NO_PRIM).find(|&h| {
+        frags
+            .runs
+            .binary_search_by_key(&h, |r| r.0)
+            .is_ok_and(|k| within(&frags.runs[k]))
+    });
+    if let Some(seed) = seed {
+        let d = mesh.distance_squared(seed as usize, p);
         if d < dist {
-            dist = d;
-            prim = f.prim;
+            (dist, prim) = (d, seed);
+        }
+    }
+    let mut far = reach(dist);
+    for run in &frags.runs {
+        let n = run.0;
+        if Some(n) == seed || mesh.beyond(n as usize, p, far) || !within(run) {
+            continue;
+        }
+        let d = mesh.distance_squared(n as usize, p);
+        if d < dist || (d == dist && n < prim) {
+            (dist, prim) = (d, n);
+            far = reach(dist);
         }
     }
     (T::from_f64(dist.sqrt()) * dx, prim)
 }
 
+/// The primitives of the face neighbours of `ijk`: from `block` inside its leaf, from
+/// `blocks` outside (hints for [`nearest`]; none may be near enough).
+fn neighbour_prims<T: LevelSetValue>(blocks: &Blocks<T>, block: &Block<T>, ijk: Coord) -> [i32; 6] {
+    let mut out = [NO_PRIM; 6];
+    for (o, &d) in out.iter_mut().zip(&NEIGHBOURS[..6]) {
+        let n = step(ijk, d);
+        let origin = leaf_origin(n);
+        *o = if origin == block.origin() {
+            block.prim[offset(n)]
+        } else {
+            blocks.get(origin).map_or(NO_PRIM, |b| b.prim[offset(n)])
+        };
+    }
+    out
+}
+
 /// OpenVDB's `updateVoxel`: sets voxel `ijk` of `block` if its distance is inside the
 /// band on its side; true if its neighbours should be visited.
+#[allow(clippy::too_many_arguments)]
 fn update_voxel<T: LevelSetValue>(
+    blocks: &Blocks<T>,
     mesh: &IndexMesh,
-    fragments: &[Fragment],
+    frags: &Fragments,
     block: &mut Block<T>,
     written: &mut [u64; 8],
     ijk: Coord,
     limit: i32,
     w: Widths<T>,
 ) -> Option<bool> {
-    let (distance, prim) = nearest(mesh, fragments, ijk, limit, w.dx);
+    let hints = neighbour_prims(blocks, block, ijk);
+    let (distance, prim) = nearest(mesh, frags, &hints, ijk, limit, w.dx);
     let i = offset(ijk);
     let inside = block.value(i) < T::default();
     let (width, value) = if inside {
@@ -167,7 +221,7 @@ fn grow_leaf<T: LevelSetValue>(
     origin: Coord,
     mask: &[u64; 8],
     w: Widths<T>,
-    fragments: &mut Vec<Fragment>,
+    fragments: &mut Fragments,
 ) -> Grown<T> {
     let mut grown = Grown {
         block: None,
@@ -200,7 +254,8 @@ fn grow_leaf<T: LevelSetValue>(
     };
     let mut updated = false;
     for &ijk in &voxels {
-        let Some(spread) = update_voxel(mesh, fragments, &mut block, &mut written, ijk, 5, w)
+        let Some(spread) =
+            update_voxel(blocks, mesh, fragments, &mut block, &mut written, ijk, 5, w)
         else {
             continue;
         };
@@ -226,7 +281,8 @@ fn grow_leaf<T: LevelSetValue>(
     }
     for i in (0..SIZE).filter(|&i| second[i >> 6] >> (i & 63) & 1 != 0) {
         let ijk = coord_at(origin, i);
-        if update_voxel(mesh, fragments, &mut block, &mut written, ijk, 6, w) == Some(true) {
+        if update_voxel(blocks, mesh, fragments, &mut block, &mut written, ijk, 6, w) == Some(true)
+        {
             grown
                 .mask
                 .extend(NEIGHBOURS[..6].iter().map(|&d| step(ijk, d)));
@@ -289,7 +345,7 @@ pub(super) fn grow<T: LevelSetValue>(
         }
         let grown: Vec<Grown<T>> = leaves
             .par_iter()
-            .map_init(Vec::new, |fragments, (origin, m)| {
+            .map_init(Fragments::default, |fragments, (origin, m)| {
                 grow_leaf(blocks, tiles, mesh, *origin, m, w, fragments)
             })
             .collect();

@@ -3,6 +3,7 @@
 //! caller passes the vertices as OpenVDB's code at that step does).
 
 use glam::DVec3;
+use rayon::prelude::*;
 
 use crate::math::Transform;
 use crate::tools::PolygonMesh;
@@ -17,12 +18,18 @@ pub(super) struct IndexMesh {
     /// Triangles then quads, as OpenVDB packs them; a triangle's fourth index is
     /// [`NO_VERTEX`].
     prims: Vec<[u32; 4]>,
+    /// The shapes of each primitive's triangles (a, c, b) and, for a quad, (a, d, c):
+    /// the orders in which OpenVDB queries them.
+    shapes: Vec<[Shape; 2]>,
+    /// A sphere around each primitive (centre, radius rounded up): a lower bound on its
+    /// distance that spares most exact queries of the band's growth.
+    spheres: Vec<(DVec3, f64)>,
 }
 
 impl IndexMesh {
     pub(super) fn new(mesh: &PolygonMesh, transform: &Transform) -> Self {
         let to_index = world_to_index(transform);
-        let points = mesh
+        let points: Vec<DVec3> = mesh
             .points
             .iter()
             .map(|p| to_index(p.as_dvec3()).as_vec3().as_dvec3())
@@ -32,8 +39,39 @@ impl IndexMesh {
             .iter()
             .map(|&[a, b, c]| [a, b, c, NO_VERTEX])
             .chain(mesh.quads.iter().copied())
+            .collect::<Vec<_>>();
+        let shapes = prims
+            .par_iter()
+            .map(|&[a, b, c, d]| {
+                let p = |i: u32| points[i as usize];
+                let first = Shape::of(p(a), p(c), p(b));
+                let second = if d == NO_VERTEX {
+                    Shape::Point
+                } else {
+                    Shape::of(p(a), p(d), p(c))
+                };
+                [first, second]
+            })
             .collect();
-        IndexMesh { points, prims }
+        let spheres = prims
+            .par_iter()
+            .map(|&[a, b, c, d]| {
+                let p = |i: u32| points[i as usize];
+                let mut v = vec![p(a), p(b), p(c)];
+                if d != NO_VERTEX {
+                    v.push(p(d));
+                }
+                let centre = v.iter().sum::<DVec3>() / v.len() as f64;
+                let r = v.iter().map(|&v| v.distance(centre)).fold(0.0, f64::max);
+                (centre, r * (1.0 + 1e-9) + 1e-9)
+            })
+            .collect();
+        IndexMesh {
+            points,
+            prims,
+            shapes,
+            spheres,
+        }
     }
 
     pub(super) fn len(&self) -> usize {
@@ -48,15 +86,25 @@ impl IndexMesh {
         ([p(a), p(b), p(c)], (d != NO_VERTEX).then(|| p(d)))
     }
 
+    /// The triangles OpenVDB queries for primitive `n`: (a, c, b) and, for a quad,
+    /// (a, d, c).
+    #[inline]
+    fn triangles(&self, n: usize) -> (Triangle, Option<Triangle>) {
+        let ([a, b, c], d) = self.vertices(n);
+        let [s0, s1] = self.shapes[n];
+        let first = Triangle::with_shape(a, c, b, s0);
+        (first, d.map(|d| Triangle::with_shape(a, d, c, s1)))
+    }
+
     /// The point of primitive `n` closest to `p` (OpenVDB's
     /// `ComputeIntersectingVoxelSign::closestPoint`: triangle (a, c, b), then for a quad
     /// (a, d, c) if strictly closer).
     pub(super) fn closest_point(&self, n: usize, p: DVec3) -> DVec3 {
-        let ([a, b, c], d) = self.vertices(n);
-        let cp = closest_point_on_triangle(a, c, b, p);
-        match d {
-            Some(d) => {
-                let cq = closest_point_on_triangle(a, d, c, p);
+        let (t, q) = self.triangles(n);
+        let cp = t.closest_point(p);
+        match q {
+            Some(q) => {
+                let cq = q.closest_point(p);
                 if (p - cq).length_squared() < (p - cp).length_squared() {
                     cq
                 } else {
@@ -67,15 +115,24 @@ impl IndexMesh {
         }
     }
 
+    /// True if primitive `n` is certainly farther than `reach` from `p`: its squared
+    /// distance would exceed `reach` squared, whatever the rounding.
+    #[inline]
+    pub(super) fn beyond(&self, n: usize, p: DVec3, reach: f64) -> bool {
+        let (centre, r) = self.spheres[n];
+        let far = reach + r;
+        (p - centre).length_squared() > far * far
+    }
+
     /// The squared distance from `p` to primitive `n` (OpenVDB's
     /// `ExpandNarrowband::computeDistance`: the same triangles as [`Self::closest_point`]).
     pub(super) fn distance_squared(&self, n: usize, p: DVec3) -> f64 {
-        let ([a, b, c], d) = self.vertices(n);
-        let mut dist = (p - closest_point_on_triangle(a, c, b, p)).length_squared();
-        if let Some(d) = d {
-            let q = (p - closest_point_on_triangle(a, d, c, p)).length_squared();
-            if q < dist {
-                dist = q;
+        let (t, q) = self.triangles(n);
+        let mut dist = (p - t.closest_point(p)).length_squared();
+        if let Some(q) = q {
+            let d = (p - q.closest_point(p)).length_squared();
+            if d < dist {
+                dist = d;
             }
         }
         dist
@@ -133,48 +190,100 @@ fn closest_point_on_segment(a: DVec3, b: DVec3, p: DVec3) -> DVec3 {
     if t >= denom { b } else { a + ab * (t / denom) }
 }
 
-/// The point of triangle `a b c` closest to `p`, by the Voronoi regions of its vertices,
-/// edges and face (Ericson, "Real-Time Collision Detection" 5.1.5; OpenVDB's
-/// `math::closestPointOnTriangleToPoint`, with its handling of degenerate triangles).
-pub(super) fn closest_point_on_triangle(a: DVec3, b: DVec3, c: DVec3, p: DVec3) -> DVec3 {
-    if approx_eq(a, b) && approx_eq(a, c) {
-        return a;
+/// What a triangle degenerates to, as OpenVDB's `math::closestPointOnTriangleToPoint`
+/// tells (its vertices equal within 1e-7): decided once per triangle, not per query.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(super) enum Shape {
+    Point,
+    /// Vertices a and b equal: the segment a c.
+    SegmentAC,
+    /// Vertex c equal to a or b: the segment a b.
+    SegmentAB,
+    Face,
+}
+
+impl Shape {
+    fn of(a: DVec3, b: DVec3, c: DVec3) -> Shape {
+        if approx_eq(a, b) && approx_eq(a, c) {
+            Shape::Point
+        } else if approx_eq(a, b) {
+            Shape::SegmentAC
+        } else if approx_eq(a, c) || approx_eq(b, c) {
+            Shape::SegmentAB
+        } else {
+            Shape::Face
+        }
     }
-    let (ab, ac, ap) = (b - a, c - a, p - a);
-    let (d1, d2) = (ab.dot(ap), ac.dot(ap));
-    if approx_eq(a, b) {
-        return closest_point_on_segment(a, c, p);
-    } else if approx_eq(a, c) || approx_eq(b, c) {
-        return closest_point_on_segment(a, b, p);
+}
+
+/// A triangle `a b c` ready for closest-point queries.
+#[derive(Clone, Copy)]
+pub(super) struct Triangle {
+    a: DVec3,
+    b: DVec3,
+    c: DVec3,
+    shape: Shape,
+}
+
+impl Triangle {
+    pub(super) fn new(a: DVec3, b: DVec3, c: DVec3) -> Self {
+        Triangle::with_shape(a, b, c, Shape::of(a, b, c))
     }
-    if d1 <= 0.0 && d2 <= 0.0 {
-        return a;
+
+    #[inline(always)]
+    fn with_shape(a: DVec3, b: DVec3, c: DVec3, shape: Shape) -> Self {
+        Triangle { a, b, c, shape }
     }
-    let bp = p - b;
-    let (d3, d4) = (ab.dot(bp), ac.dot(bp));
-    if d3 >= 0.0 && d4 <= d3 {
-        return b;
+
+    /// The point of the triangle closest to `p`, by the Voronoi regions of its vertices,
+    /// edges and face (Ericson, "Real-Time Collision Detection" 5.1.5; OpenVDB's
+    /// `math::closestPointOnTriangleToPoint`, with its handling of degenerate triangles).
+    #[inline]
+    pub(super) fn closest_point(&self, p: DVec3) -> DVec3 {
+        let Triangle { a, b, c, shape } = *self;
+        match shape {
+            Shape::Point => return a,
+            Shape::SegmentAC => return closest_point_on_segment(a, c, p),
+            Shape::SegmentAB => return closest_point_on_segment(a, b, p),
+            Shape::Face => {}
+        }
+        let (ab, ac, ap) = (b - a, c - a, p - a);
+        let (d1, d2) = (ab.dot(ap), ac.dot(ap));
+        if d1 <= 0.0 && d2 <= 0.0 {
+            return a;
+        }
+        let bp = p - b;
+        let (d3, d4) = (ab.dot(bp), ac.dot(bp));
+        if d3 >= 0.0 && d4 <= d3 {
+            return b;
+        }
+        let vc = d1 * d4 - d3 * d2;
+        if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+            return a + ab * (d1 / (d1 - d3));
+        }
+        let cp = p - c;
+        let (d5, d6) = (ab.dot(cp), ac.dot(cp));
+        if d6 >= 0.0 && d5 <= d6 {
+            return c;
+        }
+        let vb = d5 * d2 - d1 * d6;
+        if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+            return a + ac * (d2 / (d2 - d6));
+        }
+        let va = d3 * d6 - d5 * d4;
+        if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+            return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+        }
+        let denom = 1.0 / (va + vb + vc);
+        let (w, v) = (vc * denom, vb * denom);
+        a + ab * v + ac * w
     }
-    let vc = d1 * d4 - d3 * d2;
-    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
-        return a + ab * (d1 / (d1 - d3));
-    }
-    let cp = p - c;
-    let (d5, d6) = (ab.dot(cp), ac.dot(cp));
-    if d6 >= 0.0 && d5 <= d6 {
-        return c;
-    }
-    let vb = d5 * d2 - d1 * d6;
-    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
-        return a + ac * (d2 / (d2 - d6));
-    }
-    let va = d3 * d6 - d5 * d4;
-    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
-        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-    }
-    let denom = 1.0 / (va + vb + vc);
-    let (w, v) = (vc * denom, vb * denom);
-    a + ab * v + ac * w
+}
+
+/// The point of triangle `a b c` closest to `p` ([`Triangle::closest_point`]).
+#[cfg(test)]
+fn closest_point_on_triangle(a: DVec3, b: DVec3, c: DVec3, p: DVec3) -> DVec3 {
+    Triangle::new(a, b, c).closest_point(p)
 }
 
 /// OpenVDB's `Vec3d::normalize()`: unchanged if the length is within 1e-7 of zero, else
