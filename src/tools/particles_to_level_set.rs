@@ -457,29 +457,33 @@ fn bounds(s: &Sphere, w: f64) -> (Coord, Coord) {
 /// The tree of the union of `spheres` (index space), pruned.
 fn rasterize<T: LevelSetValue>(spheres: &[Sphere], dx: f64, w: f64, background: T) -> Tree543<T> {
     let log2 = Lower::<T>::TOTAL_LOG2;
-    let mut entries: Vec<(Coord, usize)> = spheres
+    // Within a lower node the spheres go in Z order of their centres' leaves, so that
+    // neighbouring spheres find their leaves in cache; the union (a minimum, inside
+    // sticky) does not depend on the order.
+    let mut entries: Vec<(Coord, u64, usize)> = spheres
         .par_iter()
         .enumerate()
         .flat_map_iter(|(i, s)| {
             let (lo, hi) = bounds(s, w);
+            let key = z_order(s.p);
             let (lo, hi) = (lo.aligned(log2), hi.aligned(log2));
             let step = 1usize << log2;
             (lo.x..=hi.x).step_by(step).flat_map(move |x| {
                 (lo.y..=hi.y).step_by(step).flat_map(move |y| {
                     (lo.z..=hi.z)
                         .step_by(step)
-                        .map(move |z| (Coord::new(x, y, z), i))
+                        .map(move |z| (Coord::new(x, y, z), key, i))
                 })
             })
         })
         .collect();
     entries.par_sort_unstable();
-    let groups: Vec<&[(Coord, usize)]> = entries.chunk_by(|a, b| a.0 == b.0).collect();
+    let groups: Vec<&[(Coord, u64, usize)]> = entries.chunk_by(|a, b| a.0 == b.0).collect();
     let lowers: Vec<Box<Lower<T>>> = groups
         .into_par_iter()
         .filter_map(|group| {
             let mut block = Block::new(group[0].0, background);
-            for &(_, i) in group {
+            for &(_, _, i) in group {
                 block.add(&spheres[i], dx, w);
             }
             block.into_lower()
@@ -488,6 +492,20 @@ fn rasterize<T: LevelSetValue>(spheres: &[Sphere], dx: f64, w: f64, background: 
     let mut tree = Tree543::from_lowers(background, lowers);
     prune_level_set(&mut tree).expect("the background is positive");
     tree
+}
+
+/// The Z-order (Morton) key of the leaf holding index-space point `p`: 21 bits of each
+/// leaf coordinate interleaved (wrapping far out, which only loosens the order).
+fn z_order(p: DVec3) -> u64 {
+    let spread = |v: f64| {
+        let mut x = ((v.floor() as i64 >> 3) as u64) & 0x1f_ffff;
+        x = (x | x << 32) & 0x1f_0000_0000_ffff;
+        x = (x | x << 16) & 0x1f_0000_ff00_00ff;
+        x = (x | x << 8) & 0x100f_00f0_0f00_f00f;
+        x = (x | x << 4) & 0x10c3_0c30_c30c_30c3;
+        (x | x << 2) & 0x1249_2492_4924_9249
+    };
+    spread(p.x) << 2 | spread(p.y) << 1 | spread(p.z)
 }
 
 /// Leaves per lower node along an axis, and in all.
@@ -530,6 +548,7 @@ impl<T: LevelSetValue> Block<T> {
             hi.z.min(o.z + end),
         );
         let inside = T::from_f64(f64::NEG_INFINITY);
+        let outside = T::from_f64(f64::INFINITY);
         for x in lo.x..=hi.x {
             let x2 = sq(x as f64 - s.p.x);
             if x2 >= max2 {
@@ -547,41 +566,56 @@ impl<T: LevelSetValue> Block<T> {
                 let h = (max2 - x2y2).sqrt();
                 let z_lo = lo.z.max((s.p.z - h).floor() as i32 - 1);
                 let z_hi = hi.z.min((s.p.z + h).ceil() as i32 + 1);
-                // One leaf's stretch of the row at a time.
-                let mut z0 = z_lo;
-                while z0 <= z_hi {
-                    let z1 = (z0 | 7).min(z_hi);
-                    let slot = (sy + ((z0 - o.z) >> 3)) as usize;
-                    let mut leaf = self.slots[slot];
-                    for z in z0..=z1 {
-                        let d2 = x2y2 + sq(z as f64 - s.p.z);
-                        if d2 >= max2 {
-                            continue;
-                        }
-                        let offset = (oy | (z & 7)) as usize;
-                        let old = if leaf == NO_LEAF {
-                            self.background
-                        } else {
-                            self.leaves[leaf as usize][offset]
-                        };
-                        if old == inside {
-                            continue;
-                        }
-                        let v = if d2 <= min2 {
-                            inside
-                        } else {
-                            T::from_f64(dx * (d2.sqrt() - s.r))
-                        };
-                        if v < old {
-                            if leaf == NO_LEAF {
-                                leaf = self.leaves.len() as u32;
-                                self.slots[slot] = leaf;
-                                self.leaves.push([self.background; 512]);
-                            }
-                            self.leaves[leaf as usize][offset] = v;
-                        }
+                // Each leaf's whole row of 8 at once, without branches (the voxels
+                // beyond the sphere get +infinity, which changes nothing): the union
+                // is a minimum in which -infinity (inside) sticks.
+                let value = |z: i32| {
+                    let d2 = x2y2 + sq(z as f64 - s.p.z);
+                    let d = T::from_f64(dx * (d2.sqrt() - s.r));
+                    if d2 >= max2 {
+                        outside
+                    } else if d2 <= min2 {
+                        inside
+                    } else {
+                        d
                     }
-                    z0 = z1 + 1;
+                };
+                let nearest = s.p.z.round() as i32;
+                let mut z0 = z_lo & !7;
+                while z0 <= z_hi {
+                    let slot = (sy + ((z0 - o.z) >> 3)) as usize;
+                    let leaf = self.slots[slot];
+                    // The stretch's smallest value is at the voxel nearest the centre
+                    // (the value rises with the distance, rounding included): where it
+                    // lowers no voxel, the stretch is left as it is. Overlapping
+                    // spheres mostly meet voxels a nearer sphere has already set.
+                    let least = value(nearest.clamp(z0, z0 + 7));
+                    let highest = if leaf == NO_LEAF {
+                        self.background
+                    } else {
+                        let row = &self.leaves[leaf as usize][oy as usize..oy as usize + 8];
+                        row.iter().fold(inside, |m, &v| if v > m { v } else { m })
+                    };
+                    if least >= highest {
+                        z0 += 8;
+                        continue;
+                    }
+                    let mut v = [outside; 8];
+                    for (k, v) in v.iter_mut().enumerate() {
+                        *v = value(z0 + k as i32);
+                    }
+                    let mut leaf = leaf;
+                    if leaf == NO_LEAF {
+                        // (`least` is below the background: the leaf gets a value.)
+                        leaf = self.leaves.len() as u32;
+                        self.slots[slot] = leaf;
+                        self.leaves.push([self.background; 512]);
+                    }
+                    let row = &mut self.leaves[leaf as usize][oy as usize..oy as usize + 8];
+                    for (old, &v) in row.iter_mut().zip(&v) {
+                        *old = if v < *old { v } else { *old };
+                    }
+                    z0 += 8;
                 }
             }
         }
