@@ -491,3 +491,38 @@ fn renormalize_makes_a_distance_field_again() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `oxvdb dump f | head` and `oxvdb print f | head`: a reader that leaves early ends the
+/// run quietly and successfully, as it does a C tool's, never with a panic. Both outputs
+/// of a file of 2000 grids are larger than a pipe holds, so the writes meet the closed
+/// pipe.
+#[test]
+fn dump_and_print_end_quietly_when_the_reader_leaves() {
+    use std::io::Read;
+    use std::process::{Command, Stdio};
+    let dir = scratch("pipe");
+    let many = dir.join("many.vdb");
+    let grids: Vec<Grid<f32>> = (0..2000)
+        .map(|i| {
+            let mut g = Grid::new(0.0f32);
+            g.name = format!("grid{i}");
+            g
+        })
+        .collect();
+    let refs: Vec<GridRef<'_>> = grids.iter().map(GridRef::from).collect();
+    write_grids(&many, &refs, file_meta());
+    for command in ["dump", "print"] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_oxvdb"))
+            .args([command, s(&many)])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = [0u8; 16];
+        child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{command}: {:?}: {err}", out.status);
+        assert!(!err.contains("panicked"), "{command}: {err}");
+    }
+}

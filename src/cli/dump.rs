@@ -14,6 +14,5 @@ pub(crate) fn run(args: &DumpArgs) -> super::CliResult {
     let mut reader =
         VdbReader::open(&args.file).map_err(|e| format!("{}: {e}", args.file.display()))?;
     let text = dump(&mut reader).map_err(|e| format!("{}: {e}", args.file.display()))?;
-    print!("{text}");
-    Ok(())
+    super::emit(&text)
 }

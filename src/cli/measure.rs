@@ -16,8 +16,8 @@ use oxvdb::io::{AnyGrid, ValueType, VdbReader};
 use oxvdb::tools::{LevelSetMeasure, LevelSetMeasures, LevelSetValue};
 use oxvdb::tree::Grid;
 
-use super::CliResult;
 use super::progress::{Bar, Spinner};
+use super::{CliResult, emit};
 
 /// Arguments of `oxvdb measure`.
 #[derive(Args, Debug)]
@@ -137,16 +137,16 @@ pub(crate) fn run(args: &MeasureArgs) -> CliResult {
                 })
             })
             .collect();
-        println!("{}", json!({ "grids": grids }));
+        emit(&format!("{}\n", json!({ "grids": grids })))
     } else {
+        let mut out = String::new();
         for (name, m) in &results {
-            println!("{name}");
-            println!("   area: {}", m.area);
-            println!("   volume: {}", m.volume);
-            println!("   average mean curvature: {}", m.average_mean_curvature);
-            println!("   Euler characteristic: {}", m.euler_characteristic);
-            println!("   genus: {}", m.genus);
+            out += &format!(
+                "{name}\n   area: {}\n   volume: {}\n   average mean curvature: {}\n   \
+                 Euler characteristic: {}\n   genus: {}\n",
+                m.area, m.volume, m.average_mean_curvature, m.euler_characteristic, m.genus
+            );
         }
+        emit(&out)
     }
-    Ok(())
 }

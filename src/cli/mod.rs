@@ -183,6 +183,17 @@ where
     }
 }
 
+/// Writes a command's report to stdout. A reader that has gone (`oxvdb print f | head`)
+/// is no error: the rest is not wanted.
+pub(crate) fn emit(text: &str) -> CliResult {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(()),
+    }
+}
+
 /// The tool's `main`: runs on the process arguments, reports errors on stderr.
 pub fn main() -> ExitCode {
     match run(std::env::args_os()) {

@@ -1,5 +1,6 @@
 //! `oxvdb print`: a summary of each grid, as text or JSON.
 
+use std::fmt::Write;
 use std::path::PathBuf;
 
 use clap::Args;
@@ -8,8 +9,8 @@ use serde_json::{Value as Json, json};
 use oxvdb::io::{AnyGrid, GridRef, VdbReader};
 use oxvdb::math::CoordBBox;
 
-use super::CliResult;
 use super::progress::Bar;
+use super::{CliResult, emit};
 
 /// Arguments of `oxvdb print`.
 #[derive(Args, Debug)]
@@ -81,7 +82,7 @@ fn bytes_as_string(n: usize) -> String {
 
 /// One line per grid as OpenVDB's `vdb_print` prints it (name, type, active box, its
 /// dimensions, active voxels, memory), then the background, voxel size and counts.
-fn print_text(s: &Summary) {
+fn print_text(out: &mut String, s: &Summary) {
     let (bbox, dims) = match s.active_bbox {
         Some(b) => {
             let [dx, dy, dz] = b.dim();
@@ -95,7 +96,8 @@ fn print_text(s: &Summary) {
         }
         None => ("(empty)".to_owned(), "0x0x0".to_owned()),
     };
-    println!(
+    let _ = writeln!(
+        out,
         "{:<12} {:>6} {bbox} {dims:>14} {:>10}Vox {:>9}",
         s.name,
         s.value_type,
@@ -103,9 +105,10 @@ fn print_text(s: &Summary) {
         bytes_as_string(s.memory)
     );
     let [x, y, z] = s.voxel_size;
-    println!("   background: {}", s.background);
-    println!("   voxel size: ({x}, {y}, {z})");
-    println!(
+    let _ = writeln!(out, "   background: {}", s.background);
+    let _ = writeln!(out, "   voxel size: ({x}, {y}, {z})");
+    let _ = writeln!(
+        out,
         "   active voxels: {}, leaves: {}",
         s.active_voxel_count, s.leaf_count
     );
@@ -163,11 +166,13 @@ pub(crate) fn run(args: &PrintArgs) -> CliResult {
                 })
             })
             .collect();
-        println!("{}", json!({ "grids": grids }));
+        emit(&format!("{}\n", json!({ "grids": grids })))?;
     } else {
+        let mut out = String::new();
         for s in &summaries {
-            print_text(s);
+            print_text(&mut out, s);
         }
+        emit(&out)?;
     }
     if failures.is_empty() {
         Ok(())
