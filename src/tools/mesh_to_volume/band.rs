@@ -136,8 +136,10 @@ fn nearest<T: LevelSetValue>(
             (f.at.x - ijk.x).abs() + (f.at.y - ijk.y).abs() + (f.at.z - ijk.z).abs() <= limit
         })
     };
-    // (The root of a best squared distance, widened past any rounding of the exact query.)
-    let reach = |dist: f64| dist.sqrt() * (1.0 + 1e-9) + 1e-9;
+    // The root of a best squared distance, widened past any rounding of the exact query
+    // (whose absolute error grows with the coordinates).
+    let slack = 1e-9 * (1.0 + p.abs().max_element());
+    let reach = |dist: f64| dist.sqrt() * (1.0 + 1e-9) + slack;
     let (mut dist, mut prim) = (f64::MAX, 0);
     let seed = hints.iter().copied().filter(|&h| h != NO_PRIM).find(|&h| {
         frags

@@ -63,7 +63,8 @@ impl IndexMesh {
                 }
                 let centre = v.iter().sum::<DVec3>() / v.len() as f64;
                 let r = v.iter().map(|&v| v.distance(centre)).fold(0.0, f64::max);
-                (centre, r * (1.0 + 1e-9) + 1e-9)
+                let slack = 1e-9 * (1.0 + centre.abs().max_element());
+                (centre, r * (1.0 + 1e-9) + slack)
             })
             .collect();
         IndexMesh {
