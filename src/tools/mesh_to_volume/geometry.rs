@@ -40,33 +40,22 @@ impl IndexMesh {
             .map(|&[a, b, c]| [a, b, c, NO_VERTEX])
             .chain(mesh.quads.iter().copied())
             .collect::<Vec<_>>();
-        let shapes = prims
+        let (shapes, spheres) = prims
             .par_iter()
             .map(|&[a, b, c, d]| {
                 let p = |i: u32| points[i as usize];
                 let first = Shape::of(p(a), p(c), p(b));
-                let second = if d == NO_VERTEX {
-                    Shape::Point
+                let (second, v) = if d == NO_VERTEX {
+                    (Shape::Point, &[p(a), p(b), p(c)][..])
                 } else {
-                    Shape::of(p(a), p(d), p(c))
+                    (Shape::of(p(a), p(d), p(c)), &[p(a), p(b), p(c), p(d)][..])
                 };
-                [first, second]
-            })
-            .collect();
-        let spheres = prims
-            .par_iter()
-            .map(|&[a, b, c, d]| {
-                let p = |i: u32| points[i as usize];
-                let mut v = vec![p(a), p(b), p(c)];
-                if d != NO_VERTEX {
-                    v.push(p(d));
-                }
                 let centre = v.iter().sum::<DVec3>() / v.len() as f64;
                 let r = v.iter().map(|&v| v.distance(centre)).fold(0.0, f64::max);
                 let slack = 1e-9 * (1.0 + centre.abs().max_element());
-                (centre, r * (1.0 + 1e-9) + slack)
+                ([first, second], (centre, r * (1.0 + 1e-9) + slack))
             })
-            .collect();
+            .unzip();
         IndexMesh {
             points,
             prims,

@@ -143,11 +143,8 @@ impl<T: LevelSetValue> Local<T> {
         Some(i)
     }
 
-    /// The position of the leaf at `origin`, added if missing.
-    fn touch(&mut self, origin: Coord) -> u32 {
-        if let Some(i) = self.find(origin) {
-            return i;
-        }
+    /// Adds an empty leaf at `origin` (where [`Self::find`] found none); its position.
+    fn add(&mut self, origin: Coord) -> u32 {
         let i = self.leaves.len() as u32;
         self.leaves.push(Block::new(origin, far::<T>()));
         self.index.insert(origin, i);
@@ -236,7 +233,7 @@ impl<T: LevelSetValue> Local<T> {
         if dist < old {
             let l = match found {
                 Some(l) => l,
-                None => self.touch(origin),
+                None => self.add(origin),
             };
             let leaf = &mut self.leaves[l as usize];
             leaf.set(i, dist);
