@@ -11,29 +11,32 @@
 
 use rayon::prelude::*;
 
-use crate::math::Coord;
+use crate::math::operators::Neighbours;
 use crate::tools::level_set::LevelSetValue;
 
+use crate::tools::halo::Halo;
+
 use super::cells::{
-    Bits, Cells, EDGES, Input, SIGNS, XEDGE, YEDGE, ZEDGE, bit, inside, local, offset_of, ones,
-    point_count, set_bit,
+    Bits, Cells, SIGNS, XEDGE, YEDGE, ZEDGE, bit, inside, local, offset_of, ones, point_count,
+    set_bit,
 };
 use super::tables::{ADAPTABLE, EDGE_GROUPS};
 
-/// The gradient of the input at `ijk` by central differences (OpenVDB's
-/// `ISGradient<CD_2ND>`), in single precision, normalised as OpenVDB's `Vec3s::normalize`
-/// (left as it is when shorter than 1e-7) and negated if `invert`.
+/// The gradient at a voxel by central differences (OpenVDB's `ISGradient<CD_2ND>`) from
+/// `at(dx, dy, dz)`, its neighbours' values, in single precision, normalised as OpenVDB's
+/// `Vec3s::normalize` (left as it is when shorter than 1e-7) and negated if `invert`.
 pub(super) fn unit_gradient<T: LevelSetValue>(
-    acc: &mut Input<'_, T>,
-    ijk: Coord,
+    mut at: impl FnMut(i32, i32, i32) -> T,
     invert: bool,
 ) -> [f32; 3] {
     let half = T::from_f64(0.5);
-    let mut d = |a: Coord, b: Coord| ((acc.get_value(a) - acc.get_value(b)) * half).to_f64() as f32;
+    let mut d = |a: (i32, i32, i32), b: (i32, i32, i32)| {
+        ((at(a.0, a.1, a.2) - at(b.0, b.1, b.2)) * half).to_f64() as f32
+    };
     let mut v = [
-        d(ijk.offset(1, 0, 0), ijk.offset(-1, 0, 0)),
-        d(ijk.offset(0, 1, 0), ijk.offset(0, -1, 0)),
-        d(ijk.offset(0, 0, 1), ijk.offset(0, 0, -1)),
+        d((1, 0, 0), (-1, 0, 0)),
+        d((0, 1, 0), (0, -1, 0)),
+        d((0, 0, 1), (0, 0, -1)),
     ];
     normalize(&mut v);
     if invert {
@@ -58,13 +61,13 @@ pub(super) fn dot(a: &[f32; 3], b: &[f32; 3]) -> f32 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-/// Whether the coarse cell of size `dim` at `ijk` may be merged: its corner signs are an
-/// adaptable configuration and no edge midpoint, face centre or the centre differs from
-/// all the corners it lies between (OpenVDB's `isNonManifold`, negated).
-fn is_manifold<T: LevelSetValue>(acc: &mut Input<'_, T>, ijk: Coord, iso: T, dim: i32) -> bool {
+/// Whether the coarse cell of size `dim` at leaf offset `off` may be merged: its corner
+/// signs are an adaptable configuration and no edge midpoint, face centre or the centre
+/// differs from all the corners it lies between (OpenVDB's `isNonManifold`, negated).
+fn is_manifold<T: LevelSetValue>(halo: &Halo<T>, off: usize, iso: T, dim: i32) -> bool {
     let h = dim >> 1;
-    let mut at =
-        |a: i32, b: i32, c: i32| inside(acc.get_value(ijk.offset(a * h, b * h, c * h)), iso);
+    let n = halo.at(off);
+    let at = |a: i32, b: i32, c: i32| inside(n.at(a * h, b * h, c * h), iso);
     let p = [
         at(0, 0, 0),
         at(2, 0, 0),
@@ -111,36 +114,89 @@ fn is_manifold<T: LevelSetValue>(acc: &mut Input<'_, T>, ijk: Coord, iso: T, dim
     })
 }
 
-/// Whether the unit gradients of the block agree within `adaptivity` (OpenVDB's
-/// `isMergeable`).
-fn is_flat(
-    grads: &[[f32; 3]; 512],
+/// The smallest `d` with `1 - d <= adaptivity` as OpenVDB evaluates it (in double
+/// precision): since `1 - d` falls as `d` grows, rounding included, two unit gradients
+/// agree within `adaptivity` exactly when their dot product is not below it.
+fn flat_threshold(adaptivity: f32) -> f32 {
+    let a = adaptivity as f64;
+    let agrees = |d: f32| 1.0 - d as f64 <= a;
+    // Below 1, 1 - a is positive, and so are its neighbours: one bit step is one ulp.
+    let (up, down) = (
+        |t: f32| f32::from_bits(t.to_bits() + 1),
+        |t: f32| f32::from_bits(t.to_bits() - 1),
+    );
+    let mut t = (1.0 - a) as f32;
+    while !agrees(t) {
+        t = up(t);
+    }
+    while agrees(down(t)) {
+        t = down(t);
+    }
+    t
+}
+
+/// A thread's buffers, reused from leaf to leaf.
+struct Scratch<T> {
+    /// The input leaf with a one-voxel halo.
+    halo: Halo<T>,
+    /// The unit gradient of each surface cell that may merge.
+    grads: Box<[[f32; 3]; 512]>,
+    /// One block's gradients, by component.
+    norms: [Vec<f32>; 3],
+}
+
+/// Whether the unit gradients of the block agree within the adaptivity whose
+/// [`flat_threshold`] is `threshold`, none below an adaptivity of 1e-6 (OpenVDB's
+/// `isMergeable`: every ordered pair, which the symmetric dot product halves). A NaN
+/// product agrees, as in OpenVDB.
+fn is_flat<T>(
+    scratch: &mut Scratch<T>,
     have: &Bits,
     (x0, y0, z0): (i32, i32, i32),
     dim: i32,
-    adaptivity: f32,
+    threshold: Option<f32>,
 ) -> bool {
-    if (adaptivity as f64) < 1e-6 {
+    let Some(threshold) = threshold else {
         return false;
-    }
-    let mut norms = Vec::with_capacity((dim * dim * dim) as usize);
+    };
+    let [xs, ys, zs] = &mut scratch.norms;
+    xs.clear();
+    ys.clear();
+    zs.clear();
     for x in x0..x0 + dim {
         for y in y0..y0 + dim {
             for z in z0..z0 + dim {
                 let off = offset_of(x, y, z);
                 if bit(have, off) {
-                    norms.push(grads[off]);
+                    let [gx, gy, gz] = scratch.grads[off];
+                    xs.push(gx);
+                    ys.push(gy);
+                    zs.push(gz);
                 }
             }
         }
     }
-    norms.iter().all(|ni| {
-        norms.iter().all(|nj| {
-            (1.0 - dot(ni, nj) as f64).partial_cmp(&(adaptivity as f64))
-                != Some(std::cmp::Ordering::Greater)
-        })
+    let (xs, ys, zs) = (&xs[..], &ys[..xs.len()], &zs[..xs.len()]);
+    (0..xs.len()).all(|i| {
+        let (x, y, z) = (xs[i], ys[i], zs[i]);
+        let mut apart = false;
+        for j in i..xs.len() {
+            apart |= x * xs[j] + y * ys[j] + z * zs[j] < threshold;
+        }
+        !apart
     })
 }
+
+/// A cell's offset from another.
+type Offset = (i32, i32, i32);
+
+/// The cells around each crossing edge of a cell, by edge flag: for a crossing edge they
+/// must all be surface cells for the cell to merge.
+const AROUND: [(u16, [Offset; 3]); 3] = [
+    (XEDGE, [(0, -1, 0), (0, -1, -1), (0, 0, -1)]),
+    (YEDGE, [(0, 0, -1), (-1, 0, -1), (-1, 0, 0)]),
+    (ZEDGE, [(0, -1, 0), (-1, -1, 0), (-1, 0, 0)]),
+];
 
 /// The region of each surface cell, leaf by leaf: 0 for a cell left alone, else a region
 /// id (from 1 per leaf) shared by the cells merged into one point.
@@ -151,13 +207,24 @@ pub(super) fn merge_regions<T: LevelSetValue>(
     adaptivity: f32,
     invert: bool,
 ) -> Vec<[u32; 512]> {
+    let use_gradients = adaptivity < 1.0;
+    // OpenVDB's `isMergeable` merges nothing below 1e-6.
+    let threshold = ((adaptivity as f64) >= 1e-6).then(|| flat_threshold(adaptivity));
     cells
         .leaves
         .par_iter()
         .map_init(
-            || (input.read_accessor(), cells.cursor()),
-            |(acc, cursor), leaf| {
+            || {
+                let scratch = Scratch {
+                    halo: Halo::new(1),
+                    grads: Box::new([[0.0; 3]; 512]),
+                    norms: Default::default(),
+                };
+                (input.read_accessor(), cells.cursor(), scratch)
+            },
+            |(acc, cursor, scratch), leaf| {
                 let origin = leaf.origin;
+                scratch.halo.load(acc, origin);
                 let block_of = |off: usize| {
                     let (x, y, z) = local(off);
                     offset_of(x & !1, y & !1, z & !1)
@@ -166,48 +233,36 @@ pub(super) fn merge_regions<T: LevelSetValue>(
                 for off in ones(&leaf.mask) {
                     let flags = leaf.flags[off];
                     let signs = (flags & SIGNS) as usize;
-                    if !ADAPTABLE[signs] || EDGE_GROUPS[signs][0] > 1 {
+                    let (x, y, z) = local(off);
+                    let ijk = origin.offset(x, y, z);
+                    let open = !ADAPTABLE[signs]
+                        || EDGE_GROUPS[signs][0] > 1
+                        || AROUND.iter().any(|&(edge, around)| {
+                            flags & edge != 0
+                                && around
+                                    .iter()
+                                    .any(|&(a, b, c)| !cursor.is_on(ijk.offset(a, b, c)))
+                        });
+                    if open {
                         set_bit(&mut mask, block_of(off));
-                    } else if flags & EDGES != 0 {
-                        let (x, y, z) = local(off);
-                        let ijk = origin.offset(x, y, z);
-                        let mut around: Vec<(i32, i32, i32)> = Vec::with_capacity(9);
-                        if flags & XEDGE != 0 {
-                            around.extend([(0, -1, 0), (0, -1, -1), (0, 0, -1)]);
-                        }
-                        if flags & YEDGE != 0 {
-                            around.extend([(0, 0, -1), (-1, 0, -1), (-1, 0, 0)]);
-                        }
-                        if flags & ZEDGE != 0 {
-                            around.extend([(0, -1, 0), (-1, -1, 0), (-1, 0, 0)]);
-                        }
-                        if around
-                            .iter()
-                            .any(|&(a, b, c)| !cursor.is_on(ijk.offset(a, b, c)))
-                        {
-                            set_bit(&mut mask, block_of(off));
-                        }
                     }
                 }
                 for x in (0..8).step_by(2) {
                     for y in (0..8).step_by(2) {
                         for z in (0..8).step_by(2) {
                             let off = offset_of(x, y, z);
-                            if !bit(&mask, off) && !is_manifold(acc, origin.offset(x, y, z), iso, 2)
-                            {
+                            if !bit(&mask, off) && !is_manifold(&scratch.halo, off, iso, 2) {
                                 set_bit(&mut mask, off);
                             }
                         }
                     }
                 }
-                let use_gradients = adaptivity < 1.0;
-                let mut grads = [[0f32; 3]; 512];
                 let mut have: Bits = [0; 8];
                 if use_gradients {
                     for off in ones(&leaf.mask) {
                         if !bit(&mask, block_of(off)) {
-                            let (x, y, z) = local(off);
-                            grads[off] = unit_gradient(acc, origin.offset(x, y, z), invert);
+                            let n = scratch.halo.at(off);
+                            scratch.grads[off] = unit_gradient(|a, b, c| n.at(a, b, c), invert);
                             set_bit(&mut have, off);
                         }
                     }
@@ -222,10 +277,9 @@ pub(super) fn merge_regions<T: LevelSetValue>(
                                 let off = offset_of(x, y, z);
                                 // At dim 2 the manifold test already set the mask.
                                 let blocked = bit(&mask, off)
-                                    || (dim > 2
-                                        && !is_manifold(acc, origin.offset(x, y, z), iso, dim))
+                                    || (dim > 2 && !is_manifold(&scratch.halo, off, iso, dim))
                                     || (use_gradients
-                                        && !is_flat(&grads, &have, (x, y, z), dim, adaptivity));
+                                        && !is_flat(scratch, &have, (x, y, z), dim, threshold));
                                 if blocked {
                                     set_bit(&mut mask, offset_of(x & up, y & up, z & up));
                                 } else {
@@ -269,4 +323,28 @@ pub(super) fn point_counts(cells: &Cells, regions: Option<&[[u32; 512]]>) -> Vec
             count + ids.len() as u32
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The threshold splits dot products exactly where OpenVDB's double-precision test
+    /// `1 - d > adaptivity` flips, for adaptivities from tiny to nearly 1.
+    #[test]
+    fn flat_threshold_matches_the_double_test() {
+        for a in [1e-6f32, 3e-5, 0.01, 0.1, 0.3, 0.5, 0.75, 0.999_999] {
+            let t = flat_threshold(a);
+            let agrees = |d: f32| {
+                (1.0 - d as f64).partial_cmp(&(a as f64)) != Some(std::cmp::Ordering::Greater)
+            };
+            let below = f32::from_bits(t.to_bits() - 1);
+            assert!(agrees(t) && !agrees(below), "adaptivity {a}");
+            let mut d = -1.0f32;
+            while d <= 1.0 {
+                assert_eq!(agrees(d), d >= t, "adaptivity {a}, dot {d}");
+                d += 1.0 / 4096.0 + f32::EPSILON;
+            }
+        }
+    }
 }

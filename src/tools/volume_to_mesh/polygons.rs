@@ -173,7 +173,7 @@ pub(super) fn relax_disoriented<T: LevelSetValue>(
                     let i = transform.world_to_index(centroid.as_dvec3());
                     let r = (i + DVec3::splat(0.5)).floor();
                     let ijk = Coord::new(r.x as i32, r.y as i32, r.z as i32);
-                    let dir = unit_gradient(acc, ijk, invert);
+                    let dir = unit_gradient(|a, b, c| acc.get_value(ijk.offset(a, b, c)), invert);
                     if dot(&dir, &normal) < -0.5 {
                         out.extend_from_slice(t);
                     }
