@@ -9,29 +9,44 @@ use crate::tree::{Leaf, Leaf3, Node, ReadAccessor, Upper, Value};
 /// Side of a leaf in voxels.
 pub(crate) const DIM: usize = <Leaf3<f32> as Node>::DIM as usize;
 
-/// A leaf's values with a halo of `r` voxels on every side, x-major (z fastest).
+/// A leaf's values with a halo of `back` voxels below and `front` voxels above it on
+/// every axis, x-major (z fastest).
 pub(crate) struct Halo<T> {
-    r: usize,
+    back: usize,
+    front: usize,
     p: usize,
     buf: Vec<T>,
 }
 
 impl<T: Value> Halo<T> {
+    /// A halo of `r` voxels on every side.
     pub(crate) fn new(r: usize) -> Self {
-        assert!(r <= DIM, "a halo wider than a leaf");
-        let p = DIM + 2 * r;
+        Self::sided(r, r)
+    }
+
+    /// A halo of `r` voxels above the leaf only: what a stencil reaching forward (a cell
+    /// and its `+1` corners) reads.
+    pub(crate) fn forward(r: usize) -> Self {
+        Self::sided(0, r)
+    }
+
+    fn sided(back: usize, front: usize) -> Self {
+        assert!(back <= DIM && front <= DIM, "a halo wider than a leaf");
+        let p = DIM + back + front;
         Halo {
-            r,
+            back,
+            front,
             p,
             buf: vec![T::default(); p * p * p],
         }
     }
 
-    /// Index in `buf` of leaf-local coordinate `(x, y, z)` (each in `-r .. DIM + r`).
+    /// Index in `buf` of leaf-local coordinate `(x, y, z)` (each in `-back .. DIM +
+    /// front`).
     #[inline(always)]
     fn idx(&self, x: i32, y: i32, z: i32) -> usize {
-        let r = self.r as i32;
-        (((x + r) as usize * self.p) + (y + r) as usize) * self.p + (z + r) as usize
+        let b = self.back as i32;
+        (((x + b) as usize * self.p) + (y + b) as usize) * self.p + (z + b) as usize
     }
 
     /// The neighbourhood of the voxel at leaf offset `i` (x-major).
@@ -60,8 +75,8 @@ impl<T: Value> Halo<T> {
     }
 
     fn load_blocks(&mut self, acc: &mut ReadAccessor<'_, Upper<T>>, origin: Coord, faces: bool) {
-        let (r, d) = (self.r as i32, DIM as i32);
-        let ranges = [(-r, 0), (0, d), (d, d + r)];
+        let (b, f, d) = (self.back as i32, self.front as i32, DIM as i32);
+        let ranges = [(-b, 0), (0, d), (d, d + f)];
         for (bx, &(x0, x1)) in ranges.iter().enumerate() {
             for (by, &(y0, y1)) in ranges.iter().enumerate() {
                 for (bz, &(z0, z1)) in ranges.iter().enumerate() {
@@ -76,6 +91,8 @@ impl<T: Value> Halo<T> {
                     let block = origin.offset(shift[0], shift[1], shift[2]);
                     match acc.probe_leaf(block) {
                         Some(leaf) => {
+                            let values = leaf.values_slice();
+                            let n = (z1 - z0) as usize;
                             for x in x0..x1 {
                                 for y in y0..y1 {
                                     let dst = self.idx(x, y, z0);
@@ -84,22 +101,12 @@ impl<T: Value> Halo<T> {
                                         y - shift[1],
                                         z0 - shift[2],
                                     ));
-                                    let n = (z1 - z0) as usize;
-                                    match leaf.values_slice() {
-                                        // A whole row: a fixed-size copy the compiler
-                                        // inlines (a call to memmove per row costs more).
-                                        Some(values) if n == DIM => {
-                                            let row: &mut [T; DIM] = (&mut self.buf
-                                                [dst..dst + DIM])
-                                                .try_into()
-                                                .expect("a row of DIM values");
-                                            *row = values[src..src + DIM]
-                                                .try_into()
-                                                .expect("a row of DIM values");
-                                        }
-                                        _ => {
-                                            for k in 0..n {
-                                                self.buf[dst + k] = leaf.value_at(src + k);
+                                    let out = &mut self.buf[dst..dst + n];
+                                    match values {
+                                        Some(values) => copy_row(out, &values[src..src + n]),
+                                        None => {
+                                            for (k, v) in out.iter_mut().enumerate() {
+                                                *v = leaf.value_at(src + k);
                                             }
                                         }
                                     }
@@ -119,6 +126,20 @@ impl<T: Value> Halo<T> {
                 }
             }
         }
+    }
+}
+
+/// Copies a row of a leaf into a halo: a whole row and a single value as fixed-size
+/// copies the compiler inlines (a call to memmove per short row costs more).
+#[inline(always)]
+fn copy_row<T: Copy>(out: &mut [T], row: &[T]) {
+    match (out.len(), row.len()) {
+        (1, 1) => out[0] = row[0],
+        (DIM, DIM) => {
+            let out: &mut [T; DIM] = out.try_into().expect("a row of DIM values");
+            *out = row.try_into().expect("a row of DIM values");
+        }
+        _ => out.copy_from_slice(row),
     }
 }
 
@@ -165,6 +186,8 @@ mod tests {
                 let r = r as i32;
                 let mut faces = Halo::<f32>::new(r as usize);
                 faces.load_faces(&mut acc, origin);
+                let mut forward = Halo::<f32>::forward(r as usize);
+                forward.load(&mut acc, origin);
                 for x in -r..8 + r {
                     for y in -r..8 + r {
                         for z in -r..8 + r {
@@ -173,6 +196,13 @@ mod tests {
                             let outside = [x, y, z].into_iter().filter(|v| !(0..8).contains(v));
                             if outside.count() <= 1 {
                                 assert_eq!(faces.buf[faces.idx(x, y, z)], t.get_value(c), "{c}");
+                            }
+                            if x >= 0 && y >= 0 && z >= 0 {
+                                assert_eq!(
+                                    forward.buf[forward.idx(x, y, z)],
+                                    t.get_value(c),
+                                    "{c}"
+                                );
                             }
                             if (0..8).contains(&x) && (0..8).contains(&y) && (0..8).contains(&z) {
                                 let i = ((x * 8 + y) * 8 + z) as usize;

@@ -23,6 +23,8 @@ use rayon::prelude::*;
 
 use crate::math::Coord;
 use crate::math::coord::CoordHasher;
+use crate::math::operators::Neighbours;
+use crate::tools::halo::Halo;
 use crate::tools::level_set::LevelSetValue;
 use crate::tree::{Grid, Leaf, Leaf3, Node, ReadAccessor, Upper};
 
@@ -52,9 +54,6 @@ pub(super) const CORNERS: [(i32, i32, i32); 8] = [
     (1, 1, 1),
     (0, 1, 1),
 ];
-
-/// The same offsets as leaf buffer offsets (x-major, 8^3).
-const CORNER_OFFSETS: [usize; 8] = [0, 64, 65, 1, 8, 72, 73, 9];
 
 /// A 512-bit leaf mask: word `x`, bit `8 y + z`.
 pub(super) type Bits = [u64; 8];
@@ -111,23 +110,12 @@ pub(super) fn inside<T: LevelSetValue>(v: T, iso: T) -> bool {
 /// The accessor of an input tree.
 pub(super) type Input<'a, T> = ReadAccessor<'a, Upper<T>>;
 
-/// The eight corner values of the cell at `ijk` (local offset `off` in `leaf`, the input
-/// leaf holding `ijk`, if there is one).
+/// The eight corner values of the cell at leaf offset `off`, from its leaf's forward
+/// halo.
 #[inline]
-pub(super) fn cell_values<T: LevelSetValue>(
-    leaf: Option<&Leaf3<T>>,
-    acc: &mut Input<'_, T>,
-    ijk: Coord,
-    off: usize,
-) -> [T; 8] {
-    let (x, y, z) = local(off);
-    if let Some(values) = leaf
-        .filter(|_| x < 7 && y < 7 && z < 7)
-        .and_then(|l| l.values_slice())
-    {
-        return CORNER_OFFSETS.map(|o| values[off + o]);
-    }
-    CORNERS.map(|(dx, dy, dz)| acc.get_value(ijk.offset(dx, dy, dz)))
+pub(super) fn cell_values<T: LevelSetValue>(halo: &Halo<T>, off: usize) -> [T; 8] {
+    let n = halo.at(off);
+    CORNERS.map(|(dx, dy, dz)| n.at(dx, dy, dz))
 }
 
 /// The corner-sign configuration of eight corner values.
@@ -367,7 +355,10 @@ pub(super) struct CellLeaf {
 
 /// The surface cells of a grid, leaf by leaf in tree order, with a lookup by origin.
 pub(super) struct Cells {
-    pub leaves: Vec<CellLeaf>,
+    /// Boxed: gathering the threads' results then moves pointers, not 1 KiB leaves
+    /// (measured: a third of the surface-cell pass at one thread).
+    #[allow(clippy::vec_box)]
+    pub leaves: Vec<Box<CellLeaf>>,
     lookup: HashMap<Coord, u32, BuildHasherDefault<CoordHasher>>,
 }
 
@@ -391,11 +382,11 @@ impl Cells {
                 _ => merged.push((o, m)),
             }
         }
-        let leaves: Vec<CellLeaf> = merged
+        let leaves: Vec<Box<CellLeaf>> = merged
             .par_iter()
             .map_init(
-                || tree.read_accessor(),
-                |acc, (origin, m)| surface_leaf(acc, *origin, m, iso),
+                || (tree.read_accessor(), Halo::forward(1)),
+                |(acc, halo), (origin, m)| surface_leaf(acc, halo, *origin, m, iso),
             )
             .flatten_iter()
             .collect();
@@ -427,21 +418,22 @@ impl Cells {
 /// (OpenVDB's `ComputeAuxiliaryData` on one leaf).
 fn surface_leaf<T: LevelSetValue>(
     acc: &mut Input<'_, T>,
+    halo: &mut Halo<T>,
     origin: Coord,
     m: &Bits,
     iso: T,
-) -> Option<CellLeaf> {
-    let input = acc.probe_leaf(origin);
-    let mut leaf = CellLeaf {
+) -> Option<Box<CellLeaf>> {
+    halo.load(acc, origin);
+    let mut leaf = Box::new(CellLeaf {
         origin,
         mask: [0; 8],
         flags: [0; 512],
-    };
+    });
     let mut any = false;
     for off in ones(m) {
         let (x, y, z) = local(off);
         let ijk = origin.offset(x, y, z);
-        let values = cell_values(input, acc, ijk, off);
+        let values = cell_values(halo, off);
         let mut signs = signs_of(&values, iso);
         if signs == 0 || signs == 0xFF {
             continue;

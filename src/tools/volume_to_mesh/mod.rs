@@ -41,6 +41,8 @@ mod tables;
 
 use std::fmt;
 
+use rayon::prelude::*;
+
 use crate::io::GridRef;
 use crate::tools::level_set::LevelSetValue;
 use crate::tools::mesh::PolygonMesh;
@@ -137,23 +139,19 @@ pub fn volume_to_mesh<T: LevelSetValue>(
     let mut index = if adaptive {
         adapt::merge_regions(&grid.tree, &cells, iso, adaptivity as f32, invert)
     } else {
-        vec![[0u32; 512]; cells.leaves.len()]
+        // Zeroed by the threads (a serial calloc zeroes reused memory on one core).
+        (0..cells.leaves.len())
+            .into_par_iter()
+            .map(|_| [0u32; 512])
+            .collect()
     };
     let counts = adapt::point_counts(&cells, adaptive.then_some(&index[..]));
-    let bases: Vec<u32> = counts
-        .iter()
-        .scan(0u32, |sum, &c| {
-            let base = *sum;
-            *sum += c;
-            Some(base)
-        })
-        .collect();
     let mut points = points::compute_points(
         &grid.tree,
         &grid.transform,
         &cells,
         &mut index,
-        &bases,
+        &counts,
         options.isovalue,
     )
     .map_err(|_| VolumeToMeshError::NonFiniteValue)?;
@@ -163,17 +161,30 @@ pub fn volume_to_mesh<T: LevelSetValue>(
     if adaptive && options.relax_disoriented_triangles {
         polygons::relax_disoriented(&grid.tree, &grid.transform, &pools, &mut points, invert);
     }
+    // Each pool writes its own run of the faces, reversed (see the module docs).
+    let mut quads = filled([0u32; 4], pools.iter().map(|p| p.quads.len()).sum());
+    let mut triangles = filled([0u32; 3], pools.iter().map(|p| p.triangles.len()).sum());
+    runs(&mut quads, pools.iter().map(|p| p.quads.len()))
+        .into_par_iter()
+        .zip(runs(
+            &mut triangles,
+            pools.iter().map(|p| p.triangles.len()),
+        ))
+        .zip(&pools)
+        .for_each(|((quads, triangles), pool)| {
+            for (out, &[a, b, c, d]) in quads.iter_mut().zip(&pool.quads) {
+                *out = [d, c, b, a];
+            }
+            for (out, &[a, b, c]) in triangles.iter_mut().zip(&pool.triangles) {
+                *out = [c, b, a];
+            }
+        });
+    drop(pools);
     let mut mesh = PolygonMesh {
         points,
-        triangles: Vec::with_capacity(pools.iter().map(|p| p.triangles.len()).sum()),
-        quads: Vec::with_capacity(pools.iter().map(|p| p.quads.len()).sum()),
+        triangles,
+        quads,
     };
-    for pool in &pools {
-        mesh.quads
-            .extend(pool.quads.iter().map(|&[a, b, c, d]| [d, c, b, a]));
-        mesh.triangles
-            .extend(pool.triangles.iter().map(|&[a, b, c]| [c, b, a]));
-    }
     if options.triangles_only {
         let quads = std::mem::take(&mut mesh.quads);
         mesh.triangles.reserve(2 * quads.len());
@@ -183,6 +194,25 @@ pub fn volume_to_mesh<T: LevelSetValue>(
         }
     }
     Ok(mesh)
+}
+
+/// `n` copies of `value`, written by the threads.
+fn filled<T: Copy + Send + Sync>(value: T, n: usize) -> Vec<T> {
+    let mut v = Vec::with_capacity(n);
+    v.par_extend(rayon::iter::repeat_n(value, n));
+    v
+}
+
+/// `out` cut into consecutive runs of the given lengths, which the threads fill in
+/// parallel.
+fn runs<T>(mut out: &mut [T], lengths: impl Iterator<Item = usize>) -> Vec<&mut [T]> {
+    lengths
+        .map(|n| {
+            let (run, rest) = std::mem::take(&mut out).split_at_mut(n);
+            out = rest;
+            run
+        })
+        .collect()
 }
 
 /// [`volume_to_mesh`] of a grid of any value type: float and double grids are meshed,

@@ -7,11 +7,13 @@ use glam::{DVec3, Vec3};
 use rayon::prelude::*;
 
 use crate::math::Transform;
+use crate::tools::halo::Halo;
 use crate::tools::level_set::LevelSetValue;
 use crate::tree::{Tree, Upper};
 
 use super::cells::{Cells, SIGNS, cell_values, local, ones};
 use super::tables::EDGE_GROUPS;
+use super::{filled, runs};
 
 /// Per edge (1..=12 of [`EDGE_GROUPS`]): its two corners, the axis it runs along and the
 /// cell-relative position of its other two coordinates.
@@ -58,52 +60,64 @@ fn group_point(values: &[f64; 8], signs: u8, group: u8, iso: f64) -> [f64; 3] {
 /// A vertex position reached NaN or infinity (OpenVDB throws `ValueError`).
 pub(super) struct NonFinite;
 
-/// Computes the points of every leaf, leaf `n`'s first at `bases[n]`, and turns the
-/// region ids in `index` (0 for unmerged cells) into point indices: the first point of
-/// an unmerged cell, the region's point for merged ones.
+/// Computes the points of every leaf (leaf `n` has `counts[n]`, after those of the
+/// leaves before it), and turns the region ids in `index` (0 for unmerged cells) into
+/// point indices: the first point of an unmerged cell, the region's point for merged
+/// ones.
 pub(super) fn compute_points<T: LevelSetValue>(
     input: &Tree<Upper<T>>,
     transform: &Transform,
     cells: &Cells,
     index: &mut [[u32; 512]],
-    bases: &[u32],
+    counts: &[u32],
     iso: f64,
 ) -> Result<Vec<Vec3>, NonFinite> {
-    let per_leaf: Vec<Result<Vec<Vec3>, NonFinite>> = cells
+    let mut points = filled(Vec3::ZERO, counts.iter().map(|&c| c as usize).sum());
+    // Each leaf writes its own run of the points, which starts at `base`.
+    let bases = counts.iter().scan(0u32, |sum, &c| {
+        let base = *sum;
+        *sum += c;
+        Some(base)
+    });
+    let runs: Vec<(&mut [Vec3], u32)> = runs(&mut points, counts.iter().map(|&c| c as usize))
+        .into_iter()
+        .zip(bases)
+        .collect();
+    cells
         .leaves
         .par_iter()
         .zip(index.par_iter_mut())
-        .zip(bases.par_iter())
+        .zip(runs.into_par_iter())
         .map_init(
-            || input.read_accessor(),
-            |acc, ((leaf, index), &base)| {
-                let input_leaf = acc.probe_leaf(leaf.origin);
-                let mut points = Vec::new();
-                let mut next = base;
+            || (input.read_accessor(), Halo::forward(1)),
+            |(acc, halo), ((leaf, index), (out, base))| {
+                halo.load(acc, leaf.origin);
+                // The next point's place in `out`.
+                let mut k = 0usize;
                 let mut regions: Vec<(u32, usize)> = Vec::new();
-                let values_at = |acc: &mut _, off: usize| {
+                let values_at = |off: usize| {
                     let (x, y, z) = local(off);
                     let ijk = leaf.origin.offset(x, y, z);
-                    let v = cell_values(input_leaf, acc, ijk, off);
-                    (ijk, v.map(|v| v.to_f64()))
+                    (ijk, cell_values(halo, off).map(|v| v.to_f64()))
                 };
                 for off in ones(&leaf.mask) {
                     if index[off] != 0 {
                         regions.push((index[off], off));
                         continue;
                     }
-                    index[off] = next;
+                    index[off] = base + k as u32;
                     let signs = (leaf.flags[off] & SIGNS) as u8;
-                    let (ijk, values) = values_at(acc, off);
+                    let (ijk, values) = values_at(off);
                     let xyz = ijk.to_dvec3();
                     for group in 1..=EDGE_GROUPS[signs as usize][0] {
                         let p = group_point(&values, signs, group, iso);
                         if !p.iter().all(|c| c.is_finite()) {
                             return Err(NonFinite);
                         }
-                        let w = transform.index_to_world(DVec3::from_array(p) + xyz);
-                        points.push(w.as_vec3());
-                        next += 1;
+                        out[k] = transform
+                            .index_to_world(DVec3::from_array(p) + xyz)
+                            .as_vec3();
+                        k += 1;
                     }
                 }
                 // Regions in id order, their cells in offset order (a std::map of lists).
@@ -111,9 +125,9 @@ pub(super) fn compute_points<T: LevelSetValue>(
                 for run in regions.chunk_by(|a, b| a.0 == b.0) {
                     let mut avg = [0.0f64; 3];
                     for &(_, off) in run {
-                        index[off] = next;
+                        index[off] = base + k as u32;
                         let signs = (leaf.flags[off] & SIGNS) as u8;
-                        let (ijk, values) = values_at(acc, off);
+                        let (ijk, values) = values_at(off);
                         let p = group_point(&values, signs, 1, iso);
                         let ijk = ijk.to_dvec3().to_array();
                         for c in 0..3 {
@@ -124,16 +138,13 @@ pub(super) fn compute_points<T: LevelSetValue>(
                         let w = 1.0 / run.len() as f64;
                         avg = avg.map(|s| s * w);
                     }
-                    points.push(transform.index_to_world(DVec3::from_array(avg)).as_vec3());
-                    next += 1;
+                    out[k] = transform.index_to_world(DVec3::from_array(avg)).as_vec3();
+                    k += 1;
                 }
-                Ok(points)
+                debug_assert_eq!(k, out.len(), "the leaf's point count");
+                Ok(())
             },
         )
-        .collect();
-    let mut points = Vec::with_capacity(bases.last().copied().unwrap_or(0) as usize);
-    for p in per_leaf {
-        points.extend(p?);
-    }
+        .collect::<Result<(), NonFinite>>()?;
     Ok(points)
 }

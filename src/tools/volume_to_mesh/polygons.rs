@@ -98,6 +98,9 @@ pub(super) fn build_polygons(
             || cells.cursor(),
             |cursor, (leaf, first)| {
                 let mut pool = Pool::default();
+                // A quad per crossing edge, at most.
+                let edges = ones(&leaf.mask).map(|off| (leaf.flags[off] & EDGES).count_ones());
+                pool.quads.reserve(edges.sum::<u32>() as usize);
                 // The first point and flags of the surface cell at local (x, y, z).
                 let mut cell = |x: i32, y: i32, z: i32| -> Option<(u32, u16)> {
                     if x >= 0 && y >= 0 && z >= 0 {
