@@ -118,6 +118,7 @@ fn is_manifold<T: LevelSetValue>(halo: &Halo<T>, off: usize, iso: T, dim: i32) -
 /// precision): since `1 - d` falls as `d` grows, rounding included, two unit gradients
 /// agree within `adaptivity` exactly when their dot product is not below it.
 fn flat_threshold(adaptivity: f32) -> f32 {
+    debug_assert!((0.0..1.0).contains(&adaptivity), "a threshold below 1");
     let a = adaptivity as f64;
     let agrees = |d: f32| 1.0 - d as f64 <= a;
     // Below 1, 1 - a is positive, and so are its neighbours: one bit step is one ulp.
@@ -208,8 +209,10 @@ pub(super) fn merge_regions<T: LevelSetValue>(
     invert: bool,
 ) -> Vec<[u32; 512]> {
     let use_gradients = adaptivity < 1.0;
-    // OpenVDB's `isMergeable` merges nothing below 1e-6.
-    let threshold = ((adaptivity as f64) >= 1e-6).then(|| flat_threshold(adaptivity));
+    // OpenVDB's `isMergeable` merges nothing below 1e-6; from 1 on, gradients are not
+    // compared at all.
+    let threshold =
+        (use_gradients && (adaptivity as f64) >= 1e-6).then(|| flat_threshold(adaptivity));
     cells
         .leaves
         .par_iter()
