@@ -26,16 +26,13 @@ use crate::tools::flood_fill::FloodFillNode;
 use crate::tree::Leaf;
 
 use super::super::level_set::LevelSetValue;
-use super::blocks::{Block, Blocks, DIM, NEIGHBOURS, NO_PRIM, coord_at, far, offset, step};
+use super::blocks::{Block, Blocks, DIM, NEIGHBOURS, NO_PRIM, SIZE, coord_at, far, offset, step};
 use super::geometry::{IndexMesh, normalize};
 
 /// The wall threshold on squared index-space distances.
 fn wall<T: LevelSetValue>() -> T {
     T::from_f64(0.75)
 }
-
-/// Voxel strides of the axes in a leaf.
-const STRIDE: [usize; 3] = [64, 8, 1];
 
 /// The leaf after `b` along `axis` in direction `dir` (0: -, 1: +), looking as far as the
 /// leaves' bounding box (OpenVDB's `LeafNodeConnectivityTable`).
@@ -72,54 +69,132 @@ fn neighbour_leaves<T: LevelSetValue>(blocks: &Blocks<T>) -> Vec<[Option<u32>; 6
         .collect()
 }
 
+/// A leaf's voxels as bits: word `x`, bit `8 y + z` (offset `64 x + 8 y + z`).
+type Bits = [u64; 8];
+
+/// Bits with `z == 0` and with `z == 7`.
+const Z0: u64 = 0x0101_0101_0101_0101;
+const Z7: u64 = Z0 << 7;
+
+/// The voxels on the `dir` face (0: -, 1: +) of `axis`.
+fn face(axis: usize, dir: usize) -> Bits {
+    match (axis, dir) {
+        (0, 0) => [!0, 0, 0, 0, 0, 0, 0, 0],
+        (0, _) => [0, 0, 0, 0, 0, 0, 0, !0],
+        (1, 0) => [0xFF; 8],
+        (1, _) => [0xFF << 56; 8],
+        (_, 0) => [Z0; 8],
+        _ => [Z7; 8],
+    }
+}
+
+/// The voxels of `s` on the `dir` face (0: -, 1: +) of `axis`, moved to the opposite
+/// face: where they enter the neighbour leaf on that side.
+fn across(s: &Bits, axis: usize, dir: usize) -> Bits {
+    let mut out = [0u64; 8];
+    match (axis, dir) {
+        (0, 0) => out[7] = s[0],
+        (0, _) => out[0] = s[7],
+        (1, 0) => out
+            .iter_mut()
+            .zip(s)
+            .for_each(|(o, w)| *o = (w & 0xFF) << 56),
+        (1, _) => out.iter_mut().zip(s).for_each(|(o, w)| *o = w >> 56),
+        (_, 0) => out.iter_mut().zip(s).for_each(|(o, w)| *o = (w & Z0) << 7),
+        _ => out.iter_mut().zip(s).for_each(|(o, w)| *o = (w & Z7) >> 7),
+    }
+    out
+}
+
+/// The voxels of `free` connected to `seed` within the leaf (face neighbours).
+fn flood_within(mut s: Bits, free: &Bits) -> Bits {
+    loop {
+        let mut grown = [0u64; 8];
+        for x in 0..8 {
+            let w = s[x];
+            let mut g = w | ((w << 1) & !Z0) | ((w >> 1) & !Z7) | (w << 8) | (w >> 8);
+            if x > 0 {
+                g |= s[x - 1];
+            }
+            if x < 7 {
+                g |= s[x + 1];
+            }
+            grown[x] = g & free[x];
+        }
+        if grown == s {
+            return s;
+        }
+        s = grown;
+    }
+}
+
 /// Marks the exterior: every non-wall voxel connected to an outer face of the shell
-/// becomes negative.
+/// becomes negative. The flood runs on bit masks, a leaf at a time: grown within the
+/// leaf, then carried across its faces to the neighbour leaves.
 pub(super) fn trace_exterior<T: LevelSetValue>(blocks: &mut Blocks<T>) {
     let neighbours = neighbour_leaves(blocks);
     let threshold = wall::<T>();
-    let mut stack: Vec<(u32, u16)> = Vec::new();
-    let mark = |list: &mut [Box<Block<T>>], b: usize, i: usize, stack: &mut Vec<(u32, u16)>| {
-        let v = list[b].value(i);
-        if v > threshold {
-            list[b].set(i, v.negative());
-            stack.push((b as u32, i as u16));
-        }
-    };
-    let list = &mut blocks.list;
+    let free: Vec<Bits> = blocks
+        .list
+        .par_iter()
+        .map(|block| {
+            let mut m = [0u64; 8];
+            for i in 0..SIZE {
+                m[i >> 6] |= ((block.value(i) > threshold) as u64) << (i & 63);
+            }
+            m
+        })
+        .collect();
+    let mut reached: Vec<Bits> = vec![[0; 8]; free.len()];
+    let mut queue: Vec<(u32, Bits)> = Vec::new();
     for (b, around) in neighbours.iter().enumerate() {
         for axis in 0..3 {
-            let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
             for dir in 0..2 {
-                if around[axis * 2 + dir].is_some() {
-                    continue;
+                if around[axis * 2 + dir].is_none() {
+                    queue.push((b as u32, face(axis, dir)));
                 }
-                let at = if dir == 0 { 0 } else { 7 };
-                for p in 0..8 {
-                    for q in 0..8 {
-                        let i = at * STRIDE[axis] + p * STRIDE[u] + q * STRIDE[v];
-                        mark(list, b, i, &mut stack);
+            }
+        }
+    }
+    while let Some((b, seed)) = queue.pop() {
+        let b = b as usize;
+        let mut s = [0u64; 8];
+        for x in 0..8 {
+            s[x] = seed[x] & free[b][x] & !reached[b][x];
+        }
+        if s == [0; 8] {
+            continue;
+        }
+        let open: Bits = std::array::from_fn(|x| free[b][x] & !reached[b][x]);
+        let s = flood_within(s, &open);
+        for x in 0..8 {
+            reached[b][x] |= s[x];
+        }
+        for axis in 0..3 {
+            for dir in 0..2 {
+                if let Some(n) = neighbours[b][axis * 2 + dir] {
+                    let next = across(&s, axis, dir);
+                    if next != [0; 8] {
+                        queue.push((n, next));
                     }
                 }
             }
         }
     }
-    while let Some((b, i)) = stack.pop() {
-        let (b, i) = (b as usize, i as usize);
-        for axis in 0..3 {
-            let at = (i / STRIDE[axis]) % 8;
-            let s = STRIDE[axis];
-            if at > 0 {
-                mark(list, b, i - s, &mut stack);
-            } else if let Some(n) = neighbours[b][axis * 2] {
-                mark(list, n as usize, i + 7 * s, &mut stack);
+    blocks
+        .list
+        .par_iter_mut()
+        .zip(&reached)
+        .for_each(|(block, reached)| {
+            for (x, &word) in reached.iter().enumerate() {
+                let mut w = word;
+                while w != 0 {
+                    let i = x * 64 + w.trailing_zeros() as usize;
+                    w &= w - 1;
+                    block.set(i, block.value(i).negative());
+                }
             }
-            if at < 7 {
-                mark(list, b, i + s, &mut stack);
-            } else if let Some(n) = neighbours[b][axis * 2 + 1] {
-                mark(list, n as usize, i - 7 * s, &mut stack);
-            }
-        }
-    }
+        });
 }
 
 /// Flips the wall voxels that an outside neighbour's closest point sees on the
