@@ -158,14 +158,11 @@ pub(super) fn trace_exterior<T: LevelSetValue>(blocks: &mut Blocks<T>) {
     }
     while let Some((b, seed)) = queue.pop() {
         let b = b as usize;
-        let mut s = [0u64; 8];
-        for x in 0..8 {
-            s[x] = seed[x] & free[b][x] & !reached[b][x];
-        }
+        let open: Bits = std::array::from_fn(|x| free[b][x] & !reached[b][x]);
+        let s: Bits = std::array::from_fn(|x| seed[x] & open[x]);
         if s == [0; 8] {
             continue;
         }
-        let open: Bits = std::array::from_fn(|x| free[b][x] & !reached[b][x]);
         let s = flood_within(s, &open);
         for x in 0..8 {
             reached[b][x] |= s[x];

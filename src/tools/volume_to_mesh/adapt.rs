@@ -12,9 +12,8 @@
 use rayon::prelude::*;
 
 use crate::math::operators::Neighbours;
-use crate::tools::level_set::LevelSetValue;
-
 use crate::tools::halo::Halo;
+use crate::tools::level_set::LevelSetValue;
 
 use super::cells::{
     Bits, Cells, SIGNS, XEDGE, YEDGE, ZEDGE, bit, inside, local, offset_of, ones, point_count,
